@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(bdlc VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: renders and CI want speed; use the presets for others.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BDLC_BUILD_TESTS "Build the test suite" ON)
+option(BDLC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(BDLC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BDLC_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+# Flags shared by every target of the project.
+add_library(bdlc_flags INTERFACE)
+target_compile_options(bdlc_flags INTERFACE -Wall -Wextra -Wno-unused-parameter)
+if(BDLC_SANITIZE)
+  target_compile_options(bdlc_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                              -fno-sanitize-recover=undefined)
+  target_link_options(bdlc_flags INTERFACE -fsanitize=address,undefined)
+endif()
+if(BDLC_FUZZ)
+  target_compile_options(bdlc_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
+  target_link_options(bdlc_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(Imath REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
+
+add_subdirectory(proto)
+add_subdirectory(renderer)
+add_subdirectory(coordinator)
+add_subdirectory(worker)
+
+if(BDLC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,74 @@
+// The `bdlc` command line: render, compare.
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/cfg/helpers.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "coordinator/compare_command.h"
+#include "coordinator/render_command.h"
+#include "renderer/core/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"bdlc: bidirectional lightcuts renderer"};
+  app.require_subcommand(1);
+  app.fallthrough();  // global options may follow the subcommand
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
+      ->capture_default_str();
+
+  bdlc::RenderCommandOptions r;
+  std::vector<std::string> defines;
+  CLI::App* render = app.add_subcommand("render", "render a scene (default: the built-in one)");
+  render->add_option("scene", r.scene, "Mitsuba XML scene file");
+  render->add_option("-c,--config", r.configs, "YAML settings file (repeatable)");
+  render->add_option("--set", r.sets, "setting override key=value (repeatable)");
+  render->add_option("-D,--define", defines, "scene parameter name=value for $name (repeatable)");
+  render->add_option("-o,--output", r.output, "output OpenEXR file")->capture_default_str();
+  render->add_option("--method", r.method, "rendering method: pt");
+  render->add_option("--res", r.resolution, "image size WIDTHxHEIGHT");
+  render->add_option("--spp", r.spp, "samples per pixel");
+  render->add_option("--max-depth", r.max_depth, "maximum path depth (-1: unbounded)");
+  render->add_option("--threads", r.threads, "render threads (0: all)");
+  render->add_option("--seed", r.seed, "frame seed");
+  render->add_option("--stats", r.stats_path, "write statistics as JSON to this file");
+  render->add_flag("--png", r.png, "also write a tone-mapped PNG preview beside the EXR");
+  render->add_flag("--lenient", r.lenient, "warn about and skip unsupported scene elements");
+
+  std::string image, reference;
+  bool json = false;
+  CLI::App* compare = app.add_subcommand("compare", "error metrics of an image against a reference");
+  compare->add_option("image", image, "image to evaluate (.exr or .hdr)")->required();
+  compare->add_option("reference", reference, "reference image")->required();
+  compare->add_flag("--json", json, "print machine-readable JSON");
+
+  CLI11_PARSE(app, argc, argv);
+  auto logger = spdlog::stderr_color_mt("bdlc");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  spdlog::set_pattern("[%T.%e] [%^%l%$] %v");
+
+  try {
+    if (*render) {
+      for (const std::string& d : defines) {
+        size_t eq = d.find('=');
+        if (eq == std::string::npos || eq == 0) {
+          spdlog::error("-D {}: expected name=value", d);
+          return 2;
+        }
+        r.defines[d.substr(0, eq)] = d.substr(eq + 1);
+      }
+      return bdlc::RunRender(r);
+    }
+    if (*compare) return bdlc::RunCompare(image, reference, json);
+  } catch (const bdlc::InputError& e) {
+    std::fprintf(stderr, "bdlc: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bdlc: internal error: %s\n", e.what());
+    return 70;
+  }
+  return 0;
+}

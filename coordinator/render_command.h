@@ -1,0 +1,30 @@
+// `bdlc render`: load a scene, render it with the chosen method, write the
+// image (EXR, optional PNG preview) and statistics.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bdlc {
+
+struct RenderCommandOptions {
+  std::string scene;  // empty: the built-in scene
+  std::vector<std::string> configs;
+  std::vector<std::string> sets;  // key=value
+  std::map<std::string, std::string> defines;
+  std::string output = "render.exr";
+  std::optional<std::string> method;
+  std::optional<std::string> resolution;  // WxH
+  std::optional<int> spp, threads, max_depth;
+  std::optional<uint64_t> seed;
+  std::string stats_path;
+  bool png = false;
+  bool lenient = false;
+};
+
+// Returns the process exit code; throws InputError for bad input.
+int RunRender(const RenderCommandOptions& options);
+
+}  // namespace bdlc

@@ -1,0 +1,48 @@
+# The rendering library: knows scenes, light transport and images; nothing
+# of processes, sockets or the wire.
+add_library(bdlc_renderer
+  core/transform.cc
+  sampling/distribution.cc
+  textures/texture.cc
+  materials/fresnel.cc
+  materials/microfacet.cc
+  materials/diffuse.cc
+  materials/phong.cc
+  materials/ward.cc
+  materials/conductor.cc
+  materials/plastic.cc
+  materials/dielectric.cc
+  materials/twosided.cc
+  lights/area_light.cc
+  lights/delta_lights.cc
+  lights/environment_light.cc
+  camera/camera.cc
+  camera/pixel_filter.cc
+  geometry/accel.cc
+  scene/spectrum.cc
+  scene/shape.cc
+  scene/surface_hit.cc
+  scene/scene.cc
+  scene/loader/scene_object.cc
+  scene/loader/mitsuba_xml.cc
+  scene/loader/ior_tables.cc
+  scene/loader/bsdf_factory.cc
+  scene/loader/scene_loader.cc
+  scene/loader/builtin_scene.cc
+  scene/loader/obj_reader.cc
+  scene/loader/ply_reader.cc
+  scene/loader/serialized_reader.cc
+  scene/loader/primitives.cc
+  image/image_io.cc
+  image/metrics.cc
+  integrators/path_tracer.cc
+  render/tile.cc
+  render/render_image.cc
+  render/render_settings.cc
+)
+add_library(bdlc::renderer ALIAS bdlc_renderer)
+target_include_directories(bdlc_renderer PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bdlc_renderer
+  PUBLIC bdlc_flags fmt::fmt spdlog::spdlog Imath::Imath
+  PRIVATE embree TBB::tbb OpenEXR::OpenEXR yaml-cpp pugixml tinyobjloader::tinyobjloader
+          ZLIB::ZLIB PkgConfig::STB)

@@ -1,0 +1,62 @@
+#include "renderer/image/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "renderer/core/error.h"
+
+namespace bdlc {
+
+size_t CountNonFinite(const Image& image) {
+  return size_t(std::count_if(image.pixels.begin(), image.pixels.end(),
+                              [](const Color& c) { return !c.IsFinite(); }));
+}
+
+double MeanLuminance(const Image& image) {
+  double sum = 0;
+  size_t n = 0;
+  for (const Color& c : image.pixels) {
+    if (!c.IsFinite()) continue;
+    sum += c.Luminance();
+    ++n;
+  }
+  return n ? sum / n : 0;
+}
+
+ImageMetrics CompareImages(const Image& image, const Image& reference) {
+  if (image.width != reference.width || image.height != reference.height) {
+    ThrowInputError("", "images differ in size: {}x{} vs reference {}x{}", image.width,
+                    image.height, reference.width, reference.height);
+  }
+  constexpr double kEpsilon = 0.01;
+  ImageMetrics m;
+  double sum_rel = 0, sum_sq = 0, lum = 0, ref_lum = 0;
+  size_t n = 0;
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    const Color& x = image.pixels[i];
+    const Color& r = reference.pixels[i];
+    bool fx = x.IsFinite(), fr = r.IsFinite();
+    m.nonfinite_pixels += !fx;
+    m.reference_nonfinite_pixels += !fr;
+    if (!fx || !fr) continue;
+    for (int c = 0; c < 3; ++c) {
+      double d = double(x[c]) - r[c];
+      sum_rel += d * d / (double(r[c]) * r[c] + kEpsilon);
+      sum_sq += d * d;
+      m.max_abs_error = std::max(m.max_abs_error, std::abs(d));
+    }
+    lum += x.Luminance();
+    ref_lum += r.Luminance();
+    ++n;
+  }
+  if (n) {
+    m.rel_mse = sum_rel / (3.0 * n);
+    m.rmse = std::sqrt(sum_sq / (3.0 * n));
+    m.mean_luminance = lum / n;
+    m.reference_mean_luminance = ref_lum / n;
+    m.energy_ratio = ref_lum > 0 ? lum / ref_lum : (lum == 0 ? 1 : INFINITY);
+  }
+  return m;
+}
+
+}  // namespace bdlc

@@ -1,0 +1,77 @@
+#include "renderer/lights/area_light.h"
+
+#include <cmath>
+
+#include "renderer/sampling/warp.h"
+
+namespace bdlc {
+
+AreaLight::AreaLight(const Shape* shape, Color radiance, bool two_sided)
+    : Light(Kind::kArea), shape_(shape), radiance_(radiance), two_sided_(two_sided) {
+  if (const TriangleMesh* m = shape->mesh()) {
+    std::vector<float> areas(m->TriangleCount());
+    for (size_t t = 0; t < areas.size(); ++t) areas[t] = m->TriangleArea(t);
+    triangles_ = Distribution1D(areas);
+    area_ = float(triangles_.total());
+  } else {
+    area_ = shape->Area();
+  }
+}
+
+AreaLight::SurfaceSample AreaLight::SampleSurface(Vec2 u) const {
+  if (const Sphere* s = shape_->sphere()) {
+    Vec3 d = SquareToUniformSphere(u);
+    Vec3 p = s->center + d * s->radius;
+    constexpr float kGamma5 = 5 * 0x1p-24f / (1 - 5 * 0x1p-24f);
+    Vec3 err = Vec3(std::abs(p.x), std::abs(p.y), std::abs(p.z)) * kGamma5;
+    return {p, s->flip_normals ? -d : d, err};
+  }
+  const TriangleMesh& m = *shape_->mesh();
+  float ux;
+  size_t tri = triangles_.Sample(u.x, &ux);
+  Vec2 b = SquareToTriangle(Vec2(ux, u.y));
+  const Vec3& p0 = m.positions[m.indices[3 * tri]];
+  const Vec3& p1 = m.positions[m.indices[3 * tri + 1]];
+  const Vec3& p2 = m.positions[m.indices[3 * tri + 2]];
+  float b0 = 1 - b.x - b.y;
+  Vec3 p = p0 * b0 + p1 * b.x + p2 * b.y;
+  return {p, Normalize(Cross(p1 - p0, p2 - p0)), TrianglePointError(p0, p1, p2, b0, b.x, b.y)};
+}
+
+LightSample AreaLight::SampleLi(const Vec3& ref, Vec2 u) const {
+  SurfaceSample s = SampleSurface(u);
+  Vec3 to_light = s.p - ref;
+  float dist2 = LengthSquared(to_light);
+  if (!(dist2 > 0)) return {};
+  float dist = std::sqrt(dist2);
+  Vec3 wi = to_light / dist;
+  float cos_l = -Dot(s.n, wi);
+  if (two_sided_) cos_l = std::abs(cos_l);
+  if (!(cos_l > 0)) return {};
+  LightSample ls;
+  ls.radiance = radiance_;
+  ls.wi = wi;
+  // Push the target off the emitter toward ref so the shadow ray does not
+  // hit the emitter itself.
+  ls.p = OffsetRayOrigin(s.p, s.p_error, s.n, -wi);
+  ls.distance = dist;
+  ls.pdf = dist2 / (cos_l * area_);
+  return ls;
+}
+
+Color AreaLight::Emitted(const SurfaceHit& hit, const Vec3& w) const {
+  float c = Dot(hit.ng, w);
+  return (c > 0 || (two_sided_ && c < 0)) ? radiance_ : Color();
+}
+
+float AreaLight::PdfLi(const Vec3& ref, const SurfaceHit& hit) const {
+  Vec3 d = hit.p - ref;
+  float dist2 = LengthSquared(d);
+  float cos_l = AbsDot(hit.ng, d) / std::sqrt(dist2);
+  if (!(cos_l > 0) || !(dist2 > 0)) return 0;
+  return dist2 / (cos_l * area_);
+}
+
+Color AreaLight::Power() const { return radiance_ * (kPi * area_ * (two_sided_ ? 2.f : 1.f)); }
+
+}  // namespace bdlc

@@ -1,0 +1,37 @@
+// Diffuse area emitter on a shape: constant radiance into the hemisphere of
+// the geometric normal (one-sided, as in Mitsuba), or both sides when asked.
+#pragma once
+
+#include "renderer/lights/light.h"
+#include "renderer/sampling/distribution.h"
+#include "renderer/scene/shape.h"
+
+namespace bdlc {
+
+class AreaLight final : public Light {
+ public:
+  AreaLight(const Shape* shape, Color radiance, bool two_sided = false);
+
+  LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
+  Color Emitted(const SurfaceHit& hit, const Vec3& w) const override;
+  float PdfLi(const Vec3& ref, const SurfaceHit& hit) const override;
+  Color Power() const override;
+
+  Color radiance() const { return radiance_; }
+  float area() const { return area_; }
+
+  struct SurfaceSample {
+    Vec3 p, n, p_error;
+  };
+  // Uniform by area over the shape; density 1/area().
+  SurfaceSample SampleSurface(Vec2 u) const;
+
+ private:
+  const Shape* shape_;
+  Color radiance_;
+  bool two_sided_;
+  float area_ = 0;
+  Distribution1D triangles_;  // by area, meshes only
+};
+
+}  // namespace bdlc

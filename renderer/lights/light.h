@@ -1,0 +1,59 @@
+// The light interface.
+//
+// Three kinds: area lights (emitting shapes, hit by rays), delta lights
+// (point, spot, directional; never hit) and infinite lights (constant,
+// environment map; seen by rays that escape the scene).
+// Units: area and infinite lights give radiance [W/(m² sr)], point and spot
+// lights intensity [W/sr], directional lights irradiance [W/m²].
+#pragma once
+
+#include "renderer/core/vec.h"
+#include "renderer/scene/surface_hit.h"
+
+namespace bdlc {
+
+struct LightSample {
+  Color radiance;                // arriving at ref from the light (not divided by pdf)
+  Vec3 wi;                       // unit direction from ref toward the light
+  Vec3 p;                        // point on the light (undefined for infinite/directional)
+  float distance = kInfinity;    // from ref to p
+  float pdf = 0;                 // solid-angle density at ref; 1 for delta lights
+  bool delta = false;
+};
+
+class Light {
+ public:
+  enum class Kind { kArea, kDelta, kInfinite };
+  explicit Light(Kind kind) : kind_(kind) {}
+  virtual ~Light() = default;
+
+  Kind kind() const { return kind_; }
+  bool IsDelta() const { return kind_ == Kind::kDelta; }
+  bool IsInfinite() const { return kind_ == Kind::kInfinite; }
+
+  // Called once the scene's bounds are known (infinite and directional
+  // lights need the bounding sphere).
+  virtual void Prepare(const Vec3& scene_center, float scene_radius) {}
+
+  // Samples a point/direction on the light as seen from `ref`. pdf = 0 means
+  // no sample (e.g. ref behind a one-sided emitter).
+  virtual LightSample SampleLi(const Vec3& ref, Vec2 u) const = 0;
+
+  // Area lights: radiance leaving the light at `hit` toward `w` (unit).
+  virtual Color Emitted(const SurfaceHit& hit, const Vec3& w) const { return {}; }
+  // Area lights: solid-angle density at `ref` of SampleLi choosing `hit`.
+  virtual float PdfLi(const Vec3& ref, const SurfaceHit& hit) const { return 0; }
+
+  // Infinite lights: radiance arriving along a ray with direction -d, i.e.
+  // seen when looking toward d; and the density of SampleLi choosing d.
+  virtual Color Background(const Vec3& d) const { return {}; }
+  virtual float PdfBackground(const Vec3& d) const { return 0; }
+
+  // Total emitted power (for choosing lights in proportion to it).
+  virtual Color Power() const = 0;
+
+ private:
+  Kind kind_;
+};
+
+}  // namespace bdlc

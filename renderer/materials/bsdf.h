@@ -1,0 +1,76 @@
+// The BSDF interface.
+//
+// Contract, once for every material:
+// - Directions live in the local shading frame (z = shading normal) and both
+//   point away from the surface: `wo` toward the viewer/previous vertex (for
+//   radiance transport), `wi` toward the light/next vertex.
+// - Eval(wo, wi) returns f(wo, wi) * |cos θi|, the non-delta part only. It is
+//   zero for directions a lobe cannot reach and never NaN or Inf, including
+//   grazing (z = 0) and below-horizon directions.
+// - Pdf(wo, wi) is the solid-angle density with which Sample() produces wi
+//   through its non-delta lobes (lobe selection probability included).
+// - Sample() returns wi, weight = f * |cos θi| / pdf, and pdf. A sample from a
+//   delta lobe has `delta` set, pdf = the probability of choosing that lobe
+//   and weight = the lobe's reflectance / that probability. nullopt means the
+//   sample carries no energy (absorbed or below the horizon).
+// - `mode` says which quantity is transported: radiance scales refracted
+//   light by 1/η², importance does not (Veach 1997, §5.2).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "renderer/core/frame.h"
+#include "renderer/core/vec.h"
+
+namespace bdlc {
+
+enum class Transport { kRadiance, kImportance };
+
+enum BsdfLobe : uint32_t {
+  kDiffuseReflection = 1u << 0,
+  kGlossyReflection = 1u << 1,
+  kDeltaReflection = 1u << 2,
+  kGlossyTransmission = 1u << 3,
+  kDeltaTransmission = 1u << 4,
+  kDeltaLobes = kDeltaReflection | kDeltaTransmission,
+  kNonDeltaLobes = kDiffuseReflection | kGlossyReflection | kGlossyTransmission,
+};
+
+struct BsdfContext {
+  Vec2 uv;
+  Transport mode = Transport::kRadiance;
+};
+
+struct BsdfSample {
+  Vec3 wi;
+  Color weight;
+  float pdf = 0;
+  bool delta = false;
+  // Relative index of refraction η_i/η_o crossed, 1 for reflection.
+  float eta = 1;
+};
+
+class Bsdf {
+ public:
+  explicit Bsdf(uint32_t lobes) : lobes_(lobes) {}
+  virtual ~Bsdf() = default;
+
+  uint32_t lobes() const { return lobes_; }
+  bool HasNonDelta() const { return (lobes_ & kNonDeltaLobes) != 0; }
+  bool IsPurelyDelta() const { return !HasNonDelta(); }
+
+  virtual Color Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const = 0;
+  virtual float Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const = 0;
+  // `u_lobe` chooses a lobe, `u` the direction.
+  virtual std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
+                                           const BsdfContext& ctx) const = 0;
+  // Estimate of the directional albedo toward `wo` (for path-length control
+  // and light-path intensities); need not be exact.
+  virtual Color Albedo(const Vec3& wo, const BsdfContext& ctx) const = 0;
+
+ private:
+  uint32_t lobes_;
+};
+
+}  // namespace bdlc

@@ -1,0 +1,64 @@
+#include "renderer/materials/conductor.h"
+
+#include "renderer/materials/fresnel.h"
+
+namespace bdlc {
+
+Conductor::Conductor(ConductorIor ior, TextureRef specular_reflectance)
+    : Bsdf(kDeltaReflection), ior_(ior), ks_(std::move(specular_reflectance)) {}
+
+std::optional<BsdfSample> Conductor::Sample(const Vec3& wo, float, Vec2,
+                                            const BsdfContext& ctx) const {
+  if (wo.z <= 0) return std::nullopt;
+  return BsdfSample{Vec3(-wo.x, -wo.y, wo.z), Albedo(wo, ctx), 1.f, true};
+}
+
+Color Conductor::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
+  Color f = ior_.perfect_mirror ? Color(1.f) : FresnelConductor(wo.z, ior_.eta, ior_.k);
+  return f * ks_->Eval(ctx.uv);
+}
+
+RoughConductor::RoughConductor(Microfacet distribution, ConductorIor ior,
+                               TextureRef specular_reflectance)
+    : Bsdf(kGlossyReflection), mf_(distribution), ior_(ior), ks_(std::move(specular_reflectance)) {}
+
+Color RoughConductor::Fresnel(float cos_i) const {
+  return ior_.perfect_mirror ? Color(1.f) : FresnelConductor(cos_i, ior_.eta, ior_.k);
+}
+
+Color RoughConductor::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  if (wo.z <= 0 || wi.z <= 0) return {};
+  Vec3 m = Normalize(wo + wi);
+  float d = mf_.D(m);
+  if (d == 0) return {};
+  float g = mf_.G(wo, wi, m);
+  // cosθi cancels against the cosine factor of Eval's contract.
+  return Fresnel(Dot(wi, m)) * ks_->Eval(ctx.uv) * (d * g / (4 * wo.z));
+}
+
+float RoughConductor::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext&) const {
+  if (wo.z <= 0 || wi.z <= 0) return 0;
+  Vec3 m = Normalize(wo + wi);
+  float dot = Dot(wo, m);
+  if (!(dot > 0)) return 0;
+  return mf_.Pdf(wo, m) / (4 * dot);
+}
+
+std::optional<BsdfSample> RoughConductor::Sample(const Vec3& wo, float, Vec2 u,
+                                                 const BsdfContext& ctx) const {
+  if (wo.z <= 0) return std::nullopt;
+  Vec3 m = mf_.Sample(wo, u);
+  Vec3 wi = Reflect(wo, m);
+  if (wi.z <= 0) return std::nullopt;
+  float pdf = Pdf(wo, wi, ctx);
+  if (!(pdf > 0)) return std::nullopt;
+  Color weight = Eval(wo, wi, ctx) / pdf;
+  if (!weight.IsFinite()) return std::nullopt;
+  return BsdfSample{wi, weight, pdf};
+}
+
+Color RoughConductor::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
+  return Fresnel(std::max(wo.z, 0.f)) * ks_->Eval(ctx.uv);
+}
+
+}  // namespace bdlc

@@ -1,0 +1,59 @@
+// Dielectric interfaces: smooth (delta reflection + refraction), thin (a
+// slab with internal reflections, no bending), and rough (microfacet
+// reflection + transmission, Walter et al. 2007). eta = int_ior / ext_ior;
+// the local +z side is the exterior.
+#pragma once
+
+#include "renderer/materials/bsdf.h"
+#include "renderer/materials/microfacet.h"
+#include "renderer/textures/texture.h"
+
+namespace bdlc {
+
+struct DielectricParams {
+  float eta = 1.5046f / 1.000277f;
+  TextureRef specular_reflectance, specular_transmittance;
+};
+
+class Dielectric final : public Bsdf {
+ public:
+  explicit Dielectric(DielectricParams params);
+  Color Eval(const Vec3&, const Vec3&, const BsdfContext&) const override { return {}; }
+  float Pdf(const Vec3&, const Vec3&, const BsdfContext&) const override { return 0; }
+  std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
+                                   const BsdfContext& ctx) const override;
+  Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;
+
+ private:
+  DielectricParams p_;
+};
+
+class ThinDielectric final : public Bsdf {
+ public:
+  explicit ThinDielectric(DielectricParams params);
+  Color Eval(const Vec3&, const Vec3&, const BsdfContext&) const override { return {}; }
+  float Pdf(const Vec3&, const Vec3&, const BsdfContext&) const override { return 0; }
+  std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
+                                   const BsdfContext& ctx) const override;
+  Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;
+
+ private:
+  float Reflectance(float cos_o) const;
+  DielectricParams p_;
+};
+
+class RoughDielectric final : public Bsdf {
+ public:
+  RoughDielectric(DielectricParams params, Microfacet distribution);
+  Color Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const override;
+  float Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const override;
+  std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
+                                   const BsdfContext& ctx) const override;
+  Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;
+
+ private:
+  DielectricParams p_;
+  Microfacet mf_;
+};
+
+}  // namespace bdlc

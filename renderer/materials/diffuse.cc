@@ -1,0 +1,32 @@
+#include "renderer/materials/diffuse.h"
+
+#include "renderer/sampling/warp.h"
+
+namespace bdlc {
+
+Diffuse::Diffuse(TextureRef reflectance)
+    : Bsdf(kDiffuseReflection), reflectance_(std::move(reflectance)) {}
+
+Color Diffuse::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  if (wo.z <= 0 || wi.z <= 0) return {};
+  return reflectance_->Eval(ctx.uv) * (wi.z * kInvPi);
+}
+
+float Diffuse::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext&) const {
+  if (wo.z <= 0 || wi.z <= 0) return 0;
+  return wi.z * kInvPi;
+}
+
+std::optional<BsdfSample> Diffuse::Sample(const Vec3& wo, float, Vec2 u,
+                                          const BsdfContext& ctx) const {
+  if (wo.z <= 0) return std::nullopt;
+  Vec3 wi = SquareToCosineHemisphere(u);
+  if (wi.z <= 0) return std::nullopt;
+  return BsdfSample{wi, reflectance_->Eval(ctx.uv), wi.z * kInvPi};
+}
+
+Color Diffuse::Albedo(const Vec3&, const BsdfContext& ctx) const {
+  return reflectance_->Eval(ctx.uv);
+}
+
+}  // namespace bdlc

@@ -1,0 +1,61 @@
+#include "renderer/materials/phong.h"
+
+#include <cmath>
+
+#include "renderer/sampling/warp.h"
+
+namespace bdlc {
+
+Phong::Phong(TextureRef diffuse, TextureRef specular, float exponent)
+    : Bsdf(kDiffuseReflection | kGlossyReflection),
+      kd_(std::move(diffuse)),
+      ks_(std::move(specular)),
+      n_(exponent) {}
+
+float Phong::SpecularProbability(const BsdfContext& ctx) const {
+  float d = kd_->Eval(ctx.uv).Average(), s = ks_->Eval(ctx.uv).Average();
+  return d + s > 0 ? s / (d + s) : 0.5f;
+}
+
+Color Phong::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  if (wo.z <= 0 || wi.z <= 0) return {};
+  Color result = kd_->Eval(ctx.uv) * kInvPi;
+  float cos_alpha = Dot(Reflect(wo, Vec3(0, 0, 1)), wi);
+  if (cos_alpha > 0)
+    result += ks_->Eval(ctx.uv) * ((n_ + 2) * kInv2Pi * std::pow(cos_alpha, n_));
+  return result * wi.z;
+}
+
+float Phong::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  if (wo.z <= 0 || wi.z <= 0) return 0;
+  float ps = SpecularProbability(ctx);
+  float cos_alpha = Dot(Reflect(wo, Vec3(0, 0, 1)), wi);
+  float spec = cos_alpha > 0 ? (n_ + 1) * kInv2Pi * std::pow(cos_alpha, n_) : 0.f;
+  return ps * spec + (1 - ps) * wi.z * kInvPi;
+}
+
+std::optional<BsdfSample> Phong::Sample(const Vec3& wo, float u_lobe, Vec2 u,
+                                        const BsdfContext& ctx) const {
+  if (wo.z <= 0) return std::nullopt;
+  Vec3 wi;
+  if (u_lobe < SpecularProbability(ctx)) {
+    // cos^n lobe about the mirror direction: cos α = u^(1/(n+1)).
+    float cos_alpha = std::pow(u.x, 1 / (n_ + 1));
+    float sin_alpha = SafeSqrt(1 - cos_alpha * cos_alpha);
+    float phi = 2 * kPi * u.y;
+    Frame lobe = Frame::FromNormal(Reflect(wo, Vec3(0, 0, 1)));
+    wi = lobe.ToWorld(Vec3(sin_alpha * std::cos(phi), sin_alpha * std::sin(phi), cos_alpha));
+  } else {
+    wi = SquareToCosineHemisphere(u);
+  }
+  if (wi.z <= 0) return std::nullopt;
+  float pdf = Pdf(wo, wi, ctx);
+  if (!(pdf > 0)) return std::nullopt;
+  return BsdfSample{wi, Eval(wo, wi, ctx) / pdf, pdf};
+}
+
+Color Phong::Albedo(const Vec3&, const BsdfContext& ctx) const {
+  return kd_->Eval(ctx.uv) + ks_->Eval(ctx.uv);
+}
+
+}  // namespace bdlc

@@ -1,0 +1,28 @@
+// Mitsuba's modified Phong (Lafortune & Willems 1994, energy-normalised):
+//   f = kd/π + ks (n+2)/(2π) max(0, cos α)^n,  α = angle(wi, reflect(wo)).
+// Sampling mixes a cosine lobe and a cos^n lobe about the mirror direction
+// in proportion to the mean of kd and ks.
+#pragma once
+
+#include "renderer/materials/bsdf.h"
+#include "renderer/textures/texture.h"
+
+namespace bdlc {
+
+class Phong final : public Bsdf {
+ public:
+  Phong(TextureRef diffuse, TextureRef specular, float exponent);
+  Color Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const override;
+  float Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const override;
+  std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
+                                   const BsdfContext& ctx) const override;
+  Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;
+
+ private:
+  float SpecularProbability(const BsdfContext& ctx) const;
+
+  TextureRef kd_, ks_;
+  float n_;
+};
+
+}  // namespace bdlc

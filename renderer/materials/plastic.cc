@@ -1,0 +1,77 @@
+#include "renderer/materials/plastic.h"
+
+#include "renderer/materials/fresnel.h"
+#include "renderer/sampling/warp.h"
+
+namespace bdlc {
+
+Plastic::Plastic(PlasticParams params, std::optional<Microfacet> distribution)
+    : Bsdf(kDiffuseReflection | (distribution ? kGlossyReflection : kDeltaReflection)),
+      p_(std::move(params)),
+      mf_(distribution),
+      fdr_int_(FresnelDiffuseReflectance(1 / p_.eta)) {}
+
+float Plastic::SpecularProbability(float cos_o, const BsdfContext& ctx) const {
+  float d = p_.diffuse->Eval(ctx.uv).Average(), s = p_.specular->Eval(ctx.uv).Average();
+  float weight = d + s > 0 ? s / (d + s) : 0.5f;
+  float f = FresnelDielectric(cos_o, p_.eta);
+  float num = f * weight, den = num + (1 - f) * (1 - weight);
+  return den > 0 ? num / den : 0.f;
+}
+
+Color Plastic::DiffusePart(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  Color rho = p_.diffuse->Eval(ctx.uv);
+  Color base = p_.nonlinear ? rho / (Color(1.f) - rho * fdr_int_) : rho / (1 - fdr_int_);
+  float fi = FresnelDielectric(wi.z, p_.eta), fo = FresnelDielectric(wo.z, p_.eta);
+  return base * ((1 - fi) * (1 - fo) * kInvPi / (p_.eta * p_.eta) * wi.z);
+}
+
+Color Plastic::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  if (wo.z <= 0 || wi.z <= 0) return {};
+  Color result = DiffusePart(wo, wi, ctx);
+  if (mf_) {
+    Vec3 m = Normalize(wo + wi);
+    float d = mf_->D(m);
+    if (d > 0) {
+      float f = FresnelDielectric(Dot(wi, m), p_.eta);
+      result += p_.specular->Eval(ctx.uv) * (f * d * mf_->G(wo, wi, m) / (4 * wo.z));
+    }
+  }
+  return result;
+}
+
+float Plastic::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  if (wo.z <= 0 || wi.z <= 0) return 0;
+  float ps = SpecularProbability(wo.z, ctx);
+  float pdf = (1 - ps) * wi.z * kInvPi;
+  if (mf_) {
+    Vec3 m = Normalize(wo + wi);
+    float dot = Dot(wo, m);
+    if (dot > 0) pdf += ps * mf_->Pdf(wo, m) / (4 * dot);
+  }
+  return pdf;
+}
+
+std::optional<BsdfSample> Plastic::Sample(const Vec3& wo, float u_lobe, Vec2 u,
+                                          const BsdfContext& ctx) const {
+  if (wo.z <= 0) return std::nullopt;
+  float ps = SpecularProbability(wo.z, ctx);
+  if (u_lobe < ps && !mf_) {
+    float f = FresnelDielectric(wo.z, p_.eta);
+    return BsdfSample{Vec3(-wo.x, -wo.y, wo.z), p_.specular->Eval(ctx.uv) * (f / ps), ps, true};
+  }
+  Vec3 wi = u_lobe < ps ? Reflect(wo, mf_->Sample(wo, u)) : SquareToCosineHemisphere(u);
+  if (wi.z <= 0) return std::nullopt;
+  float pdf = Pdf(wo, wi, ctx);
+  if (!(pdf > 0)) return std::nullopt;
+  Color weight = Eval(wo, wi, ctx) / pdf;
+  if (!weight.IsFinite()) return std::nullopt;
+  return BsdfSample{wi, weight, pdf};
+}
+
+Color Plastic::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
+  float f = FresnelDielectric(std::max(wo.z, 0.f), p_.eta);
+  return p_.specular->Eval(ctx.uv) * f + p_.diffuse->Eval(ctx.uv) * (1 - f);
+}
+
+}  // namespace bdlc

@@ -1,0 +1,95 @@
+#include "renderer/materials/ward.h"
+
+#include <cmath>
+
+#include "renderer/sampling/warp.h"
+
+namespace bdlc {
+
+Ward::Ward(TextureRef diffuse, TextureRef specular, float alpha_u, float alpha_v,
+           WardVariant variant)
+    : Bsdf(kDiffuseReflection | kGlossyReflection),
+      kd_(std::move(diffuse)),
+      ks_(std::move(specular)),
+      au_(alpha_u),
+      av_(alpha_v),
+      variant_(variant) {}
+
+float Ward::SpecularProbability(const BsdfContext& ctx) const {
+  float d = kd_->Eval(ctx.uv).Average(), s = ks_->Eval(ctx.uv).Average();
+  return d + s > 0 ? s / (d + s) : 0.5f;
+}
+
+Color Ward::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  if (wo.z <= 0 || wi.z <= 0) return {};
+  Color result = kd_->Eval(ctx.uv) * kInvPi;
+  Vec3 h = wi + wo;
+  float exponent = (Sqr(h.x / au_) + Sqr(h.y / av_)) / Sqr(h.z);
+  float spec;
+  switch (variant_) {
+    case WardVariant::kWard:
+      spec = 1 / (4 * kPi * au_ * av_ * std::sqrt(wi.z * wo.z));
+      break;
+    case WardVariant::kWardDuer:
+      spec = 1 / (4 * kPi * au_ * av_ * wi.z * wo.z);
+      break;
+    default:
+      spec = Dot(h, h) / (kPi * au_ * av_ * Sqr(Sqr(h.z)));
+      break;
+  }
+  spec *= std::exp(-exponent);
+  // Multiply by cosθi before testing: spec·cosθi is bounded where spec alone
+  // may overflow at grazing angles.
+  Color value = (result + ks_->Eval(ctx.uv) * spec) * wi.z;
+  return value.IsFinite() ? value : Color();
+}
+
+float Ward::SpecularPdf(const Vec3& wo, const Vec3& wi) const {
+  Vec3 h = Normalize(wi + wo);
+  if (!(h.z > 0)) return 0;
+  float exponent = (Sqr(h.x / au_) + Sqr(h.y / av_)) / Sqr(h.z);
+  float pdf = std::exp(-exponent) / (4 * kPi * au_ * av_ * Dot(h, wo) * h.z * h.z * h.z);
+  return std::isfinite(pdf) ? pdf : 0.f;
+}
+
+float Ward::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  if (wo.z <= 0 || wi.z <= 0) return 0;
+  float ps = SpecularProbability(ctx);
+  return ps * SpecularPdf(wo, wi) + (1 - ps) * wi.z * kInvPi;
+}
+
+std::optional<BsdfSample> Ward::Sample(const Vec3& wo, float u_lobe, Vec2 u,
+                                       const BsdfContext& ctx) const {
+  if (wo.z <= 0) return std::nullopt;
+  Vec3 wi;
+  if (u_lobe < SpecularProbability(ctx)) {
+    // Walter 2005: φ from the elliptical marginal, then tan²θ_h exponential.
+    float phi;
+    if (au_ == av_) {
+      phi = 2 * kPi * u.y;
+    } else {
+      phi = std::atan(av_ / au_ * std::tan(2 * kPi * u.y + 0.5f * kPi));
+      if (u.y > 0.5f) phi += kPi;
+    }
+    float c = std::cos(phi), s = std::sin(phi);
+    float tan2 = -std::log1p(-u.x) / (c * c / (au_ * au_) + s * s / (av_ * av_));
+    float cos_h = 1 / std::sqrt(1 + tan2);
+    float sin_h = SafeSqrt(1 - cos_h * cos_h);
+    Vec3 h(sin_h * c, sin_h * s, cos_h);
+    wi = Reflect(wo, h);
+  } else {
+    wi = SquareToCosineHemisphere(u);
+  }
+  if (wi.z <= 0) return std::nullopt;
+  float pdf = Pdf(wo, wi, ctx);
+  if (!(pdf > 0)) return std::nullopt;
+  Color weight = Eval(wo, wi, ctx) / pdf;
+  if (!weight.IsFinite()) return std::nullopt;
+  return BsdfSample{wi, weight, pdf};
+}
+
+Color Ward::Albedo(const Vec3&, const BsdfContext& ctx) const {
+  return kd_->Eval(ctx.uv) + ks_->Eval(ctx.uv);
+}
+
+}  // namespace bdlc

@@ -1,0 +1,98 @@
+#include "renderer/render/render_settings.h"
+
+#include <charconv>
+#include <functional>
+#include <map>
+
+#include <yaml-cpp/yaml.h>
+
+#include "renderer/core/error.h"
+
+namespace bdlc {
+namespace {
+
+template <typename T>
+T ParseInt(const std::string& key, const std::string& v, const std::string& where, T lo, T hi) {
+  T out{};
+  auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+  if (ec != std::errc() || ptr != v.data() + v.size())
+    ThrowInputError(where, "setting '{}': '{}' is not an integer", key, v);
+  if (out < lo || out > hi)
+    ThrowInputError(where, "setting '{}': {} is out of range [{}, {}]", key, v, lo, hi);
+  return out;
+}
+
+using Setter = std::function<void(RenderSettings&, const std::string&, const std::string&)>;
+
+const std::map<std::string, Setter>& Setters() {
+  static const std::map<std::string, Setter> kSetters = {
+      {"method",
+       [](RenderSettings& s, const std::string& v, const std::string& w) {
+         if (v != "pt")
+           ThrowInputError(w, "setting 'method': '{}' is not available (available: pt)", v);
+         s.method = v;
+       }},
+      {"spp", [](RenderSettings& s, const std::string& v,
+                 const std::string& w) { s.spp = ParseInt<int>("spp", v, w, 1, 1 << 24); }},
+      {"max_depth",
+       [](RenderSettings& s, const std::string& v, const std::string& w) {
+         int d = ParseInt<int>("max_depth", v, w, -1, 1 << 20);
+         if (d == 0) ThrowInputError(w, "setting 'max_depth': use -1 (unbounded) or >= 1");
+         s.max_depth = d;
+       }},
+      {"rr_depth", [](RenderSettings& s, const std::string& v,
+                      const std::string& w) { s.rr_depth = ParseInt<int>("rr_depth", v, w, 1, 1 << 20); }},
+      {"seed", [](RenderSettings& s, const std::string& v,
+                  const std::string& w) { s.seed = ParseInt<uint64_t>("seed", v, w, 0, UINT64_MAX); }},
+      {"threads", [](RenderSettings& s, const std::string& v,
+                     const std::string& w) { s.threads = ParseInt<int>("threads", v, w, 0, 4096); }},
+      {"tile_size", [](RenderSettings& s, const std::string& v,
+                       const std::string& w) { s.tile_size = ParseInt<int>("tile_size", v, w, 1, 4096); }},
+      {"width", [](RenderSettings& s, const std::string& v,
+                   const std::string& w) { s.width = ParseInt<int>("width", v, w, 1, 65536); }},
+      {"height", [](RenderSettings& s, const std::string& v,
+                    const std::string& w) { s.height = ParseInt<int>("height", v, w, 1, 65536); }},
+  };
+  return kSetters;
+}
+
+}  // namespace
+
+std::vector<std::string> RenderSettings::Keys() {
+  std::vector<std::string> keys;
+  for (const auto& [k, _] : Setters()) keys.push_back(k);
+  return keys;
+}
+
+void RenderSettings::Set(const std::string& key, const std::string& value,
+                         const std::string& where) {
+  auto it = Setters().find(key);
+  if (it == Setters().end()) {
+    std::string known;
+    for (const std::string& k : Keys()) known += (known.empty() ? "" : ", ") + k;
+    ThrowInputError(where, "unknown setting '{}' (known: {})", key, known);
+  }
+  it->second(*this, value, where);
+}
+
+void RenderSettings::LoadYaml(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    ThrowInputError(path, "cannot open config file");
+  } catch (const YAML::Exception& e) {
+    ThrowInputError(path + ":" + std::to_string(e.mark.line + 1), "malformed YAML: {}", e.msg);
+  }
+  if (root.IsNull()) return;
+  if (!root.IsMap()) ThrowInputError(path, "a config file must be a mapping of settings");
+  for (const auto& kv : root) {
+    std::string where = path + ":" + std::to_string(kv.first.Mark().line + 1);
+    std::string key = kv.first.as<std::string>();
+    if (!kv.second.IsScalar())
+      ThrowInputError(where, "setting '{}' must be a single value", key);
+    Set(key, kv.second.as<std::string>(), where);
+  }
+}
+
+}  // namespace bdlc

@@ -1,0 +1,290 @@
+// BSDF and texture factories: one registry entry per Mitsuba plugin name.
+#include <filesystem>
+#include <functional>
+#include <map>
+
+#include <spdlog/spdlog.h>
+
+#include "renderer/core/error.h"
+#include "renderer/materials/conductor.h"
+#include "renderer/materials/dielectric.h"
+#include "renderer/materials/diffuse.h"
+#include "renderer/materials/phong.h"
+#include "renderer/materials/plastic.h"
+#include "renderer/materials/twosided.h"
+#include "renderer/materials/ward.h"
+#include "renderer/scene/loader/build_context.h"
+#include "renderer/scene/loader/ior_tables.h"
+
+namespace bdlc {
+namespace fs = std::filesystem;
+
+std::string BuildContext::ResolvePath(const SceneObject& obj, const std::string& name) const {
+  fs::path p(name);
+  if (p.is_absolute()) return p.string();
+  std::vector<std::string> dirs = {directory_};
+  dirs.insert(dirs.end(), search_paths_.begin(), search_paths_.end());
+  for (const std::string& d : dirs) {
+    fs::path candidate = fs::path(d) / p;
+    if (fs::exists(candidate)) return candidate.string();
+  }
+  obj.Fail("file '" + name + "' not found (looked in " + dirs.front() + ")");
+}
+
+void BuildContext::Unsupported(const SceneObject& obj, const std::string& what) const {
+  if (!lenient_) obj.Fail(what + " (pass --lenient to skip it with a warning)");
+  spdlog::warn("{}: {}: {} (skipped: --lenient)", obj.loc.str(), obj.Describe(), what);
+}
+
+void BuildContext::CheckUnused(const SceneObject& obj) const {
+  for (const std::string& u : obj.Unused()) {
+    if (!lenient_) obj.Fail(u + " is not supported by bdlc (pass --lenient to ignore it)");
+    spdlog::warn("{}: {}: ignoring {}", obj.loc.str(), obj.Describe(), u);
+  }
+}
+
+TextureRef BuildContext::GetTexture(const SceneObject& obj, const std::string& name, Color def) {
+  const Property* p = obj.Find(name);
+  if (!p) return MakeConstant(def);
+  if (p->kind == Property::Kind::kObject) {
+    p->used = true;
+    if (p->object->tag != "texture") obj.Fail(*p, "expected a texture, found " + p->object->Describe());
+    auto it = textures_.find(p->object.get());
+    if (it != textures_.end()) return it->second;
+    TextureRef t = BuildTexture(*p->object);
+    textures_[p->object.get()] = t;
+    return t;
+  }
+  Color c = obj.GetColor(name, def);
+  if (!c.IsFinite() || c.r < 0 || c.g < 0 || c.b < 0)
+    obj.Fail(*p, "colour must be finite and non-negative");
+  return MakeConstant(c);
+}
+
+TextureRef BuildContext::BuildTexture(const SceneObject& t) {
+  if (t.type == "checkerboard") {
+    Color c0 = t.GetColor("color0", Color(0.4f)), c1 = t.GetColor("color1", Color(0.2f));
+    Vec2 scale(1, 1), offset(0, 0);
+    if (t.Has("to_uv")) {
+      Transform to_uv = t.GetTransform("to_uv");
+      const Transform::Matrix& m = to_uv.matrix();
+      if (m[0][1] != 0 || m[1][0] != 0) t.Fail("to_uv with rotation or shear is not supported");
+      scale = Vec2(float(m[0][0]), float(m[1][1]));
+      offset = Vec2(float(m[0][3]), float(m[1][3]));
+    } else {
+      // Mitsuba 0.6 names.
+      scale = Vec2(t.GetFloat("uscale", 1), t.GetFloat("vscale", 1));
+      offset = Vec2(t.GetFloat("uoffset", 0), t.GetFloat("voffset", 0));
+    }
+    CheckUnused(t);
+    return std::make_shared<CheckerboardTexture>(c0, c1, scale, offset);
+  }
+  Unsupported(t, "texture type '" + t.type + "' is not supported yet; using grey 0.5");
+  return MakeConstant(Color(0.5f));
+}
+
+namespace {
+
+using BsdfFactory = std::function<std::shared_ptr<const Bsdf>(const SceneObject&, BuildContext&)>;
+
+float GetIor(const SceneObject& o, const std::string& name, float def) {
+  const Property* p = o.Find(name);
+  if (!p) return def;
+  if (p->kind == Property::Kind::kString) {
+    p->used = true;
+    std::optional<float> v = LookupIor(p->s);
+    if (!v) o.Fail(*p, "unknown material '" + p->s + "' for an index of refraction");
+    return *v;
+  }
+  float v = o.GetFloat(name, def);
+  if (!(v > 0)) o.Fail(*p, "index of refraction must be positive");
+  return v;
+}
+
+float RelativeEta(const SceneObject& o, float int_def, float ext_def) {
+  float eta = GetIor(o, "int_ior", int_def) / GetIor(o, "ext_ior", ext_def);
+  if (eta == 1) o.Fail("int_ior equals ext_ior: the interface is invisible");
+  return eta;
+}
+
+Microfacet GetDistribution(const SceneObject& o, bool anisotropic_ok) {
+  std::string name = o.GetString("distribution", "beckmann");
+  MicrofacetType type;
+  if (name == "beckmann") type = MicrofacetType::kBeckmann;
+  else if (name == "ggx") type = MicrofacetType::kGGX;
+  else o.Fail(*o.Find("distribution"), "unsupported distribution '" + name + "' (beckmann, ggx)");
+  float au, av;
+  if (o.Has("alpha_u") || o.Has("alpha_v")) {
+    if (!anisotropic_ok) o.Fail("anisotropic roughness is not available for this material");
+    au = o.GetFloat("alpha_u", 0.1f);
+    av = o.GetFloat("alpha_v", 0.1f);
+  } else {
+    au = av = o.GetFloat("alpha", 0.1f);
+  }
+  if (!(au > 0) || !(av > 0) || !std::isfinite(au) || !std::isfinite(av))
+    o.Fail("roughness must be positive and finite");
+  return Microfacet(type, au, av);
+}
+
+ConductorIor GetConductor(const SceneObject& o) {
+  // Mitsuba 0.6 defaults to copper, Mitsuba 3 to a perfect mirror.
+  if (o.Has("eta") || o.Has("k")) {
+    if (o.Has("material")) o.Fail("give either 'material' or 'eta'/'k', not both");
+    ConductorIor ior{o.GetColor("eta", Color(0.f)), o.GetColor("k", Color(1.f)), false};
+    float ext = o.GetFloat("ext_eta", 1.f);
+    ior.eta = ior.eta / ext;
+    ior.k = ior.k / ext;
+    return ior;
+  }
+  o.GetFloat("ext_eta", 1.f);
+  return ConductorIor{};
+}
+
+std::shared_ptr<const Bsdf> MakeDiffuse(const SceneObject& o, BuildContext& ctx) {
+  return std::make_shared<Diffuse>(ctx.GetTexture(o, "reflectance", Color(0.5f)));
+}
+
+std::shared_ptr<const Bsdf> MakePhong(const SceneObject& o, BuildContext& ctx) {
+  float n = o.GetFloat("exponent", 30);
+  if (!(n >= 0) || !std::isfinite(n)) o.Fail("exponent must be non-negative");
+  return std::make_shared<Phong>(ctx.GetTexture(o, "diffuse_reflectance", Color(0.5f)),
+                                 ctx.GetTexture(o, "specular_reflectance", Color(0.2f)), n);
+}
+
+std::shared_ptr<const Bsdf> MakeWard(const SceneObject& o, BuildContext& ctx) {
+  std::string v = o.GetString("variant", "balanced");
+  WardVariant variant;
+  if (v == "ward") variant = WardVariant::kWard;
+  else if (v == "ward-duer") variant = WardVariant::kWardDuer;
+  else if (v == "balanced") variant = WardVariant::kBalanced;
+  else o.Fail(*o.Find("variant"), "unknown Ward variant '" + v + "' (ward, ward-duer, balanced)");
+  float au = o.GetFloat("alpha_u", 0.1f), av = o.GetFloat("alpha_v", 0.1f);
+  if (o.Has("alpha")) au = av = o.GetFloat("alpha", 0.1f);
+  if (!(au > 0) || !(av > 0)) o.Fail("roughness must be positive");
+  return std::make_shared<Ward>(ctx.GetTexture(o, "diffuse_reflectance", Color(0.5f)),
+                                ctx.GetTexture(o, "specular_reflectance", Color(0.2f)), au, av,
+                                variant);
+}
+
+ConductorIor ConductorFromMaterial(const SceneObject& o, BuildContext& ctx) {
+  if (o.Has("eta") || o.Has("k")) return GetConductor(o);
+  std::string def = ctx.version_major() < 2 ? "Cu" : "none";
+  std::string name = o.GetString("material", def);
+  std::optional<ConductorIor> ior = LookupConductor(name);
+  if (!ior) {
+    const Property* p = o.Find("material");
+    if (p) o.Fail(*p, "unknown conductor '" + name + "' (known: " + ConductorNames() + ")");
+    o.Fail("unknown conductor '" + name + "'");
+  }
+  float ext = o.GetFloat("ext_eta", 1.f);
+  ior->eta = ior->eta / ext;
+  ior->k = ior->k / ext;
+  return *ior;
+}
+
+std::shared_ptr<const Bsdf> MakeConductor(const SceneObject& o, BuildContext& ctx) {
+  ConductorIor ior = ConductorFromMaterial(o, ctx);
+  return std::make_shared<Conductor>(ior, ctx.GetTexture(o, "specular_reflectance", Color(1.f)));
+}
+
+std::shared_ptr<const Bsdf> MakeRoughConductor(const SceneObject& o, BuildContext& ctx) {
+  ConductorIor ior = ConductorFromMaterial(o, ctx);
+  return std::make_shared<RoughConductor>(GetDistribution(o, true), ior,
+                                          ctx.GetTexture(o, "specular_reflectance", Color(1.f)));
+}
+
+PlasticParams GetPlastic(const SceneObject& o, BuildContext& ctx) {
+  PlasticParams p;
+  p.eta = RelativeEta(o, 1.49f, 1.000277f);
+  p.diffuse = ctx.GetTexture(o, "diffuse_reflectance", Color(0.5f));
+  p.specular = ctx.GetTexture(o, "specular_reflectance", Color(1.f));
+  p.nonlinear = o.GetBool("nonlinear", false);
+  return p;
+}
+
+std::shared_ptr<const Bsdf> MakePlastic(const SceneObject& o, BuildContext& ctx) {
+  return std::make_shared<Plastic>(GetPlastic(o, ctx), std::nullopt);
+}
+
+std::shared_ptr<const Bsdf> MakeRoughPlastic(const SceneObject& o, BuildContext& ctx) {
+  PlasticParams p = GetPlastic(o, ctx);
+  return std::make_shared<Plastic>(std::move(p), GetDistribution(o, false));
+}
+
+DielectricParams GetDielectric(const SceneObject& o, BuildContext& ctx) {
+  DielectricParams p;
+  p.eta = RelativeEta(o, 1.5046f, 1.000277f);
+  p.specular_reflectance = ctx.GetTexture(o, "specular_reflectance", Color(1.f));
+  p.specular_transmittance = ctx.GetTexture(o, "specular_transmittance", Color(1.f));
+  return p;
+}
+
+std::shared_ptr<const Bsdf> MakeDielectric(const SceneObject& o, BuildContext& ctx) {
+  return std::make_shared<Dielectric>(GetDielectric(o, ctx));
+}
+
+std::shared_ptr<const Bsdf> MakeThinDielectric(const SceneObject& o, BuildContext& ctx) {
+  return std::make_shared<ThinDielectric>(GetDielectric(o, ctx));
+}
+
+std::shared_ptr<const Bsdf> MakeRoughDielectric(const SceneObject& o, BuildContext& ctx) {
+  DielectricParams p = GetDielectric(o, ctx);
+  return std::make_shared<RoughDielectric>(std::move(p), GetDistribution(o, true));
+}
+
+std::shared_ptr<const Bsdf> MakeTwoSided(const SceneObject& o, BuildContext& ctx) {
+  auto nested = o.TakeChildren("bsdf");
+  if (nested.empty() || nested.size() > 2) o.Fail("needs one or two nested BSDFs");
+  auto front = ctx.GetBsdf(nested[0]);
+  auto back = nested.size() == 2 ? ctx.GetBsdf(nested[1]) : front;
+  for (const auto& b : {front, back})
+    if (b->lobes() & (kGlossyTransmission | kDeltaTransmission))
+      o.Fail("a two-sided BSDF cannot wrap a transmissive one");
+  return std::make_shared<TwoSided>(front, back);
+}
+
+const std::map<std::string, BsdfFactory>& Registry() {
+  static const std::map<std::string, BsdfFactory> kRegistry = {
+      {"diffuse", MakeDiffuse},
+      {"phong", MakePhong},
+      {"ward", MakeWard},
+      {"conductor", MakeConductor},
+      {"roughconductor", MakeRoughConductor},
+      {"plastic", MakePlastic},
+      {"roughplastic", MakeRoughPlastic},
+      {"dielectric", MakeDielectric},
+      {"thindielectric", MakeThinDielectric},
+      {"roughdielectric", MakeRoughDielectric},
+      {"twosided", MakeTwoSided},
+  };
+  return kRegistry;
+}
+
+}  // namespace
+
+std::shared_ptr<const Bsdf> BuildContext::GetBsdf(const std::shared_ptr<SceneObject>& obj) {
+  auto it = bsdfs_.find(obj.get());
+  if (it != bsdfs_.end()) return it->second;
+  std::shared_ptr<const Bsdf> b = BuildBsdf(*obj);
+  bsdfs_[obj.get()] = b;
+  return b;
+}
+
+std::shared_ptr<const Bsdf> BuildContext::BuildBsdf(const SceneObject& o) {
+  if (o.tag != "bsdf") o.Fail("expected a <bsdf>");
+  const auto& registry = Registry();
+  auto it = registry.find(o.type);
+  if (it == registry.end()) {
+    // Wrappers (bump maps, masks, ...) keep their nested BSDF under --lenient.
+    auto nested = o.TakeChildren("bsdf");
+    Unsupported(o, "BSDF type '" + o.type + "' is not supported yet" +
+                       (nested.size() == 1 ? "; using its nested BSDF" : "; using diffuse 0.5"));
+    if (nested.size() == 1) return GetBsdf(nested[0]);
+    return std::make_shared<Diffuse>(MakeConstant(Color(0.5f)));
+  }
+  std::shared_ptr<const Bsdf> b = it->second(o, *this);
+  CheckUnused(o);
+  return b;
+}
+
+}  // namespace bdlc

@@ -1,0 +1,52 @@
+// State shared by the factories that turn SceneObjects into scene parts.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "renderer/materials/bsdf.h"
+#include "renderer/scene/loader/scene_object.h"
+#include "renderer/textures/texture.h"
+
+namespace bdlc {
+
+class BuildContext {
+ public:
+  BuildContext(bool lenient, int version_major, std::string directory,
+               std::vector<std::string> search_paths)
+      : lenient_(lenient),
+        version_major_(version_major),
+        directory_(std::move(directory)),
+        search_paths_(std::move(search_paths)) {}
+
+  bool lenient() const { return lenient_; }
+  int version_major() const { return version_major_; }
+
+  // Resolves a file name against the scene directory and <path> entries.
+  std::string ResolvePath(const SceneObject& obj, const std::string& name) const;
+
+  // An error, or with --lenient a warning that says what is skipped.
+  void Unsupported(const SceneObject& obj, const std::string& what) const;
+  // Reports parameters and children that `obj`'s factory did not use.
+  void CheckUnused(const SceneObject& obj) const;
+
+  // A colour parameter that may also be a texture (nested or referenced).
+  TextureRef GetTexture(const SceneObject& obj, const std::string& name, Color def);
+  // A BSDF object, built once per object (shared references share it).
+  std::shared_ptr<const Bsdf> GetBsdf(const std::shared_ptr<SceneObject>& obj);
+
+ private:
+  TextureRef BuildTexture(const SceneObject& obj);
+  std::shared_ptr<const Bsdf> BuildBsdf(const SceneObject& obj);
+
+  bool lenient_;
+  int version_major_;
+  std::string directory_;
+  std::vector<std::string> search_paths_;
+  std::map<const SceneObject*, std::shared_ptr<const Bsdf>> bsdfs_;
+  std::map<const SceneObject*, TextureRef> textures_;
+};
+
+}  // namespace bdlc

@@ -1,0 +1,127 @@
+#include "renderer/scene/scene.h"
+
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "renderer/core/math.h"
+#include "renderer/lights/area_light.h"
+
+namespace bdlc {
+
+Scene::Scene(CameraParams camera, PixelFilter filter)
+    : camera_(camera), filter_(std::move(filter)) {}
+
+uint32_t Scene::AddShape(Shape shape) {
+  shapes_.push_back(std::move(shape));
+  return uint32_t(shapes_.size() - 1);
+}
+
+void Scene::AddAreaLight(uint32_t shape_index, Color radiance) {
+  shapes_[shape_index].light = int(lights_.size());
+  // Shapes are not moved after Finalize, but AddShape may reallocate the
+  // vector before it: area lights resolve their shape pointer in Finalize.
+  lights_.push_back(nullptr);
+  pending_area_.push_back({shape_index, radiance});
+}
+
+void Scene::AddLight(std::unique_ptr<Light> light) { lights_.push_back(std::move(light)); }
+
+void Scene::Finalize() {
+  for (const PendingArea& a : pending_area_)
+    lights_[shapes_[a.shape].light] = std::make_unique<AreaLight>(&shapes_[a.shape], a.radiance);
+  pending_area_.clear();
+
+  for (const Shape& s : shapes_) bounds_.Extend(s.ComputeBounds());
+  if (bounds_.Empty()) bounds_.Extend(Vec3(0));
+  Vec3 center = bounds_.Center();
+  float radius = std::max(Length(bounds_.Diagonal()) * 0.5f, 1e-6f);
+  for (auto& l : lights_) {
+    l->Prepare(center, radius);
+    if (l->IsInfinite()) infinite_lights_.push_back(l.get());
+  }
+  std::vector<float> power(lights_.size());
+  for (size_t i = 0; i < lights_.size(); ++i) power[i] = lights_[i]->Power().Luminance();
+  light_distribution_ = Distribution1D(power);
+  light_pmf_.resize(lights_.size());
+  for (size_t i = 0; i < lights_.size(); ++i) light_pmf_[i] = light_distribution_.Pmf(i);
+  accel_ = std::make_unique<Accel>(shapes_);
+  spdlog::debug("scene: {} shapes, {} lights, bounds {} .. {}", shapes_.size(), lights_.size(),
+                bounds_.lo, bounds_.hi);
+}
+
+const Light* Scene::SampleLight(float u, float* pmf) const {
+  if (lights_.empty()) return nullptr;
+  size_t i = light_distribution_.Sample(u);
+  *pmf = light_pmf_[i];
+  return lights_[i].get();
+}
+
+float Scene::LightPmf(const Light* light) const {
+  for (size_t i = 0; i < lights_.size(); ++i)
+    if (lights_[i].get() == light) return light_pmf_[i];
+  return 0;
+}
+
+std::optional<SurfaceHit> Scene::Intersect(const Ray& ray) const {
+  std::optional<RawHit> raw = accel_->Intersect(ray);
+  if (!raw) return std::nullopt;
+  const Shape& shape = shapes_[raw->shape];
+  SurfaceHit h;
+  h.t = raw->t;
+  h.shape = raw->shape;
+  h.prim = raw->prim;
+  h.bsdf = shape.bsdf.get();
+  h.light = shape.light >= 0 ? lights_[shape.light].get() : nullptr;
+  if (const Sphere* s = shape.sphere()) {
+    // Reproject onto the surface: far more accurate than o + t d.
+    Vec3 p = ray.o + ray.d * raw->t;
+    Vec3 n = Normalize(p - s->center);
+    h.p = s->center + n * s->radius;
+    constexpr float kGamma5 = 5 * 0x1p-24f / (1 - 5 * 0x1p-24f);
+    h.p_error = Vec3(std::abs(h.p.x), std::abs(h.p.y), std::abs(h.p.z)) * kGamma5;
+    if (s->flip_normals) n = -n;
+    h.ng = n;
+    h.frame = Frame::FromNormal(n);
+    float phi = std::atan2(n.y, n.x);
+    h.uv = Vec2(phi * kInv2Pi + (phi < 0 ? 1.f : 0.f), SafeAcos(n.z) * kInvPi);
+    return h;
+  }
+  const TriangleMesh& m = *shape.mesh();
+  uint32_t i0 = m.indices[3 * raw->prim], i1 = m.indices[3 * raw->prim + 1],
+           i2 = m.indices[3 * raw->prim + 2];
+  const Vec3 &p0 = m.positions[i0], &p1 = m.positions[i1], &p2 = m.positions[i2];
+  float b1 = raw->u, b2 = raw->v, b0 = 1 - b1 - b2;
+  // Barycentric reconstruction: more accurate than o + t d far from the origin.
+  h.p = p0 * b0 + p1 * b1 + p2 * b2;
+  h.p_error = TrianglePointError(p0, p1, p2, b0, b1, b2);
+  Vec3 ng = Cross(p1 - p0, p2 - p0);
+  float len = Length(ng);
+  h.ng = len > 0 ? ng / len : Vec3(0, 0, 1);
+  Vec3 ns = h.ng;
+  if (!m.normals.empty()) {
+    Vec3 interp = m.normals[i0] * b0 + m.normals[i1] * b1 + m.normals[i2] * b2;
+    float l2 = LengthSquared(interp);
+    if (l2 > 0 && std::isfinite(l2)) {
+      ns = interp / std::sqrt(l2);
+      // Keep the shading normal on the geometric normal's side.
+      if (Dot(ns, h.ng) < 0) ns = -ns;
+    }
+  }
+  if (!m.uvs.empty()) {
+    h.uv = m.uvs[i0] * b0 + m.uvs[i1] * b1 + m.uvs[i2] * b2;
+  } else {
+    h.uv = Vec2(b1, b2);
+  }
+  // Tangent from the uv parameterisation when there is one (anisotropy).
+  Vec3 dpdu = p1 - p0;
+  if (!m.uvs.empty()) {
+    Vec2 duv1 = m.uvs[i1] - m.uvs[i0], duv2 = m.uvs[i2] - m.uvs[i0];
+    float det = duv1.x * duv2.y - duv1.y * duv2.x;
+    if (std::abs(det) > 1e-20f) dpdu = ((p1 - p0) * duv2.y - (p2 - p0) * duv1.y) / det;
+  }
+  h.frame = Frame::FromNormalTangent(ns, dpdu);
+  return h;
+}
+
+}  // namespace bdlc

@@ -1,0 +1,80 @@
+// A loaded scene, ready to render: camera, film, shapes, materials, lights
+// and the acceleration structure. Immutable after Finalize(); shared by all
+// render threads.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer/camera/camera.h"
+#include "renderer/camera/pixel_filter.h"
+#include "renderer/geometry/accel.h"
+#include "renderer/lights/light.h"
+#include "renderer/materials/bsdf.h"
+#include "renderer/sampling/distribution.h"
+#include "renderer/scene/shape.h"
+
+namespace bdlc {
+
+// What the scene file says about how it wants to be rendered; render
+// settings given by the user override these.
+struct SceneHints {
+  int max_depth = -1;  // Mitsuba semantics: 1 = emitters only, -1 = unbounded
+  int rr_depth = 5;
+  int spp = 0;         // 0: not given
+  std::optional<uint64_t> seed;
+};
+
+class Scene {
+ public:
+  Scene(CameraParams camera, PixelFilter filter);
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  // Building (before Finalize).
+  void SetCamera(const CameraParams& params) { camera_ = Camera(params); }
+  uint32_t AddShape(Shape shape);
+  // Attaches a diffuse area emitter to shape `index`.
+  void AddAreaLight(uint32_t shape_index, Color radiance);
+  void AddLight(std::unique_ptr<Light> light);
+  SceneHints& hints() { return hints_; }
+  // Builds the acceleration structure and the light-selection distribution.
+  void Finalize();
+
+  // Rendering.
+  const Camera& camera() const { return camera_; }
+  const PixelFilter& filter() const { return filter_; }
+  const SceneHints& hints() const { return hints_; }
+  const std::vector<Shape>& shapes() const { return shapes_; }
+  const std::vector<std::unique_ptr<Light>>& lights() const { return lights_; }
+  const std::vector<const Light*>& infinite_lights() const { return infinite_lights_; }
+  const Bounds3& bounds() const { return bounds_; }
+
+  std::optional<SurfaceHit> Intersect(const Ray& ray) const;
+  bool Occluded(const Ray& ray) const { return accel_->Occluded(ray); }
+
+  // Picks a light in proportion to its power; nullptr when there is none.
+  const Light* SampleLight(float u, float* pmf) const;
+  float LightPmf(const Light* light) const;
+
+ private:
+  Camera camera_;
+  PixelFilter filter_;
+  SceneHints hints_;
+  std::vector<Shape> shapes_;
+  std::vector<std::unique_ptr<Light>> lights_;
+  std::vector<const Light*> infinite_lights_;
+  std::vector<float> light_pmf_;
+  Distribution1D light_distribution_;
+  Bounds3 bounds_;
+  std::unique_ptr<Accel> accel_;
+  struct PendingArea {
+    uint32_t shape;
+    Color radiance;
+  };
+  std::vector<PendingArea> pending_area_;
+};
+
+}  // namespace bdlc

@@ -1,0 +1,49 @@
+// Geometry of the scene: triangle meshes and analytic spheres, in world space.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "renderer/core/vec.h"
+
+namespace bdlc {
+
+class Bsdf;
+
+// Indexed triangle mesh. Normals and uvs are per vertex and optional (empty).
+// Winding defines the geometric normal: Ng = normalize((p1-p0) x (p2-p0)).
+struct TriangleMesh {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;
+  std::vector<Vec2> uvs;
+  std::vector<uint32_t> indices;  // 3 per triangle
+
+  size_t TriangleCount() const { return indices.size() / 3; }
+  float TriangleArea(size_t tri) const;
+  Bounds3 ComputeBounds() const;
+  // Reverses winding and negates normals (Mitsuba's flip_normals).
+  void FlipNormals();
+};
+
+struct Sphere {
+  Vec3 center;
+  float radius = 1;
+  bool flip_normals = false;  // normals point inward
+};
+
+struct Shape {
+  std::string name;  // where it came from, for messages
+  std::variant<TriangleMesh, Sphere> geometry;
+  std::shared_ptr<const Bsdf> bsdf;
+  int light = -1;  // index into Scene::lights when the shape emits
+
+  const TriangleMesh* mesh() const { return std::get_if<TriangleMesh>(&geometry); }
+  const Sphere* sphere() const { return std::get_if<Sphere>(&geometry); }
+  float Area() const;
+  Bounds3 ComputeBounds() const;
+};
+
+}  // namespace bdlc

@@ -1,0 +1,54 @@
+// A ray's hit on a surface, with what shading and ray spawning need.
+#pragma once
+
+#include <cstdint>
+
+#include "renderer/core/frame.h"
+#include "renderer/core/vec.h"
+
+namespace bdlc {
+
+class Bsdf;
+class Light;
+
+struct Ray {
+  Vec3 o, d;  // d need not be normalised
+  float tmin = 0, tmax = kInfinity;
+};
+
+struct SurfaceHit {
+  Vec3 p;
+  // Conservative absolute error of p per axis, from reconstructing p from
+  // barycentrics (triangles) or reprojection (spheres). Ray origins are
+  // offset beyond it, which keeps spawning robust at any scene scale.
+  Vec3 p_error;
+  Vec3 ng;      // unit geometric normal (orientation from winding / flip)
+  Frame frame;  // shading frame, frame.n = shading normal on ng's side
+  Vec2 uv;
+  float t = 0;
+  uint32_t shape = 0, prim = 0;
+  const Bsdf* bsdf = nullptr;
+  const Light* light = nullptr;  // non-null on emitters
+
+  // Origin for a ray leaving toward `dir`: p pushed along ng past its error
+  // bound, on dir's side, then rounded away from p.
+  Vec3 SpawnOrigin(const Vec3& dir) const;
+  Ray SpawnRay(const Vec3& dir) const { return Ray{SpawnOrigin(dir), dir}; }
+  // A segment from here to `target` (itself already offset, or a point on a
+  // light) for shadow tests; it stops just short of the target.
+  Ray SpawnRayTo(const Vec3& target) const;
+};
+
+// Offsets a point with error bound `err` and normal `n` toward the side of `dir`.
+Vec3 OffsetRayOrigin(const Vec3& p, const Vec3& err, const Vec3& n, const Vec3& dir);
+
+// Error bound of a point on triangle (p0, p1, p2) at barycentrics (b0, b1, b2),
+// the same along every axis. It covers both the reconstruction of the point
+// and Embree's own intersection arithmetic, whose error in one coordinate
+// depends on the magnitudes of all three (edge cross products): hence the
+// max-norm of each vertex, and a margin of 64 ulps, measured to be free of
+// self-intersection on planes through the origin and at 1e-3 .. 1e5 scales.
+Vec3 TrianglePointError(const Vec3& p0, const Vec3& p1, const Vec3& p2, float b0, float b1,
+                        float b2);
+
+}  // namespace bdlc

@@ -1,1 +1,25 @@
-# placeholder, filled below
+include(GoogleTest)
+
+# Shared test helpers (chi-square, scene snippets).
+add_library(bdlc_test_support support/chi_square.cc)
+target_link_libraries(bdlc_test_support PUBLIC bdlc::renderer GTest::gtest)
+
+# bdlc_test(NAME SOURCES... [LABELS label...]): one gtest executable; its
+# tests are registered individually with ctest and carry the labels
+# (`slow` marks tests that developers may skip with `ctest --preset fast`).
+function(bdlc_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE bdlc_test_support GTest::gtest_main ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    BDLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BDLC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    BDLC_BINARY="$<TARGET_FILE:bdlc>")
+  set(labels ${ARG_LABELS})
+  if(NOT labels)
+    set(labels fast)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+bdlc_test(bsdf_test SOURCES renderer/materials/bsdf_test.cc)

@@ -75,7 +75,7 @@ Vec3 Microfacet::Sample(const Vec3& wo, Vec2 u) const {
   }
   float tan2 = -alpha2 * std::log1p(-u.x);
   float cos_theta = 1 / std::sqrt(1 + tan2);
-  float sin_theta = SafeSqrt(1 - cos_theta * cos_theta);
+  float sin_theta = std::sqrt(tan2) * cos_theta;  // sqrt(1 - cos²) cancels for sharp lobes
   return Vec3(sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta);
 }
 

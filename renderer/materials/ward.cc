@@ -74,7 +74,7 @@ std::optional<BsdfSample> Ward::Sample(const Vec3& wo, float u_lobe, Vec2 u,
     float c = std::cos(phi), s = std::sin(phi);
     float tan2 = -std::log1p(-u.x) / (c * c / (au_ * au_) + s * s / (av_ * av_));
     float cos_h = 1 / std::sqrt(1 + tan2);
-    float sin_h = SafeSqrt(1 - cos_h * cos_h);
+    float sin_h = std::sqrt(tan2) * cos_h;  // not sqrt(1 - cos²): that cancels for sharp lobes
     Vec3 h(sin_h * c, sin_h * s, cos_h);
     wi = Reflect(wo, h);
   } else {

@@ -35,6 +35,7 @@ std::string CamelToSnake(const std::string& name) {
 namespace {
 
 constexpr int kMaxIncludeDepth = 32;
+constexpr const char* kRefTag = "<ref>";
 
 const std::set<std::string> kObjectTags = {"integrator", "sensor", "film",  "sampler", "rfilter",
                                            "shape",      "bsdf",   "emitter", "texture"};
@@ -166,6 +167,23 @@ class Parser {
     ParseText(d);
   }
 
+  // Replaces <ref> placeholders by the objects they name, everywhere.
+  void ResolveRefs(SceneObject* obj, std::set<SceneObject*>* seen) {
+    if (!seen->insert(obj).second) return;
+    auto resolve = [&](std::shared_ptr<SceneObject>& slot) {
+      if (slot->tag == kRefTag) {
+        auto it = ids_.find(slot->id);
+        if (it == ids_.end())
+          throw InputError(slot->loc.str(), "<ref>: reference to undefined id '" + slot->id + "'");
+        slot = it->second;
+      }
+      ResolveRefs(slot.get(), seen);
+    };
+    for (auto& c : obj->children) resolve(c);
+    for (Property& p : obj->props)
+      if (p.object) resolve(p.object);
+  }
+
   void ParseText(Document& d) {
     pugi::xml_parse_result r = d.doc.load_buffer(d.text.data(), d.text.size(), pugi::parse_default);
     if (!r) {
@@ -226,18 +244,21 @@ class Parser {
       return;
     }
     if (tag == "ref") {
-      std::string id = Attr(d, n, "id");
-      auto it = ids_.find(id);
-      if (it == ids_.end()) Fail(d, n, "reference to undefined id '" + id + "'");
+      // Resolved once the whole scene is read: Mitsuba allows a reference
+      // to an object defined later (e.g. after the <include> that uses it).
+      auto placeholder = std::make_shared<SceneObject>();
+      placeholder->tag = kRefTag;
+      placeholder->id = Attr(d, n, "id");
+      placeholder->loc = d.Loc(n);
       if (n.attribute("name")) {
         Property p;
         p.kind = Property::Kind::kObject;
         p.name = PropName(d, n);
         p.loc = d.Loc(n);
-        p.object = it->second;
+        p.object = placeholder;
         AddProperty(d, n, obj, std::move(p));
       } else {
-        obj->children.push_back(it->second);
+        obj->children.push_back(placeholder);
       }
       return;
     }
@@ -425,6 +446,8 @@ ParsedScene ParseMitsubaXmlFile(const std::string& path, const XmlParseOptions& 
   out.directory = d.directory;
   parser.Load(d, "");
   parser.ParseDocument(d, out.root.get(), 0);
+  std::set<SceneObject*> seen;
+  parser.ResolveRefs(out.root.get(), &seen);
   return out;
 }
 
@@ -442,6 +465,8 @@ ParsedScene ParseMitsubaXmlString(const std::string& xml, const std::string& nam
   out.directory = directory;
   parser.ParseText(d);
   parser.ParseDocument(d, out.root.get(), 0);
+  std::set<SceneObject*> seen;
+  parser.ResolveRefs(out.root.get(), &seen);
   return out;
 }
 

@@ -57,7 +57,7 @@ inline float UniformConePdf(float cos_max) { return 1.f / (2 * kPi * (1 - cos_ma
 // The square-root-free map of Heitz 2019 keeps strata intact.
 inline Vec2 SquareToTriangle(Vec2 u) {
   float b0, b1;
-  if (u.x > u.y) {
+  if (u.y > u.x) {
     b0 = u.x / 2;
     b1 = u.y - b0;
   } else {

@@ -23,3 +23,7 @@ function(bdlc_test name)
 endfunction()
 
 bdlc_test(bsdf_test SOURCES renderer/materials/bsdf_test.cc)
+target_sources(bdlc_test_support PRIVATE support/test_scenes.cc)
+target_compile_definitions(bdlc_test_support PUBLIC BDLC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+bdlc_test(warp_test SOURCES renderer/sampling/warp_test.cc)
+bdlc_test(path_tracer_test SOURCES renderer/integrators/path_tracer_test.cc LABELS slow)

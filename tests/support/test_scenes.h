@@ -1,0 +1,33 @@
+// Small scenes written inline in Mitsuba XML, and render helpers, for tests.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "renderer/image/image.h"
+#include "renderer/integrators/path_tracer.h"
+#include "renderer/scene/loader/scene_loader.h"
+
+namespace bdlc::test {
+
+// A version-3 scene document around `body`, with a perspective sensor.
+std::string SceneXml(const std::string& body, int width, int height, const std::string& to_world,
+                     float fov = 40, const std::string& extra_sensor = "");
+
+// Loads and finalises an inline scene.
+std::unique_ptr<Scene> LoadXml(const std::string& xml, const SceneLoadOptions& options = {});
+
+// Renders with the path tracer; `threads` 0 = all.
+Image RenderPt(const Scene& scene, const PathTracerSettings& settings, int threads = 0,
+               int tile_size = 16);
+
+// Directory of the public scenes, or "" when ../shared/scenes is missing.
+std::string SharedScenes();
+
+struct Stats {
+  double mean = 0, stddev = 0, stderr_mean = 0, min = 0, max = 0;
+};
+// Statistics of one channel (0..2) or the luminance (-1) over all pixels.
+Stats PixelStats(const Image& image, int channel = -1);
+
+}  // namespace bdlc::test

@@ -1,0 +1,5 @@
+<!-- expect: 4: duplicate id 'a' -->
+<scene version="3.0.0">
+  <bsdf type="diffuse" id="a"/>
+  <bsdf type="diffuse" id="a"/>
+</scene>

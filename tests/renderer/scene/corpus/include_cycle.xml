@@ -1,0 +1,4 @@
+<!-- expect: 3: includes nested too deeply -->
+<scene version="3.0.0">
+  <include filename="include_cycle.xml"/>
+</scene>

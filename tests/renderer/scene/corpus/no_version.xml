@@ -1,0 +1,3 @@
+<!-- expect: 2: lacks the version attribute -->
+<scene>
+</scene>

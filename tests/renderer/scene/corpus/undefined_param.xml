@@ -1,0 +1,8 @@
+<!-- expect: 5: undefined parameter '$spp' -->
+<scene version="3.0.0">
+  <sensor type="perspective">
+    <sampler type="independent">
+      <integer name="sample_count" value="$spp"/>
+    </sampler>
+  </sensor>
+</scene>

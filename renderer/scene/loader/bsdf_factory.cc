@@ -20,6 +20,7 @@ namespace bdlc {
 namespace fs = std::filesystem;
 
 std::string BuildContext::ResolvePath(const SceneObject& obj, const std::string& name) const {
+  if (!allow_files_) obj.Fail("file access is disabled (file '" + name + "')");
   fs::path p(name);
   if (p.is_absolute()) return p.string();
   std::vector<std::string> dirs = {directory_};

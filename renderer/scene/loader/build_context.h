@@ -15,8 +15,9 @@ namespace bdlc {
 class BuildContext {
  public:
   BuildContext(bool lenient, int version_major, std::string directory,
-               std::vector<std::string> search_paths)
+               std::vector<std::string> search_paths, bool allow_files = true)
       : lenient_(lenient),
+        allow_files_(allow_files),
         version_major_(version_major),
         directory_(std::move(directory)),
         search_paths_(std::move(search_paths)) {}
@@ -42,6 +43,7 @@ class BuildContext {
   std::shared_ptr<const Bsdf> BuildBsdf(const SceneObject& obj);
 
   bool lenient_;
+  bool allow_files_;
   int version_major_;
   std::string directory_;
   std::vector<std::string> search_paths_;

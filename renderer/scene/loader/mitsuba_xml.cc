@@ -145,6 +145,7 @@ class Parser {
 
   void Include(Document& d, const pugi::xml_node& n, SceneObject* scene, int depth) {
     if (depth >= kMaxIncludeDepth) Fail(d, n, "includes nested too deeply (a cycle?)");
+    if (!opts_.allow_files) Fail(d, n, "file access is disabled");
     fs::path p = Attr(d, n, "filename");
     if (p.is_relative()) p = fs::path(d.directory) / p;
     Document inc;

@@ -20,6 +20,7 @@ namespace bdlc {
 struct XmlParseOptions {
   std::map<std::string, std::string> defines;  // -D name=value, override <default>
   bool lenient = false;  // warn and skip unsupported elements instead of failing
+  bool allow_files = true;  // false: <include> fails (for fuzzing untrusted input)
 };
 
 struct ParsedScene {

@@ -13,6 +13,9 @@ struct SceneLoadOptions {
   std::map<std::string, std::string> defines;  // -D name=value
   // Warn about and skip unsupported plugins and parameters instead of failing.
   bool lenient = false;
+  // False: any reference to a file (include, mesh, image) is an error. For
+  // fuzzing and other untrusted input.
+  bool allow_files = true;
 };
 
 // Throws InputError (file:line and the element) on malformed or unsupported

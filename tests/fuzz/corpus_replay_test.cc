@@ -1,0 +1,50 @@
+// Runs the fuzz target over the committed corpus and deterministic
+// mutations of it in the regular suite (and so under the sanitizer preset),
+// so a parser crash is caught without clang or libFuzzer.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "renderer/core/rng.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
+
+namespace bdlc {
+namespace {
+
+TEST(FuzzCorpus, EveryFileAndMutationIsHandled) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(BDLC_SOURCE_DIR) / "tests/renderer/scene/corpus";
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".xml") continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string base = ss.str();
+    LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(base.data()), base.size());
+    // Byte flips, insertions of XML metacharacters, truncations.
+    Sampler s(2024, 9, uint64_t(files), 0);
+    const char kMeta[] = "<>/=\"'$&;:-.0123456789 \n";
+    for (int m = 0; m < 300; ++m) {
+      std::string v = base;
+      int edits = 1 + int(s.Next1D() * 4);
+      for (int k = 0; k < edits && !v.empty(); ++k) {
+        size_t pos = size_t(s.Next1D() * v.size()) % v.size();
+        float op = s.Next1D();
+        if (op < 0.4f) v[pos] = kMeta[size_t(s.Next1D() * (sizeof kMeta - 1))];
+        else if (op < 0.7f) v.insert(pos, 1, kMeta[size_t(s.Next1D() * (sizeof kMeta - 1))]);
+        else if (op < 0.9f) v.erase(pos, 1 + size_t(s.Next1D() * 8));
+        else v.resize(pos);
+      }
+      LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(v.data()), v.size());
+    }
+    ++files;
+  }
+  EXPECT_GE(files, 30);
+}
+
+}  // namespace
+}  // namespace bdlc

@@ -1,0 +1,123 @@
+// The `bdlc` executable as a user runs it: exit codes, messages, outputs.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "renderer/image/image_io.h"
+#include "renderer/image/metrics.h"
+
+namespace bdlc {
+namespace {
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult Bdlc(const std::string& args) {
+  std::string cmd = std::string(BDLC_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path TempDir() {
+  fs::path d = fs::temp_directory_path() / ("bdlc_cli_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(Cli, RendersTheBuiltinSceneWithMetadataPngAndStats) {
+  fs::path d = TempDir();
+  std::string exr = (d / "out.exr").string(), stats = (d / "stats.json").string();
+  CommandResult r = Bdlc("render --res 32x32 --spp 4 --seed 5 -o " + exr + " --png --stats " + stats);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ImageMetadata md;
+  Image img = ReadExr(exr, &md);
+  EXPECT_EQ(img.width, 32);
+  EXPECT_EQ(CountNonFinite(img), 0u);
+  EXPECT_EQ(md["method"], "pt");
+  EXPECT_EQ(md["seed"], "5");
+  EXPECT_EQ(md["filter"], "box(radius=0.5)");
+  EXPECT_NE(md["settings"].find("\"spp\":4"), std::string::npos) << md["settings"];
+  EXPECT_TRUE(fs::exists(d / "out.png"));
+  std::ifstream in(stats);
+  nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* key : {"method", "width", "height", "seconds", "vpls", "eye_paths_per_pixel",
+                          "vps_per_pixel", "cut_size", "pairs_evaluated", "rays", "shared_bytes",
+                          "nonfinite_pixels", "threads", "workers", "tiles"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["nonfinite_pixels"], 0);
+  EXPECT_EQ(j["tiles"]["total"], 1);
+  EXPECT_GT(j["rays"].get<uint64_t>(), 32u * 32u * 4u);
+  fs::remove_all(d);
+}
+
+TEST(Cli, SameSeedSameImage) {
+  fs::path d = TempDir();
+  std::string a = (d / "a.exr").string(), b = (d / "b.exr").string();
+  ASSERT_EQ(Bdlc("render --res 24x24 --spp 2 --threads 1 -o " + a).exit_code, 0);
+  ASSERT_EQ(Bdlc("render --res 24x24 --spp 2 --threads 2 --set tile_size=5 -o " + b).exit_code, 0);
+  Image ia = ReadExr(a), ib = ReadExr(b);
+  for (size_t i = 0; i < ia.pixels.size(); ++i) ASSERT_EQ(ia.pixels[i], ib.pixels[i]);
+  fs::remove_all(d);
+}
+
+TEST(Cli, MalformedSceneFailsWithFileAndLine) {
+  fs::path scene = fs::path(BDLC_SOURCE_DIR) / "tests/renderer/scene/corpus/bad_float.xml";
+  CommandResult r = Bdlc("render " + scene.string() + " -o /dev/null");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("bad_float.xml:4"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("malformed number"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadSettingsAreRejectedByName) {
+  CommandResult r = Bdlc("render --set sppp=4 -o /dev/null");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("unknown setting 'sppp'"), std::string::npos) << r.output;
+  r = Bdlc("render --res 12 -o /dev/null");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("WIDTHxHEIGHT"), std::string::npos) << r.output;
+  fs::path d = TempDir();
+  std::ofstream(d / "c.yaml") << "spp: 4\nmax_cut: 20000\n";
+  r = Bdlc("render -c " + (d / "c.yaml").string() + " -o /dev/null");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("c.yaml:2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown setting 'max_cut'"), std::string::npos) << r.output;
+  r = Bdlc("render --method bdlc -o /dev/null");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("'bdlc' is not available"), std::string::npos) << r.output;
+  fs::remove_all(d);
+}
+
+TEST(Cli, CompareReportsMetricsAndRefusesSizeMismatch) {
+  fs::path d = TempDir();
+  std::string a = (d / "a.exr").string(), b = (d / "b.exr").string();
+  ASSERT_EQ(Bdlc("render --res 16x16 --spp 2 -o " + a).exit_code, 0);
+  ASSERT_EQ(Bdlc("render --res 16x8 --spp 2 -o " + b).exit_code, 0);
+  CommandResult self = Bdlc("compare --json " + a + " " + a);
+  ASSERT_EQ(self.exit_code, 0) << self.output;
+  nlohmann::json j = nlohmann::json::parse(self.output);
+  EXPECT_EQ(j["relmse"], 0.0);
+  EXPECT_EQ(j["energy_ratio"], 1.0);
+  CommandResult text = Bdlc("compare " + a + " " + a);
+  EXPECT_NE(text.output.find("relMSE"), std::string::npos);
+  CommandResult mismatch = Bdlc("compare " + a + " " + b);
+  EXPECT_NE(mismatch.exit_code, 0);
+  EXPECT_NE(mismatch.output.find("16x16"), std::string::npos) << mismatch.output;
+  EXPECT_NE(mismatch.output.find("16x8"), std::string::npos) << mismatch.output;
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace bdlc

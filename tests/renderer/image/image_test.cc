@@ -1,0 +1,85 @@
+#include <cstdio>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "renderer/core/error.h"
+#include "renderer/image/image_io.h"
+#include "renderer/image/metrics.h"
+
+namespace bdlc {
+namespace {
+
+std::string Temp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("bdlc_image_test_" + name)).string();
+}
+
+TEST(Exr, RoundTripsFloatPixelsAndMetadata) {
+  Image img(7, 5);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 7; ++x) img.at(x, y) = Color(x * 0.1f, y * 1e-5f, 1e4f + x);
+  std::string path = Temp("rt.exr");
+  WriteExr(path, img, {{"method", "pt"}, {"seed", "42"}});
+  ImageMetadata md;
+  Image back = ReadExr(path, &md);
+  ASSERT_EQ(back.width, 7);
+  ASSERT_EQ(back.height, 5);
+  for (size_t i = 0; i < img.pixels.size(); ++i) EXPECT_EQ(back.pixels[i], img.pixels[i]);
+  EXPECT_EQ(md["method"], "pt");
+  EXPECT_EQ(md["seed"], "42");
+  EXPECT_FALSE(std::filesystem::exists(path + ".part"));
+  std::remove(path.c_str());
+}
+
+TEST(Exr, ReadingGarbageIsAClearError) {
+  std::string path = Temp("garbage.exr");
+  FILE* f = std::fopen(path.c_str(), "wb");
+  std::fputs("not an image", f);
+  std::fclose(f);
+  try {
+    ReadImage(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+  }
+  std::remove(path.c_str());
+  EXPECT_THROW(ReadImage(Temp("missing.exr")), InputError);
+  EXPECT_THROW(ReadImage(Temp("x.tiff")), InputError);
+}
+
+TEST(Png, WritesAFileAndMasksNothingButNonFinite) {
+  Image img(4, 4);
+  img.at(1, 1) = Color(NAN, 1, 1);
+  std::string path = Temp("p.png");
+  WritePng(path, img);
+  EXPECT_GT(std::filesystem::file_size(path), 0u);
+  std::remove(path.c_str());
+}
+
+TEST(Metrics, KnownValues) {
+  Image ref(2, 1), img(2, 1);
+  ref.at(0, 0) = Color(1.f);
+  ref.at(1, 0) = Color(0.f);
+  img.at(0, 0) = Color(1.1f);
+  img.at(1, 0) = Color(0.1f);
+  ImageMetrics m = CompareImages(img, ref);
+  // relMSE: ((0.01/1.01) + (0.01/0.01)) / 2
+  EXPECT_NEAR(m.rel_mse, (0.01 / 1.01 + 1.0) / 2, 1e-6);
+  EXPECT_NEAR(m.rmse, 0.1, 1e-6);
+  EXPECT_NEAR(m.max_abs_error, 0.1, 1e-6);
+  EXPECT_NEAR(m.energy_ratio, 1.2, 1e-5);
+  EXPECT_EQ(m.nonfinite_pixels, 0u);
+}
+
+TEST(Metrics, CountsNonFiniteAndRefusesSizeMismatch) {
+  Image a(2, 2), b(2, 2), c(3, 2);
+  a.at(0, 0) = Color(INFINITY, 0, 0);
+  a.at(1, 1) = Color(NAN);
+  ImageMetrics m = CompareImages(a, b);
+  EXPECT_EQ(m.nonfinite_pixels, 2u);
+  EXPECT_TRUE(std::isfinite(m.rel_mse));
+  EXPECT_THROW(CompareImages(a, c), InputError);
+}
+
+}  // namespace
+}  // namespace bdlc

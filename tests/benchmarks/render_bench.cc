@@ -1,0 +1,104 @@
+// Throughput of the foundations on the built-in scene: closest-hit camera
+// rays, random shadow rays, and path-traced camera samples.
+//   build/release/tests/render_bench [--benchmark_filter=...]
+#include <memory>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <tbb/parallel_for.h>
+
+#include "renderer/core/rng.h"
+#include "renderer/integrators/path_tracer.h"
+#include "renderer/lights/area_light.h"
+#include "renderer/render/render_image.h"
+#include "renderer/scene/loader/scene_loader.h"
+
+namespace bdlc {
+namespace {
+
+const Scene& Builtin() {
+  static std::unique_ptr<Scene> scene = [] {
+    auto s = MakeBuiltinScene();
+    s->Finalize();
+    return s;
+  }();
+  return *scene;
+}
+
+// Camera rays through random pixel positions: Embree closest-hit rate.
+void BM_PrimaryRays(benchmark::State& state) {
+  const Scene& scene = Builtin();
+  Sampler s(1, 1, 1, 1);
+  std::vector<Ray> rays(1 << 16);
+  for (Ray& r : rays) {
+    Vec2 u = s.Next2D();
+    r = scene.camera().GenerateRay(Vec2(u.x * 512, u.y * 512), s.Next2D());
+  }
+  size_t i = 0, hits = 0;
+  for (auto _ : state) {
+    hits += scene.Intersect(rays[i++ & (rays.size() - 1)]).has_value();
+  }
+  benchmark::DoNotOptimize(hits);
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel("rays/s");
+}
+BENCHMARK(BM_PrimaryRays);
+
+// Shadow rays between random visible points and random points on the light:
+// the any-hit rate that bounds every many-light method on this scene.
+void BM_ShadowRays(benchmark::State& state) {
+  const Scene& scene = Builtin();
+  Sampler s(2, 2, 2, 2);
+  const Light* light = scene.lights()[0].get();
+  std::vector<Ray> rays;
+  while (rays.size() < (1 << 16)) {
+    Vec2 u = s.Next2D();
+    auto hit = scene.Intersect(scene.camera().GenerateRay(Vec2(u.x * 512, u.y * 512), {}));
+    if (!hit) continue;
+    LightSample ls = light->SampleLi(hit->p, s.Next2D());
+    if (ls.pdf <= 0) continue;
+    rays.push_back(hit->SpawnRayTo(ls.p));
+  }
+  size_t i = 0, blocked = 0;
+  for (auto _ : state) blocked += scene.Occluded(rays[i++ & (rays.size() - 1)]);
+  benchmark::DoNotOptimize(blocked);
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel("rays/s");
+}
+BENCHMARK(BM_ShadowRays);
+
+// Path-traced camera samples (NEE + MIS, Russian roulette), one thread.
+void BM_PathTracingSamples(benchmark::State& state) {
+  const Scene& scene = Builtin();
+  PathTracer pt(scene, {.spp = 16, .max_depth = -1, .rr_depth = 5, .seed = 0});
+  RenderCounters c;
+  int pixel = 0;
+  for (auto _ : state) {
+    int p = pixel++ % (512 * 512);
+    benchmark::DoNotOptimize(pt.RenderPixel(p % 512, p / 512, &c));
+  }
+  state.SetItemsProcessed(state.iterations() * 16);
+  state.counters["rays_per_sample"] =
+      benchmark::Counter(double(c.rays + c.shadow_rays) / double(c.camera_samples));
+  state.SetLabel("samples/s");
+}
+BENCHMARK(BM_PathTracingSamples);
+
+// The whole 128×128 image on all threads, as `bdlc render` does it.
+void BM_PathTracingImageAllThreads(benchmark::State& state) {
+  const Scene& scene = Builtin();
+  PathTracer pt(scene, {.spp = 16, .max_depth = -1, .rr_depth = 5, .seed = 0});
+  for (auto _ : state) {
+    ImageRenderStats stats;
+    Image img = RenderImage(pt, 128, 128, 16, 0, &stats);
+    benchmark::DoNotOptimize(img.pixels.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 128 * 128 * 16);
+  state.SetLabel("samples/s");
+}
+BENCHMARK(BM_PathTracingImageAllThreads)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace bdlc
+
+BENCHMARK_MAIN();

@@ -1,0 +1,133 @@
+// Lights: sampled directions follow the densities the path tracer uses for
+// MIS (chi-square), emitted radiance agrees between sampling and hitting,
+// and the analytic lights have their closed forms.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "renderer/core/rng.h"
+#include "renderer/lights/delta_lights.h"
+#include "renderer/image/image_io.h"
+#include "renderer/lights/environment_light.h"
+#include "tests/support/chi_square.h"
+#include "tests/support/test_scenes.h"
+
+namespace bdlc {
+namespace {
+
+Image SkyImage() {
+  // A smooth gradient with a small, 1000× brighter sun: the importance
+  // sampler must find the sun and still cover the dim rest.
+  Image img(64, 32);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 64; ++x) img.at(x, y) = Color(0.2f + x / 64.f, 0.5f, 1.f - y / 40.f);
+  img.at(40, 10) = Color(800.f);
+  img.at(41, 10) = Color(600.f, 500.f, 400.f);
+  return img;
+}
+
+TEST(EnvironmentMap, SamplingMatchesPdfAndRadiance) {
+  EnvironmentMapLight env(SkyImage(), Transform::Rotate(Vec3(1, 0, 0), 30), 2.f);
+  env.Prepare(Vec3(0), 1);
+  Sampler s(3, 1, 4, 1);
+  int mismatches = 0;
+  test::ChiSquareConfig c;
+  c.scale = 3;
+  c.samples = 500000;
+  auto r = test::ChiSquareTest(
+      c,
+      [&](int, Vec3* w) {
+        LightSample ls = env.SampleLi(Vec3(0), s.Next2D());
+        if (!(ls.pdf > 0)) return false;
+        if (std::abs(ls.pdf - env.PdfBackground(ls.wi)) > 1e-3f * ls.pdf) ++mismatches;
+        Color bg = env.Background(ls.wi);
+        for (int k = 0; k < 3; ++k)
+          if (std::abs(bg[k] - ls.radiance[k]) > 1e-3f * bg[k] + 1e-5f) ++mismatches;
+        *w = ls.wi;
+        return true;
+      },
+      [&](const Vec3& w) { return double(env.PdfBackground(w)); });
+  EXPECT_LE(mismatches, c.samples / 5000);
+  EXPECT_NEAR(r.pdf_integral, 1.0, 3e-3) << r.Describe();
+  EXPECT_GT(r.p_value, 1e-4) << r.Describe();
+}
+
+TEST(EnvironmentMap, UniformMapIsAFurnace) {
+  // A constant map of value 1 around a white sphere: every pixel is 1, with
+  // light arriving through importance-sampled NEE and BSDF sampling alike.
+  Image one(16, 8);
+  for (Color& c : one.pixels) c = Color(1.f);
+  std::string tmp = "/tmp/bdlc_light_test_uniform.exr";
+  WriteExr(tmp, one);
+  std::string xml = test::SceneXml(R"(
+    <emitter type="envmap"><string name="filename" value=")" + tmp + R"("/></emitter>
+    <shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></shape>)",
+                                   16, 16, R"(<lookat origin="0,0,4" target="0,0,0" up="0,1,0"/>)", 35);
+  auto scene = test::LoadXml(xml);
+  Image img = test::RenderPt(*scene, {.spp = 64, .max_depth = -1, .rr_depth = 5, .seed = 2});
+  test::Stats st = test::PixelStats(img);
+  EXPECT_NEAR(st.mean, 1.0, 4 * st.stderr_mean + 1e-4);
+  std::remove(tmp.c_str());
+}
+
+TEST(AreaLight, SphereLightDensityIntegratesToItsSolidAngle) {
+  // Uniform-area sampling of a sphere light, converted to solid angle at a
+  // point outside: E[1/pdf] over the samples (failed ones count 0) is the
+  // solid angle the sphere subtends, 2π(1 - sqrt(1 - (r/d)²)); and the pdf of
+  // each sample equals PdfLi at the point a ray in that direction hits.
+  auto scene = test::LoadXml(test::SceneXml(R"(
+    <shape type="sphere"><point name="center" x="0" y="0" z="3"/><float name="radius" value="1"/>
+      <emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>)",
+                                            4, 4, R"(<lookat origin="0,0,-1" target="0,0,0" up="0,1,0"/>)"));
+  const Light& light = *scene->lights()[0];
+  Vec3 ref(0.2f, -0.1f, 0);
+  double d = Length(Vec3(0, 0, 3) - ref);
+  double omega = 2 * M_PI * (1 - std::sqrt(1 - 1 / (d * d)));
+  Sampler s(8, 8, 8, 8);
+  constexpr int kN = 400000;
+  double sum = 0, sum2 = 0;
+  int mismatches = 0;
+  for (int i = 0; i < kN; ++i) {
+    LightSample ls = light.SampleLi(ref, s.Next2D());
+    if (!(ls.pdf > 0)) continue;
+    double w = 1 / ls.pdf;
+    sum += w;
+    sum2 += w * w;
+    if (i % 16 == 0) {
+      std::optional<SurfaceHit> hit = scene->Intersect(Ray{ref, ls.wi});
+      // 1 % tolerance: near the silhouette pdf ∝ 1/cos θ_light is steep and
+      // the re-intersected point differs from the sampled one by rounding.
+      if (!hit || !hit->light || std::abs(light.PdfLi(ref, *hit) - ls.pdf) > 1e-2f * ls.pdf)
+        ++mismatches;
+    }
+  }
+  double mean = sum / kN, se = std::sqrt((sum2 / kN - mean * mean) / kN);
+  EXPECT_NEAR(mean, omega, 4 * se) << "solid angle " << omega;
+  EXPECT_LE(mismatches, kN / 16 / 200);
+}
+
+TEST(DeltaLights, PointAndSpotFollowTheirClosedForms) {
+  PointLight p(Vec3(0, 0, 2), Color(3.f));
+  LightSample ls = p.SampleLi(Vec3(0, 0, 0), {});
+  EXPECT_TRUE(ls.delta);
+  EXPECT_NEAR(ls.radiance.r, 3.f / 4, 1e-6f);
+  EXPECT_NEAR(ls.wi.z, 1.f, 1e-6f);
+  EXPECT_NEAR(p.Power().g, 12 * kPi, 1e-4f);
+
+  SpotLight spot(Vec3(0), Frame::FromNormal(Vec3(0, 0, 1)), Color(1.f), 20, 10);
+  EXPECT_FLOAT_EQ(spot.Falloff(Vec3(0, 0, 1)), 1.f);
+  float a15 = 15 * kPi / 180;
+  EXPECT_NEAR(spot.Falloff(Vec3(std::sin(a15), 0, std::cos(a15))), 0.5f, 1e-4f);
+  float a25 = 25 * kPi / 180;
+  EXPECT_EQ(spot.Falloff(Vec3(std::sin(a25), 0, std::cos(a25))), 0.f);
+
+  DirectionalLight sun(Vec3(0, -1, 0), Color(2.f));
+  sun.Prepare(Vec3(0), 10);
+  LightSample d = sun.SampleLi(Vec3(1, 2, 3), {});
+  EXPECT_NEAR(d.wi.y, 1.f, 1e-6f);
+  EXPECT_EQ(d.radiance, Color(2.f));
+  EXPECT_GT(d.distance, 10.f);
+}
+
+}  // namespace
+}  // namespace bdlc

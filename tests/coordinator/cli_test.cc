@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -79,6 +80,22 @@ TEST(Cli, MalformedSceneFailsWithFileAndLine) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("bad_float.xml:4"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("malformed number"), std::string::npos) << r.output;
+}
+
+TEST(Cli, EveryMalformedSceneOfTheCorpusExitsNonZeroNamingItsLine) {
+  fs::path corpus = fs::path(BDLC_SOURCE_DIR) / "tests/renderer/scene/corpus";
+  int checked = 0;
+  for (const auto& e : fs::directory_iterator(corpus)) {
+    if (e.path().extension() != ".xml") continue;
+    CommandResult r = Bdlc("render " + e.path().string() + " -o /dev/null");
+    EXPECT_EQ(r.exit_code, 1) << e.path() << ": " << r.output;
+    // "file.xml:LINE:" or, for errors inside a mesh file, "mesh-file: ..."
+    std::regex located(R"([A-Za-z_0-9.]+\.(xml:[0-9]+|obj|ply): )");
+    EXPECT_TRUE(std::regex_search(r.output, located)) << e.path() << ": " << r.output;
+    EXPECT_NE(r.output.find("bdlc: error:"), std::string::npos) << r.output;
+    ++checked;
+  }
+  EXPECT_GE(checked, 30);
 }
 
 TEST(Cli, BadSettingsAreRejectedByName) {

@@ -44,7 +44,10 @@ void Scene::Finalize() {
   for (size_t i = 0; i < lights_.size(); ++i) power[i] = lights_[i]->Power().Luminance();
   light_distribution_ = Distribution1D(power);
   light_pmf_.resize(lights_.size());
-  for (size_t i = 0; i < lights_.size(); ++i) light_pmf_[i] = light_distribution_.Pmf(i);
+  for (size_t i = 0; i < lights_.size(); ++i) {
+    light_pmf_[i] = light_distribution_.Pmf(i);
+    pmf_by_light_[lights_[i].get()] = light_pmf_[i];
+  }
   accel_ = std::make_unique<Accel>(shapes_);
   spdlog::debug("scene: {} shapes, {} lights, bounds {} .. {}", shapes_.size(), lights_.size(),
                 bounds_.lo, bounds_.hi);
@@ -58,9 +61,8 @@ const Light* Scene::SampleLight(float u, float* pmf) const {
 }
 
 float Scene::LightPmf(const Light* light) const {
-  for (size_t i = 0; i < lights_.size(); ++i)
-    if (lights_[i].get() == light) return light_pmf_[i];
-  return 0;
+  auto it = pmf_by_light_.find(light);
+  return it == pmf_by_light_.end() ? 0.f : it->second;
 }
 
 std::optional<SurfaceHit> Scene::Intersect(const Ray& ray) const {

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,7 @@ class Scene {
   std::vector<std::unique_ptr<Light>> lights_;
   std::vector<const Light*> infinite_lights_;
   std::vector<float> light_pmf_;
+  std::unordered_map<const Light*, float> pmf_by_light_;
   Distribution1D light_distribution_;
   Bounds3 bounds_;
   std::unique_ptr<Accel> accel_;

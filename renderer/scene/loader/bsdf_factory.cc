@@ -127,18 +127,15 @@ Microfacet GetDistribution(const SceneObject& o, bool anisotropic_ok) {
   return Microfacet(type, au, av);
 }
 
-ConductorIor GetConductor(const SceneObject& o) {
-  // Mitsuba 0.6 defaults to copper, Mitsuba 3 to a perfect mirror.
-  if (o.Has("eta") || o.Has("k")) {
-    if (o.Has("material")) o.Fail("give either 'material' or 'eta'/'k', not both");
-    ConductorIor ior{o.GetColor("eta", Color(0.f)), o.GetColor("k", Color(1.f)), false};
-    float ext = o.GetFloat("ext_eta", 1.f);
-    ior.eta = ior.eta / ext;
-    ior.k = ior.k / ext;
-    return ior;
-  }
-  o.GetFloat("ext_eta", 1.f);
-  return ConductorIor{};
+// Explicit complex index of refraction, relative to the exterior medium.
+ConductorIor ExplicitConductor(const SceneObject& o) {
+  if (o.Has("material")) o.Fail("give either 'material' or 'eta'/'k', not both");
+  ConductorIor ior{o.GetColor("eta", Color(0.f)), o.GetColor("k", Color(1.f)), false};
+  float ext = o.GetFloat("ext_eta", 1.f);
+  if (!(ext > 0)) o.Fail("ext_eta must be positive");
+  ior.eta = ior.eta / ext;
+  ior.k = ior.k / ext;
+  return ior;
 }
 
 std::shared_ptr<const Bsdf> MakeDiffuse(const SceneObject& o, BuildContext& ctx) {
@@ -168,7 +165,8 @@ std::shared_ptr<const Bsdf> MakeWard(const SceneObject& o, BuildContext& ctx) {
 }
 
 ConductorIor ConductorFromMaterial(const SceneObject& o, BuildContext& ctx) {
-  if (o.Has("eta") || o.Has("k")) return GetConductor(o);
+  if (o.Has("eta") || o.Has("k")) return ExplicitConductor(o);
+  // Mitsuba 0.6 defaults to copper, Mitsuba 3 to a perfect mirror.
   std::string def = ctx.version_major() < 2 ? "Cu" : "none";
   std::string name = o.GetString("material", def);
   std::optional<ConductorIor> ior = LookupConductor(name);
@@ -178,6 +176,7 @@ ConductorIor ConductorFromMaterial(const SceneObject& o, BuildContext& ctx) {
     o.Fail("unknown conductor '" + name + "'");
   }
   float ext = o.GetFloat("ext_eta", 1.f);
+  if (!(ext > 0)) o.Fail("ext_eta must be positive");
   ior->eta = ior->eta / ext;
   ior->k = ior->k / ext;
   return *ior;

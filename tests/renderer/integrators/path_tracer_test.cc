@@ -58,6 +58,22 @@ TEST(PathTracer, ClosedSphereWithCentralPointLightSeesRadianceOne) {
   EXPECT_NEAR(d.max, 0.5, 2e-4);
 }
 
+TEST(PathTracer, ShippedOracleScenesRenderTheirKnownValue) {
+  // scenes/furnace.xml and scenes/closed-sphere.xml: the value is 1 in both.
+  for (const char* name : {"furnace.xml", "closed-sphere.xml"}) {
+    SCOPED_TRACE(name);
+    auto scene = LoadScene(std::string(BDLC_SOURCE_DIR) + "/scenes/" + name, {{{"spp", "32"}}});
+    CameraParams cp = scene->camera().params();
+    cp.width = cp.height = 16;
+    scene->SetCamera(cp);
+    scene->Finalize();
+    Image img = RenderPt(*scene, {.spp = scene->hints().spp, .max_depth = -1, .rr_depth = 5,
+                                  .seed = 4});
+    test::Stats s = PixelStats(img);
+    EXPECT_NEAR(s.mean, 1.0, 4 * s.stderr_mean + 1e-4);
+  }
+}
+
 // Point on the plane z = 0 seen through the centre of pixel (x, y).
 Vec3 PlanePoint(const Scene& scene, int x, int y) {
   Ray r = scene.camera().GenerateRay(Vec2(x + 0.5f, y + 0.5f), Vec2(0.5f, 0.5f));

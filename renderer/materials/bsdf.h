@@ -17,6 +17,7 @@
 //   light by 1/η², importance does not (Veach 1997, §5.2).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 
@@ -69,8 +70,28 @@ class Bsdf {
   // and light-path intensities); need not be exact.
   virtual Color Albedo(const Vec3& wo, const BsdfContext& ctx) const = 0;
 
+ protected:
+  // The sample for a direction a non-delta lobe chose: pdf from Pdf(),
+  // weight Eval()/pdf; nullopt when it carries nothing or is not finite.
+  std::optional<BsdfSample> SampleFor(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx,
+                                      float eta = 1) const {
+    float pdf = Pdf(wo, wi, ctx);
+    if (!(pdf > 0) || !std::isfinite(pdf)) return std::nullopt;
+    Color weight = Eval(wo, wi, ctx) / pdf;
+    if (!weight.IsFinite()) return std::nullopt;
+    return BsdfSample{wi, weight, pdf, false, eta};
+  }
+
  private:
   uint32_t lobes_;
+};
+
+// A BSDF made of delta lobes only: nothing to evaluate or to weigh by MIS.
+class DeltaBsdf : public Bsdf {
+ public:
+  using Bsdf::Bsdf;
+  Color Eval(const Vec3&, const Vec3&, const BsdfContext&) const final { return {}; }
+  float Pdf(const Vec3&, const Vec3&, const BsdfContext&) const final { return 0; }
 };
 
 }  // namespace bdlc

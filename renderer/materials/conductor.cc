@@ -5,7 +5,7 @@
 namespace bdlc {
 
 Conductor::Conductor(ConductorIor ior, TextureRef specular_reflectance)
-    : Bsdf(kDeltaReflection), ior_(ior), ks_(std::move(specular_reflectance)) {}
+    : DeltaBsdf(kDeltaReflection), ior_(ior), ks_(std::move(specular_reflectance)) {}
 
 std::optional<BsdfSample> Conductor::Sample(const Vec3& wo, float, Vec2,
                                             const BsdfContext& ctx) const {
@@ -50,11 +50,7 @@ std::optional<BsdfSample> RoughConductor::Sample(const Vec3& wo, float, Vec2 u,
   Vec3 m = mf_.Sample(wo, u);
   Vec3 wi = Reflect(wo, m);
   if (wi.z <= 0) return std::nullopt;
-  float pdf = Pdf(wo, wi, ctx);
-  if (!(pdf > 0)) return std::nullopt;
-  Color weight = Eval(wo, wi, ctx) / pdf;
-  if (!weight.IsFinite()) return std::nullopt;
-  return BsdfSample{wi, weight, pdf};
+  return SampleFor(wo, wi, ctx);
 }
 
 Color RoughConductor::Albedo(const Vec3& wo, const BsdfContext& ctx) const {

@@ -17,11 +17,9 @@ struct ConductorIor {
   bool perfect_mirror = false;
 };
 
-class Conductor final : public Bsdf {
+class Conductor final : public DeltaBsdf {
  public:
   Conductor(ConductorIor ior, TextureRef specular_reflectance);
-  Color Eval(const Vec3&, const Vec3&, const BsdfContext&) const override { return {}; }
-  float Pdf(const Vec3&, const Vec3&, const BsdfContext&) const override { return 0; }
   std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
                                    const BsdfContext& ctx) const override;
   Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;

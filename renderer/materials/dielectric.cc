@@ -24,7 +24,7 @@ float RadianceScale(float cos_t, float eta, Transport mode) {
 }  // namespace
 
 Dielectric::Dielectric(DielectricParams params)
-    : Bsdf(kDeltaReflection | kDeltaTransmission), p_(std::move(params)) {}
+    : DeltaBsdf(kDeltaReflection | kDeltaTransmission), p_(std::move(params)) {}
 
 std::optional<BsdfSample> Dielectric::Sample(const Vec3& wo, float u_lobe, Vec2,
                                              const BsdfContext& ctx) const {
@@ -46,7 +46,7 @@ Color Dielectric::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
 }
 
 ThinDielectric::ThinDielectric(DielectricParams params)
-    : Bsdf(kDeltaReflection | kDeltaTransmission), p_(std::move(params)) {}
+    : DeltaBsdf(kDeltaReflection | kDeltaTransmission), p_(std::move(params)) {}
 
 float ThinDielectric::Reflectance(float cos_o) const {
   // Both faces of the slab, all internal bounces: R + T²R / (1 - R²).
@@ -155,11 +155,7 @@ std::optional<BsdfSample> RoughDielectric::Sample(const Vec3& wo, float u_lobe, 
     if (wi.z * wo.z >= 0) return std::nullopt;
     eta = cos_t < 0 ? p_.eta : 1 / p_.eta;
   }
-  float pdf = Pdf(wo, wi, ctx);
-  if (!(pdf > 0)) return std::nullopt;
-  Color weight = Eval(wo, wi, ctx) / pdf;
-  if (!weight.IsFinite()) return std::nullopt;
-  return BsdfSample{wi, weight, pdf, false, eta};
+  return SampleFor(wo, wi, ctx, eta);
 }
 
 Color RoughDielectric::Albedo(const Vec3& wo, const BsdfContext& ctx) const {

@@ -15,11 +15,9 @@ struct DielectricParams {
   TextureRef specular_reflectance, specular_transmittance;
 };
 
-class Dielectric final : public Bsdf {
+class Dielectric final : public DeltaBsdf {
  public:
   explicit Dielectric(DielectricParams params);
-  Color Eval(const Vec3&, const Vec3&, const BsdfContext&) const override { return {}; }
-  float Pdf(const Vec3&, const Vec3&, const BsdfContext&) const override { return 0; }
   std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
                                    const BsdfContext& ctx) const override;
   Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;
@@ -28,11 +26,9 @@ class Dielectric final : public Bsdf {
   DielectricParams p_;
 };
 
-class ThinDielectric final : public Bsdf {
+class ThinDielectric final : public DeltaBsdf {
  public:
   explicit ThinDielectric(DielectricParams params);
-  Color Eval(const Vec3&, const Vec3&, const BsdfContext&) const override { return {}; }
-  float Pdf(const Vec3&, const Vec3&, const BsdfContext&) const override { return 0; }
   std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
                                    const BsdfContext& ctx) const override;
   Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;

@@ -49,9 +49,7 @@ std::optional<BsdfSample> Phong::Sample(const Vec3& wo, float u_lobe, Vec2 u,
     wi = SquareToCosineHemisphere(u);
   }
   if (wi.z <= 0) return std::nullopt;
-  float pdf = Pdf(wo, wi, ctx);
-  if (!(pdf > 0)) return std::nullopt;
-  return BsdfSample{wi, Eval(wo, wi, ctx) / pdf, pdf};
+  return SampleFor(wo, wi, ctx);
 }
 
 Color Phong::Albedo(const Vec3&, const BsdfContext& ctx) const {

@@ -62,11 +62,7 @@ std::optional<BsdfSample> Plastic::Sample(const Vec3& wo, float u_lobe, Vec2 u,
   }
   Vec3 wi = u_lobe < ps ? Reflect(wo, mf_->Sample(wo, u)) : SquareToCosineHemisphere(u);
   if (wi.z <= 0) return std::nullopt;
-  float pdf = Pdf(wo, wi, ctx);
-  if (!(pdf > 0)) return std::nullopt;
-  Color weight = Eval(wo, wi, ctx) / pdf;
-  if (!weight.IsFinite()) return std::nullopt;
-  return BsdfSample{wi, weight, pdf};
+  return SampleFor(wo, wi, ctx);
 }
 
 Color Plastic::Albedo(const Vec3& wo, const BsdfContext& ctx) const {

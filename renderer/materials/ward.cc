@@ -81,11 +81,7 @@ std::optional<BsdfSample> Ward::Sample(const Vec3& wo, float u_lobe, Vec2 u,
     wi = SquareToCosineHemisphere(u);
   }
   if (wi.z <= 0) return std::nullopt;
-  float pdf = Pdf(wo, wi, ctx);
-  if (!(pdf > 0)) return std::nullopt;
-  Color weight = Eval(wo, wi, ctx) / pdf;
-  if (!weight.IsFinite()) return std::nullopt;
-  return BsdfSample{wi, weight, pdf};
+  return SampleFor(wo, wi, ctx);
 }
 
 Color Ward::Albedo(const Vec3&, const BsdfContext& ctx) const {

@@ -36,6 +36,9 @@ add_library(bdlc_renderer
   image/image_io.cc
   image/metrics.cc
   integrators/path_tracer.cc
+  integrators/vpl_exhaustive.cc
+  vpl/vpl_pass.cc
+  vpl/vpl_terms.cc
   render/tile.cc
   render/render_image.cc
   render/render_settings.cc

@@ -2,12 +2,13 @@
 
 #include <cmath>
 
+#include "renderer/core/frame.h"
 #include "renderer/sampling/warp.h"
 
 namespace bdlc {
 
-AreaLight::AreaLight(const Shape* shape, Color radiance, bool two_sided)
-    : Light(Kind::kArea), shape_(shape), radiance_(radiance), two_sided_(two_sided) {
+AreaLight::AreaLight(const Shape* shape, Color radiance)
+    : Light(Kind::kArea), shape_(shape), radiance_(radiance) {
   if (const TriangleMesh* m = shape->mesh()) {
     std::vector<float> areas(m->TriangleCount());
     for (size_t t = 0; t < areas.size(); ++t) areas[t] = m->TriangleArea(t);
@@ -46,7 +47,6 @@ LightSample AreaLight::SampleLi(const Vec3& ref, Vec2 u) const {
   float dist = std::sqrt(dist2);
   Vec3 wi = to_light / dist;
   float cos_l = -Dot(s.n, wi);
-  if (two_sided_) cos_l = std::abs(cos_l);
   if (!(cos_l > 0)) return {};
   LightSample ls;
   ls.radiance = radiance_;
@@ -60,8 +60,7 @@ LightSample AreaLight::SampleLi(const Vec3& ref, Vec2 u) const {
 }
 
 Color AreaLight::Emitted(const SurfaceHit& hit, const Vec3& w) const {
-  float c = Dot(hit.ng, w);
-  return (c > 0 || (two_sided_ && c < 0)) ? radiance_ : Color();
+  return Dot(hit.ng, w) > 0 ? radiance_ : Color();
 }
 
 float AreaLight::PdfLi(const Vec3& ref, const SurfaceHit& hit) const {
@@ -72,6 +71,24 @@ float AreaLight::PdfLi(const Vec3& ref, const SurfaceHit& hit) const {
   return dist2 / (cos_l * area_);
 }
 
-Color AreaLight::Power() const { return radiance_ * (kPi * area_ * (two_sided_ ? 2.f : 1.f)); }
+EmissionSample AreaLight::SampleLe(Vec2 u_pos, Vec2 u_dir) const {
+  SurfaceSample s = SampleSurface(u_pos);
+  EmissionSample e;
+  Vec3 local = SquareToCosineHemisphere(u_dir);
+  if (!(local.z > 0)) return e;
+  const Vec3& n = s.n;
+  e.p = s.p;
+  e.p_error = s.p_error;
+  e.n = n;
+  e.d = Frame::FromNormal(n).ToWorld(local);
+  // Le cos / (pdf_pos · cos/π): the cosine cancels.
+  e.weight = radiance_ * (kPi * area_);
+  e.vpl_intensity = e.weight;
+  e.pattern = EmitterPattern::kCosine;
+  e.valid = true;
+  return e;
+}
+
+Color AreaLight::Power() const { return radiance_ * (kPi * area_); }
 
 }  // namespace bdlc

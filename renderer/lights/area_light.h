@@ -1,5 +1,5 @@
 // Diffuse area emitter on a shape: constant radiance into the hemisphere of
-// the geometric normal (one-sided, as in Mitsuba), or both sides when asked.
+// the geometric normal (one-sided, as Mitsuba's `area` emitter).
 #pragma once
 
 #include "renderer/lights/light.h"
@@ -10,12 +10,13 @@ namespace bdlc {
 
 class AreaLight final : public Light {
  public:
-  AreaLight(const Shape* shape, Color radiance, bool two_sided = false);
+  AreaLight(const Shape* shape, Color radiance);
 
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Emitted(const SurfaceHit& hit, const Vec3& w) const override;
   float PdfLi(const Vec3& ref, const SurfaceHit& hit) const override;
   Color Power() const override;
+  EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
 
   Color radiance() const { return radiance_; }
   float area() const { return area_; }
@@ -29,7 +30,6 @@ class AreaLight final : public Light {
  private:
   const Shape* shape_;
   Color radiance_;
-  bool two_sided_;
   float area_ = 0;
   Distribution1D triangles_;  // by area, meshes only
 };

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "renderer/core/math.h"
+#include "renderer/sampling/warp.h"
 
 namespace bdlc {
 
@@ -56,9 +57,51 @@ LightSample SpotLight::SampleLi(const Vec3& ref, Vec2) const {
   return ls;
 }
 
+EmissionSample PointLight::SampleLe(Vec2, Vec2 u_dir) const {
+  EmissionSample e;
+  e.p = p_;
+  e.d = SquareToUniformSphere(u_dir);
+  e.weight = I_ * (4 * kPi);  // I / (1/4π)
+  e.vpl_intensity = e.weight;
+  e.pattern = EmitterPattern::kIsotropic;
+  e.valid = true;
+  return e;
+}
+
+EmissionSample SpotLight::SampleLe(Vec2, Vec2 u_dir) const {
+  EmissionSample e;
+  Vec3 local = SquareToUniformCone(u_dir, cos_cutoff_);
+  float falloff = Falloff(local);
+  if (falloff == 0) return e;
+  e.p = p_;
+  e.n = frame_.n;
+  e.d = frame_.ToWorld(local);
+  e.weight = I_ * (falloff / UniformConePdf(cos_cutoff_));
+  e.vpl_intensity = I_ * (4 * kPi);  // with D = falloff / 4π
+  e.pattern = EmitterPattern::kSpot;
+  e.valid = true;
+  return e;
+}
+
 Color SpotLight::Power() const {
   // Solid angle of the full beam plus half of the transition ring.
   return I_ * (2 * kPi * (1 - 0.5f * (cos_cutoff_ + cos_beam_)));
+}
+
+// Parallel light enters through a disk of the scene's bounding radius,
+// perpendicular to it, one radius before the scene's centre.
+EmissionSample DirectionalLight::SampleLe(Vec2 u_pos, Vec2) const {
+  EmissionSample e;
+  Frame f = Frame::FromNormal(d_);
+  Vec2 disk = SquareToDisk(u_pos) * radius_;
+  e.p = center_ - d_ * radius_ + f.s * disk.x + f.t * disk.y;
+  e.n = -d_;
+  e.d = d_;
+  e.weight = E_ * (kPi * radius_ * radius_);
+  e.vpl_intensity = E_;
+  e.pattern = EmitterPattern::kInfinite;
+  e.valid = true;
+  return e;
 }
 
 LightSample DirectionalLight::SampleLi(const Vec3& ref, Vec2) const {

@@ -11,6 +11,7 @@ class PointLight final : public Light {
   PointLight(Vec3 position, Color intensity) : Light(Kind::kDelta), p_(position), I_(intensity) {}
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Power() const override { return I_ * (4 * kPi); }
+  EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
 
  private:
   Vec3 p_;
@@ -24,7 +25,9 @@ class SpotLight final : public Light {
   SpotLight(Vec3 position, Frame frame, Color intensity, float cutoff_deg, float beam_deg);
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Power() const override;
+  EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
   float Falloff(const Vec3& local_dir) const;
+  const Frame& frame() const { return frame_; }
 
  private:
   Vec3 p_;
@@ -39,13 +42,18 @@ class DirectionalLight final : public Light {
  public:
   DirectionalLight(Vec3 direction, Color irradiance)
       : Light(Kind::kDelta), d_(Normalize(direction)), E_(irradiance) {}
-  void Prepare(const Vec3& center, float radius) override { radius_ = radius; }
+  void Prepare(const Vec3& center, float radius) override {
+    center_ = center;
+    radius_ = radius;
+  }
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Power() const override { return E_ * (kPi * radius_ * radius_); }
+  EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
 
  private:
   Vec3 d_;
   Color E_;
+  Vec3 center_;
   float radius_ = 1;
 };
 

@@ -17,25 +17,34 @@ namespace bdlc {
 class ConstantLight final : public Light {
  public:
   explicit ConstantLight(Color radiance) : Light(Kind::kInfinite), L_(radiance) {}
-  void Prepare(const Vec3& center, float radius) override { radius_ = radius; }
+  void Prepare(const Vec3& center, float radius) override {
+    center_ = center;
+    radius_ = radius;
+  }
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Background(const Vec3& d) const override { return L_; }
   float PdfBackground(const Vec3& d) const override;
   Color Power() const override { return L_ * (4 * kPi * kPi * radius_ * radius_); }
+  EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
 
  private:
   Color L_;
+  Vec3 center_;
   float radius_ = 1;
 };
 
 class EnvironmentMapLight final : public Light {
  public:
   EnvironmentMapLight(Image image, const Transform& to_world, float scale);
-  void Prepare(const Vec3& center, float radius) override { radius_ = radius; }
+  void Prepare(const Vec3& center, float radius) override {
+    center_ = center;
+    radius_ = radius;
+  }
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Background(const Vec3& d) const override;
   float PdfBackground(const Vec3& d) const override;
   Color Power() const override;
+  EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
 
  private:
   Vec2 DirectionToUv(const Vec3& world_dir) const;
@@ -47,6 +56,7 @@ class EnvironmentMapLight final : public Light {
   float scale_;
   Distribution2D distribution_;
   Color average_;
+  Vec3 center_;
   float radius_ = 1;
 };
 

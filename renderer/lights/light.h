@@ -7,10 +7,37 @@
 // lights intensity [W/sr], directional lights irradiance [W/m²].
 #pragma once
 
+#include <cstdint>
+
 #include "renderer/core/vec.h"
 #include "renderer/scene/surface_hit.h"
 
 namespace bdlc {
+
+// How a VPL placed on a light itself spreads its intensity over directions
+// (the directionality D of Walter et al. 2012, normalised to integrate to 1).
+enum class EmitterPattern : uint8_t {
+  kCosine,     // diffuse area emitter: D = max(0, cos θ) / π about the normal
+  kIsotropic,  // point light: D = 1 / 4π
+  kSpot,       // spot light: D = falloff(θ) / 4π about the axis
+  kInfinite,   // directional or environment light: a VPL at infinity, no distance term
+};
+
+// The start of a light path (pass 1 of VPL rendering).
+struct EmissionSample {
+  Vec3 p;          // origin of the path (infinite lights: on a disk beyond the scene)
+  Vec3 p_error;    // error bound of p, for spawning the first ray
+  Vec3 n;          // surface normal (area), emission axis (spot), direction toward the light (infinite)
+  Vec3 d;          // direction of travel of the first segment, unit
+  // Flux carried by the path: Le cos / (pdf_pos pdf_dir), before dividing by
+  // the light-selection probability and the number of paths.
+  Color weight;
+  // Intensity of the VPL at the light itself (so that its pattern D has unit
+  // integral); for infinite lights the radiance / pdf of its direction.
+  Color vpl_intensity;
+  EmitterPattern pattern = EmitterPattern::kCosine;
+  bool valid = false;
+};
 
 struct LightSample {
   Color radiance;                // arriving at ref from the light (not divided by pdf)
@@ -51,6 +78,11 @@ class Light {
 
   // Total emitted power (for choosing lights in proportion to it).
   virtual Color Power() const = 0;
+
+  // Samples where a light path starts and where it goes (pass 1 of VPL
+  // rendering). `u_pos` picks the point (or, for infinite lights, the
+  // direction), `u_dir` the direction (or the point on the entry disk).
+  virtual EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const = 0;
 
  private:
   Kind kind_;

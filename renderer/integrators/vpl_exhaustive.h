@@ -1,0 +1,43 @@
+// Standard VPL rendering summed over every VPS × VPL pair — the exact value
+// that multidimensional lightcuts approximates (ALGORITHM.md eq. 12 with eye
+// paths of length 1). Cost grows with the VPL count: an oracle for tests and
+// small scenes, not a production method.
+#pragma once
+
+#include <atomic>
+
+#include "renderer/integrators/integrator.h"
+#include "renderer/scene/scene.h"
+#include "renderer/vpl/vpl.h"
+
+namespace bdlc {
+
+struct VplRenderSettings {
+  int eye_paths = 64;        // eye rays per pixel, each ending in one VPS
+  uint64_t seed = 0;
+  int max_depth = -1;        // bounds the chain of delta bounces before the VPS
+  // Weights of Walter et al. 2012 for standard VPL (eqs. 6, 7): clamping
+  // w^C = min(C_clamp / (M T D), 1) and the diffuse-VPL constraint
+  // w^D = min(C_D / D, 1). Infinity disables either.
+  float c_clamp = kInfinity;
+  float c_d = 1;
+};
+
+class VplExhaustive final : public Integrator {
+ public:
+  VplExhaustive(const Scene& scene, const VplSet& vpls, VplRenderSettings settings);
+  std::string name() const override { return "vpl-exhaustive"; }
+  Color RenderPixel(int x, int y, RenderCounters* counters) const override;
+
+  uint64_t pairs_evaluated() const { return pairs_.load(); }
+
+ private:
+  Color ShadeVps(const struct Vps& vps, RenderCounters* counters) const;
+
+  const Scene& scene_;
+  const VplSet& vpls_;
+  VplRenderSettings s_;
+  mutable std::atomic<uint64_t> pairs_{0};
+};
+
+}  // namespace bdlc

@@ -1,0 +1,48 @@
+// Virtual point lights: the vertices of light paths (pass 1 of VPL and
+// bidirectional lightcuts rendering, Walter et al. 2012 §1).
+//
+// A VPL is plain data — indices, no pointers — so a set of them can be
+// serialised and broadcast as one blob. Its contribution to a shading point
+// x is   M(ψ) · T · D(−ψ) · I   (ALGORITHM.md eq. 3), with ψ the direction
+// from x to the VPL, T = V/d² (V alone for VPLs at infinity), D the VPL's
+// directionality normalised to integrate to about 1, I its intensity.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "renderer/core/vec.h"
+
+namespace bdlc {
+
+enum class VplKind : uint8_t {
+  kSurface,    // scattering vertex: D from its BSDF and the direction light came from
+  kCosine,     // on a diffuse area emitter: D = max(0, cos θ) / π
+  kIsotropic,  // point light: D = 1 / 4π
+  kSpot,       // spot light `index`: D = falloff / 4π
+  kInfinite,   // directional or environment light: direction `n`, no distance term
+};
+
+struct Vpl {
+  Vec3 p;        // position (unused for kInfinite)
+  Vec3 n;        // shading normal (kSurface), emitter normal (kCosine), spot axis, or
+                 // unit direction toward the light (kInfinite)
+  Vec3 ng;       // geometric normal (kSurface, kCosine)
+  Vec3 s;        // shading tangent (kSurface): the frame is (s, n × s, n)
+  Vec3 wi;       // kSurface: unit direction toward where the light came from
+  Color I;       // intensity
+  Vec2 uv;       // kSurface: texture coordinates
+  uint32_t index = 0;  // kSurface: shape (for its BSDF); kSpot: light
+  float alpha_d = 1;   // kSurface: the normalisation of D (an albedo)
+  VplKind kind = VplKind::kSurface;
+};
+
+struct VplSet {
+  std::vector<Vpl> vpls;
+  uint64_t paths = 0;     // light paths traced (intensities are divided by it)
+  double i_avg = 0;       // mean luminance of the intensities (for C_clamp)
+  double seconds = 0;     // time of the pass
+  size_t bytes() const { return vpls.size() * sizeof(Vpl); }
+};
+
+}  // namespace bdlc

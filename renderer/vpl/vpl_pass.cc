@@ -1,0 +1,125 @@
+#include "renderer/vpl/vpl_pass.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include <tbb/parallel_for.h>
+
+#include "renderer/core/rng.h"
+#include "renderer/integrators/integrator.h"
+#include "renderer/materials/bsdf.h"
+
+namespace bdlc {
+namespace {
+
+VplKind KindOf(EmitterPattern p) {
+  switch (p) {
+    case EmitterPattern::kCosine: return VplKind::kCosine;
+    case EmitterPattern::kIsotropic: return VplKind::kIsotropic;
+    case EmitterPattern::kSpot: return VplKind::kSpot;
+    default: return VplKind::kInfinite;
+  }
+}
+
+// One light path; appends its VPLs (intensities not yet divided by the
+// number of paths).
+void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
+               std::vector<Vpl>* out) {
+  Sampler sampler(s.seed, kLightPathDomain, index, 0);
+  float pmf;
+  const Light* light = scene.SampleLight(sampler.Next1D(), &pmf);
+  if (!light || !(pmf > 0)) return;
+  Vec2 u_pos = sampler.Next2D(), u_dir = sampler.Next2D();
+  EmissionSample e = light->SampleLe(u_pos, u_dir);
+  if (!e.valid || e.weight.IsBlack()) return;
+
+  Vpl emitter;
+  emitter.kind = KindOf(e.pattern);
+  emitter.p = e.p;
+  emitter.n = e.n;
+  emitter.ng = e.n;
+  emitter.I = e.vpl_intensity / pmf;
+  if (emitter.kind == VplKind::kSpot) {
+    for (uint32_t i = 0; i < scene.lights().size(); ++i)
+      if (scene.lights()[i].get() == light) emitter.index = i;
+  }
+  out->push_back(emitter);
+
+  // Light vertex j (the emitter is 0) lights camera paths of j + 2 segments.
+  int max_vertex = s.max_depth < 0 ? 1 << 20 : s.max_depth - 2;
+  Color beta = e.weight / pmf;
+  Vec3 origin = emitter.kind == VplKind::kCosine ? OffsetRayOrigin(e.p, e.p_error, e.n, e.d) : e.p;
+  Ray ray{origin, e.d};
+  for (int vertex = 1; vertex <= max_vertex; ++vertex) {
+    std::optional<SurfaceHit> hit = scene.Intersect(ray);
+    if (!hit) break;
+    const Frame& frame = hit->frame;
+    Vec3 wi_world = -Normalize(ray.d);  // toward where the light came from
+    Vec3 wi = frame.ToLocal(wi_world);
+    if (Dot(wi_world, hit->ng) * wi.z <= 0) break;  // shading normal disagrees: no light
+    const Bsdf* bsdf = hit->bsdf;
+    BsdfContext ctx{hit->uv, Transport::kImportance};
+    if (bsdf->HasNonDelta()) {
+      float alpha = bsdf->Albedo(wi, ctx).Max();
+      if (alpha > 0) {
+        Vpl v;
+        v.kind = VplKind::kSurface;
+        v.p = hit->p;
+        v.n = frame.n;
+        v.ng = hit->ng;
+        v.s = frame.s;
+        v.wi = wi_world;
+        v.I = beta * alpha;
+        v.uv = hit->uv;
+        v.index = hit->shape;
+        v.alpha_d = alpha;
+        out->push_back(v);
+      }
+    }
+    if (vertex == max_vertex) break;
+    float u_lobe = sampler.Next1D();
+    std::optional<BsdfSample> bs = bsdf->Sample(wi, u_lobe, sampler.Next2D(), ctx);
+    if (!bs) break;
+    Vec3 wo_world = frame.ToWorld(bs->wi);
+    float cos_o_g = Dot(wo_world, hit->ng);
+    if (cos_o_g * bs->wi.z <= 0) break;
+    // Adjoint BSDF with shading normals (Veach 1997, eq. 5.19).
+    float correction = std::abs(wi.z * cos_o_g) / std::abs(Dot(wi_world, hit->ng) * bs->wi.z);
+    Color next = beta * bs->weight * correction;
+    // Russian roulette by the change of flux: surviving paths keep about the
+    // flux they had, so VPL intensities stay nearly equal.
+    float q = std::min(1.f, next.Max() / beta.Max());
+    if (!(q > 0) || !next.IsFinite() || sampler.Next1D() >= q) break;
+    beta = next / q;
+    ray = hit->SpawnRay(wo_world);
+  }
+}
+
+}  // namespace
+
+VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
+  auto start = std::chrono::steady_clock::now();
+  VplSet set;
+  if (scene.lights().empty()) return set;
+  std::vector<std::vector<Vpl>> per_path(s.batch);
+  while (set.vpls.size() < s.target_vpls) {
+    uint64_t first = set.paths;
+    tbb::parallel_for(0, s.batch, [&](int i) {
+      per_path[i].clear();
+      TracePath(scene, s, first + uint64_t(i), &per_path[i]);
+    });
+    for (const auto& v : per_path) set.vpls.insert(set.vpls.end(), v.begin(), v.end());
+    set.paths += uint64_t(s.batch);
+  }
+  double sum = 0;
+  float inv = 1.f / float(set.paths);
+  for (Vpl& v : set.vpls) {
+    v.I *= inv;
+    sum += v.I.Luminance();
+  }
+  set.i_avg = set.vpls.empty() ? 0 : sum / double(set.vpls.size());
+  set.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return set;
+}
+
+}  // namespace bdlc

@@ -1,0 +1,27 @@
+// Pass 1: trace light paths from the scene's lights and keep every non-delta
+// vertex as a VPL, including the vertex on the light itself.
+//
+// Deterministic: path i draws its random numbers from (seed, path i) only,
+// and paths are traced in fixed batches whose VPLs are appended in path
+// order, so the set is the same for any thread count.
+#pragma once
+
+#include <cstdint>
+
+#include "renderer/scene/scene.h"
+#include "renderer/vpl/vpl.h"
+
+namespace bdlc {
+
+struct VplPassSettings {
+  uint64_t target_vpls = 100000;  // stop after the batch that reaches this count
+  uint64_t seed = 0;
+  // Mitsuba semantics for the complete paths VPLs create: a VPL at light
+  // vertex j lights camera paths of j + 2 segments, so j ≤ max_depth − 2.
+  int max_depth = -1;
+  int batch = 4096;  // paths per batch (part of the result: fixed, not tuned per machine)
+};
+
+VplSet TraceVpls(const Scene& scene, const VplPassSettings& settings);
+
+}  // namespace bdlc

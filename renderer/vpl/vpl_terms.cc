@@ -1,0 +1,70 @@
+#include "renderer/vpl/vpl_terms.h"
+
+#include <cmath>
+
+#include "renderer/lights/delta_lights.h"
+#include "renderer/materials/bsdf.h"
+
+namespace bdlc {
+
+Color VplDirectionality(const Scene& scene, const Vpl& v, const Vec3& w) {
+  switch (v.kind) {
+    case VplKind::kCosine:
+      return Color(std::max(0.f, Dot(v.n, w)) * kInvPi);
+    case VplKind::kIsotropic:
+      return Color(kInv4Pi);
+    case VplKind::kSpot: {
+      const auto* spot = static_cast<const SpotLight*>(scene.lights()[v.index].get());
+      return Color(spot->Falloff(spot->frame().ToLocal(w)) * kInv4Pi);
+    }
+    case VplKind::kInfinite:
+      return Color(1.f);
+    case VplKind::kSurface:
+      break;
+  }
+  Frame f(v.s, Cross(v.n, v.s), v.n);
+  Vec3 wi = f.ToLocal(v.wi), wo = f.ToLocal(w);
+  float cos_g = Dot(w, v.ng);
+  if (cos_g * wo.z <= 0) return {};
+  const Bsdf& bsdf = *scene.shapes()[v.index].bsdf;
+  // Importance transport: light arrives from wi and leaves toward w. With
+  // the adjoint shading-normal correction of Veach (eq. 5.19).
+  Color f_cos = bsdf.Eval(wi, wo, BsdfContext{v.uv, Transport::kImportance});
+  if (f_cos.IsBlack()) return {};
+  float correction = std::abs(wi.z * cos_g) / std::abs(Dot(v.wi, v.ng) * wo.z);
+  return f_cos * (correction / v.alpha_d);
+}
+
+PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl) {
+  PairTerms t;
+  const SurfaceHit& x = vps.hit;
+  Vec3 psi;
+  if (vpl.kind == VplKind::kInfinite) {
+    psi = vpl.n;
+    t.T = 1;
+    t.shadow = x.SpawnRay(psi);
+  } else {
+    Vec3 d = vpl.p - x.p;
+    float d2 = LengthSquared(d);
+    if (!(d2 > 0)) return t;
+    psi = d / std::sqrt(d2);
+    t.T = 1 / d2;
+    if (!std::isfinite(t.T)) return t;
+    // Push the VPL end off its surface toward x so the segment stops short of it.
+    float e = 64 * 0x1p-24f * std::max(std::abs(vpl.p.x), std::max(std::abs(vpl.p.y), std::abs(vpl.p.z)));
+    Vec3 end = vpl.kind == VplKind::kSurface || vpl.kind == VplKind::kCosine
+                   ? OffsetRayOrigin(vpl.p, Vec3(e), vpl.ng, -psi)
+                   : vpl.p;
+    t.shadow = x.SpawnRayTo(end);
+  }
+  Vec3 psi_local = x.frame.ToLocal(psi);
+  if (Dot(psi, x.ng) * psi_local.z <= 0) return t;
+  t.M = x.bsdf->Eval(vps.wo, psi_local, BsdfContext{x.uv, Transport::kRadiance}) / vps.alpha_m;
+  if (t.M.IsBlack()) return t;
+  t.D = VplDirectionality(scene, vpl, -psi);
+  if (t.D.IsBlack()) return t;
+  t.valid = true;
+  return t;
+}
+
+}  // namespace bdlc

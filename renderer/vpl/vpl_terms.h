@@ -1,0 +1,35 @@
+// The factors of one VPS–VPL pair (ALGORITHM.md eq. 3): material M at the
+// sensor point, transit T, directionality D and intensity I of the VPL.
+#pragma once
+
+#include "renderer/scene/scene.h"
+#include "renderer/vpl/vpl.h"
+
+namespace bdlc {
+
+// A virtual point sensor: a shading point on an eye path. For standard VPL
+// rendering it is the first non-delta hit of an eye ray.
+struct Vps {
+  SurfaceHit hit;
+  Vec3 wo;       // local direction toward the previous eye vertex
+  Color S;       // strength: eye throughput × α_M, divided by the eye paths per pixel
+  float alpha_m; // normalisation of M (an albedo)
+};
+
+struct PairTerms {
+  Color M;        // f_x(wo, ψ) |cos| / α_M
+  float T = 0;    // 1/d² (1 for VPLs at infinity), visibility not included
+  Color D;        // the VPL's directionality toward x
+  Ray shadow;     // segment to test for visibility
+  bool valid = false;  // false: the pair contributes nothing (back-facing, ...)
+};
+
+// Factors of the pair without visibility. Never NaN: coincident points
+// give valid = false, and d² is floored relative to the scene's size only
+// through clamping, by the caller.
+PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl);
+
+// D of a VPL toward unit direction `w` (from the VPL outward).
+Color VplDirectionality(const Scene& scene, const Vpl& vpl, const Vec3& w);
+
+}  // namespace bdlc

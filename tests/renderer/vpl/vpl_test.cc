@@ -1,0 +1,111 @@
+// Pass 1 (light tracing to VPLs) and the exhaustive VPL sum.
+#include <cstring>
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "renderer/image/metrics.h"
+#include "renderer/integrators/vpl_exhaustive.h"
+#include "renderer/render/render_image.h"
+#include "renderer/vpl/vpl_pass.h"
+#include "tests/support/test_scenes.h"
+
+namespace bdlc {
+namespace {
+
+std::unique_ptr<Scene> ClosedSphere() {
+  return test::LoadXml(test::SceneXml(R"(
+    <emitter type="point"><point name="position" x="0" y="0" z="0"/>
+      <rgb name="intensity" value="3.14159265"/></emitter>
+    <shape type="sphere"><boolean name="flip_normals" value="true"/>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>)",
+                                      4, 4, R"(<lookat origin="0.2,0.1,0.3" target="0,0,-1" up="0,1,0"/>)",
+                                      90, R"(<float name="near_clip" value="0.001"/>)"));
+}
+
+TEST(VplPass, SameVplsForAnyThreadCount) {
+  auto scene = MakeBuiltinScene();
+  scene->Finalize();
+  VplPassSettings s{.target_vpls = 20000, .seed = 3};
+  VplSet a, b;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    a = TraceVpls(*scene, s);
+  }
+  {
+    tbb::global_control two(tbb::global_control::max_allowed_parallelism, 2);
+    b = TraceVpls(*scene, s);
+  }
+  ASSERT_GE(a.vpls.size(), 20000u);
+  ASSERT_EQ(a.vpls.size(), b.vpls.size());
+  EXPECT_EQ(a.paths, b.paths);
+  EXPECT_EQ(std::memcmp(a.vpls.data(), b.vpls.data(), a.bytes()), 0);
+  for (const Vpl& v : a.vpls) {
+    ASSERT_TRUE(v.I.IsFinite());
+    ASSERT_GT(v.I.Max(), 0);
+  }
+  VplSet c = TraceVpls(*scene, {.target_vpls = 20000, .seed = 4});
+  EXPECT_NE(std::memcmp(a.vpls.data(), c.vpls.data(), std::min(a.bytes(), c.bytes())), 0);
+}
+
+TEST(VplPass, IntensitiesAreNearlyEqualOnDiffuseSurfaces) {
+  // Russian roulette by the change of flux keeps a path's flux constant on
+  // grey diffuse surfaces: all surface VPLs of the sphere share one intensity.
+  auto scene = ClosedSphere();
+  VplSet set = TraceVpls(*scene, {.target_vpls = 5000, .seed = 1});
+  float first = -1;
+  for (const Vpl& v : set.vpls) {
+    if (v.kind != VplKind::kSurface) continue;
+    if (first < 0) first = v.I.g;
+    EXPECT_NEAR(v.I.g, first, 1e-4f * first);
+  }
+  EXPECT_GT(first, 0);
+}
+
+TEST(VplExhaustive, ClosedSphereOracleIsOne) {
+  // Inside a diffuse sphere every pair has M T D = 1/(4π²): the estimate is
+  // 1/2 (direct, exact) + 1/2 · K/2, K the mean number of surface VPLs per
+  // light path (geometric with mean 2, variance 2).
+  auto scene = ClosedSphere();
+  VplSet set = TraceVpls(*scene, {.target_vpls = 30000, .seed = 5});
+  VplExhaustive vpl(*scene, set, {.eye_paths = 1, .seed = 1, .c_clamp = kInfinity, .c_d = kInfinity});
+  Image img = RenderImage(vpl, 4, 4, 4, 0, nullptr);
+  double sigma = 0.25 * std::sqrt(2.0 / double(set.paths));
+  for (const Color& c : img.pixels) {
+    EXPECT_NEAR(c.r, 1.0, 4 * sigma + 1e-4);
+    EXPECT_NEAR(c.g, c.r, 1e-5);
+  }
+  EXPECT_GT(vpl.pairs_evaluated(), 16u * 30000u - 1);
+}
+
+std::unique_ptr<Scene> DiffuseBox() {
+  return test::LoadXml(test::SceneXml(R"(
+    <shape type="cube"><boolean name="flip_normals" value="true"/>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.7, 0.6, 0.5"/></bsdf></shape>
+    <shape type="sphere"><point name="center" x="0.3" y="-0.5" z="-0.2"/><float name="radius" value="0.4"/>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.3, 0.6, 0.3"/></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="0.25"/>
+      <rotate x="1" angle="90"/><translate y="0.98"/></transform>
+      <emitter type="area"><rgb name="radiance" value="10"/></emitter></shape>)",
+                                      32, 32, R"(<lookat origin="0,0,0.95" target="0,0,-1" up="0,1,0"/>)",
+                                      80));
+}
+
+TEST(VplExhaustive, DirectLightFromEmitterVplsMatchesPathTracing) {
+  // Direct light only (max depth 2): VPLs sit on the area light, and the
+  // pairs form an unbiased estimate of direct illumination (no clamping).
+  auto scene = DiffuseBox();
+  VplSet set = TraceVpls(*scene, {.target_vpls = 2000, .seed = 4, .max_depth = 2});
+  for (const Vpl& v : set.vpls) ASSERT_EQ(v.kind, VplKind::kCosine);
+  VplExhaustive vpl(*scene, set,
+                    {.eye_paths = 4, .seed = 1, .max_depth = 2, .c_clamp = kInfinity, .c_d = kInfinity});
+  Image a = RenderImage(vpl, 32, 32, 8, 0, nullptr);
+  Image b = test::RenderPt(*scene, {.spp = 512, .max_depth = 2, .rr_depth = 5, .seed = 3});
+  ASSERT_EQ(CountNonFinite(a), 0u);
+  ImageMetrics m = CompareImages(a, b);
+  EXPECT_NEAR(m.energy_ratio, 1.0, 0.02);
+  EXPECT_LT(m.rel_mse, 0.01);
+}
+
+}  // namespace
+}  // namespace bdlc

@@ -37,6 +37,8 @@ add_library(bdlc_renderer
   image/metrics.cc
   integrators/path_tracer.cc
   integrators/vpl_exhaustive.cc
+  lightcuts/light_tree.cc
+  lightcuts/light_data_blob.cc
   vpl/vpl_pass.cc
   vpl/vpl_terms.cc
   render/tile.cc

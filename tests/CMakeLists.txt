@@ -44,3 +44,4 @@ bdlc_test(reference_image_test SOURCES renderer/integrators/reference_image_test
 bdlc_test(light_test SOURCES renderer/lights/light_test.cc)
 bdlc_test(camera_test SOURCES renderer/camera/camera_test.cc)
 bdlc_test(vpl_test SOURCES renderer/vpl/vpl_test.cc)
+bdlc_test(light_tree_test SOURCES renderer/lightcuts/light_tree_test.cc)

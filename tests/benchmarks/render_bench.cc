@@ -9,9 +9,11 @@
 
 #include "renderer/core/rng.h"
 #include "renderer/integrators/path_tracer.h"
+#include "renderer/lightcuts/light_tree.h"
 #include "renderer/lights/area_light.h"
 #include "renderer/render/render_image.h"
 #include "renderer/scene/loader/scene_loader.h"
+#include "renderer/vpl/vpl_pass.h"
 
 namespace bdlc {
 namespace {
@@ -97,6 +99,31 @@ void BM_PathTracingImageAllThreads(benchmark::State& state) {
   state.SetLabel("samples/s");
 }
 BENCHMARK(BM_PathTracingImageAllThreads)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Pass 1: light paths to VPLs on all threads (VPLs/s).
+void BM_VplPass(benchmark::State& state) {
+  const Scene& scene = Builtin();
+  uint64_t n = uint64_t(state.range(0));
+  size_t made = 0;
+  for (auto _ : state) made += TraceVpls(scene, {.target_vpls = n, .seed = 1}).vpls.size();
+  state.SetItemsProcessed(int64_t(made));
+  state.SetLabel("VPLs/s");
+}
+BENCHMARK(BM_VplPass)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Light tree build, one thread (VPLs/s); O(n log n).
+void BM_LightTreeBuild(benchmark::State& state) {
+  VplSet set = TraceVpls(Builtin(), {.target_vpls = uint64_t(state.range(0)), .seed = 1});
+  for (auto _ : state) {
+    LightTree tree(set.vpls);
+    benchmark::DoNotOptimize(tree.nodes().data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations() * set.vpls.size()));
+  state.counters["bytes_per_vpl"] =
+      double(set.bytes() + LightTree(set.vpls).bytes()) / double(set.vpls.size());
+  state.SetLabel("VPLs/s");
+}
+BENCHMARK(BM_LightTreeBuild)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace bdlc

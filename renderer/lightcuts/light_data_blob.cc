@@ -1,0 +1,137 @@
+#include "renderer/lightcuts/light_data_blob.h"
+
+#include <bit>
+#include <cstring>
+#include <type_traits>
+
+#include <zlib.h>
+
+#include "renderer/core/error.h"
+
+namespace bdlc {
+namespace {
+
+constexpr char kMagic[8] = {'B', 'D', 'L', 'C', 'V', 'P', 'L', 'S'};
+
+class Writer {
+ public:
+  template <typename T>
+  void Put(T v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));  // little-endian hosts only (checked at build time)
+    out.append(b, sizeof(T));
+  }
+  void Put(const Vec3& v) { Put(v.x), Put(v.y), Put(v.z); }
+  void Put(const Color& c) { Put(c.r), Put(c.g), Put(c.b); }
+  void Put(const Vec2& v) { Put(v.x), Put(v.y); }
+  std::string out;
+};
+
+class Reader {
+ public:
+  Reader(const std::string& s, size_t end) : s_(s), end_(end) {}
+  template <typename T>
+  T Get() {
+    if (pos_ + sizeof(T) > end_) ThrowInputError("light data", "truncated at byte {}", pos_);
+    T v;
+    std::memcpy(&v, s_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return v;
+  }
+  Vec3 GetVec3() {
+    float x = Get<float>(), y = Get<float>();
+    return Vec3(x, y, Get<float>());
+  }
+  Color GetColor() {
+    float r = Get<float>(), g = Get<float>();
+    return Color(r, g, Get<float>());
+  }
+  Vec2 GetVec2() {
+    float x = Get<float>();
+    return Vec2(x, Get<float>());
+  }
+  size_t pos() const { return pos_; }
+
+ private:
+  const std::string& s_;
+  size_t end_, pos_ = 0;
+};
+
+static_assert(std::endian::native == std::endian::little, "the blob format is little-endian");
+
+}  // namespace
+
+std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
+  Writer w;
+  w.out.append(kMagic, sizeof kMagic);
+  w.Put(kLightDataVersion);
+  w.Put(uint64_t(set.vpls.size()));
+  w.Put(uint64_t(tree.nodes().size()));
+  w.Put(set.paths);
+  w.Put(set.i_avg);
+  w.Put(tree.finite_root());
+  w.Put(tree.infinite_root());
+  for (const Vpl& v : set.vpls) {
+    w.Put(v.p), w.Put(v.n), w.Put(v.ng), w.Put(v.s), w.Put(v.wi), w.Put(v.I), w.Put(v.uv);
+    w.Put(v.index), w.Put(v.alpha_d), w.Put(uint8_t(v.kind));
+  }
+  for (const LightNode& n : tree.nodes()) {
+    w.Put(n.lo), w.Put(n.hi), w.Put(n.I);
+    w.Put(n.left), w.Put(n.right), w.Put(n.vpl), w.Put(n.rep), w.Put(n.count);
+    w.Put(n.leaf), w.Put(n.infinite);
+  }
+  uint32_t crc = uint32_t(crc32(0, reinterpret_cast<const Bytef*>(w.out.data()), uInt(w.out.size())));
+  w.Put(crc);
+  return std::move(w.out);
+}
+
+void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree) {
+  if (blob.size() < sizeof kMagic + 4 || std::memcmp(blob.data(), kMagic, sizeof kMagic) != 0)
+    ThrowInputError("light data", "not a bdlc light-data blob");
+  size_t body = blob.size() - 4;
+  uint32_t stored;
+  std::memcpy(&stored, blob.data() + body, 4);
+  uint32_t crc = uint32_t(crc32(0, reinterpret_cast<const Bytef*>(blob.data()), uInt(body)));
+  if (crc != stored) ThrowInputError("light data", "checksum mismatch (corrupted transfer?)");
+  Reader r(blob, body);
+  r.Get<uint64_t>();  // magic, checked above
+  uint32_t version = r.Get<uint32_t>();
+  if (version != kLightDataVersion)
+    ThrowInputError("light data", "version {} but this build reads {}", version, kLightDataVersion);
+  uint64_t nv = r.Get<uint64_t>(), nn = r.Get<uint64_t>();
+  constexpr size_t kVplBytes = 6 * 12 + 8 + 4 + 4 + 1, kNodeBytes = 3 * 12 + 5 * 4 + 2;
+  if (nv > body / kVplBytes || nn > body / kNodeBytes || nv * kVplBytes + nn * kNodeBytes > body)
+    ThrowInputError("light data", "claims {} VPLs and {} nodes, more than its {} bytes", nv, nn, body);
+  set->paths = r.Get<uint64_t>();
+  set->i_avg = r.Get<double>();
+  uint32_t finite_root = r.Get<uint32_t>(), infinite_root = r.Get<uint32_t>();
+  set->vpls.resize(nv);
+  for (Vpl& v : set->vpls) {
+    v.p = r.GetVec3(), v.n = r.GetVec3(), v.ng = r.GetVec3(), v.s = r.GetVec3();
+    v.wi = r.GetVec3(), v.I = r.GetColor(), v.uv = r.GetVec2();
+    v.index = r.Get<uint32_t>(), v.alpha_d = r.Get<float>();
+    uint8_t kind = r.Get<uint8_t>();
+    if (kind > uint8_t(VplKind::kInfinite)) ThrowInputError("light data", "bad VPL kind {}", kind);
+    v.kind = VplKind(kind);
+  }
+  std::vector<LightNode> nodes(nn);
+  for (uint64_t i = 0; i < nn; ++i) {
+    LightNode& n = nodes[i];
+    n.lo = r.GetVec3(), n.hi = r.GetVec3(), n.I = r.GetColor();
+    n.left = r.Get<uint32_t>(), n.right = r.Get<uint32_t>(), n.vpl = r.Get<uint32_t>();
+    n.rep = r.Get<uint32_t>(), n.count = r.Get<uint32_t>();
+    n.leaf = r.Get<uint8_t>(), n.infinite = r.Get<uint8_t>();
+    // Children come after their parent (as Build lays them out): no cycles.
+    bool bad = n.leaf ? (n.vpl >= nv)
+                      : (n.left >= nn || n.right >= nn || n.left <= i || n.right <= i);
+    if (bad || n.rep >= nv) ThrowInputError("light data", "node refers outside the data");
+  }
+  if ((finite_root != LightTree::kNone && finite_root >= nn) ||
+      (infinite_root != LightTree::kNone && infinite_root >= nn))
+    ThrowInputError("light data", "root index outside the tree");
+  if (r.pos() != body) ThrowInputError("light data", "{} trailing bytes", body - r.pos());
+  *tree = LightTree::FromNodes(std::move(nodes), finite_root, infinite_root);
+}
+
+}  // namespace bdlc

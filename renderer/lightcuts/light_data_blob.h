@@ -1,0 +1,20 @@
+// The frame's light data — VPLs and light tree — as one versioned byte
+// string with a checksum, for broadcasting to workers and caching by digest.
+// Field by field, little-endian: the same data always gives the same bytes
+// (no struct padding), whatever the compiler.
+#pragma once
+
+#include <string>
+
+#include "renderer/lightcuts/light_tree.h"
+#include "renderer/vpl/vpl.h"
+
+namespace bdlc {
+
+constexpr uint32_t kLightDataVersion = 1;
+
+std::string SerializeLightData(const VplSet& vpls, const LightTree& tree);
+// Throws InputError naming what is wrong (magic, version, size, checksum).
+void DeserializeLightData(const std::string& blob, VplSet* vpls, LightTree* tree);
+
+}  // namespace bdlc

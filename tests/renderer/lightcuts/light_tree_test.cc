@@ -1,0 +1,140 @@
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "renderer/core/error.h"
+#include "renderer/lightcuts/light_data_blob.h"
+#include "renderer/lightcuts/light_tree.h"
+#include "renderer/vpl/vpl_pass.h"
+#include "renderer/scene/loader/scene_loader.h"
+#include "tests/support/chi_square.h"
+
+namespace bdlc {
+namespace {
+
+VplSet BuiltinVpls(uint64_t n) {
+  static std::unique_ptr<Scene> scene = [] {
+    auto s = MakeBuiltinScene();
+    s->Finalize();
+    return s;
+  }();
+  return TraceVpls(*scene, {.target_vpls = n, .seed = 7});
+}
+
+// Checks the subtree below `node`; returns its VPLs.
+void Check(const LightTree& t, const std::vector<Vpl>& vpls, uint32_t node, std::vector<int>* seen) {
+  const LightNode& n = t.nodes()[node];
+  if (n.leaf) {
+    ASSERT_LT(n.vpl, vpls.size());
+    (*seen)[n.vpl]++;
+    EXPECT_EQ(n.I, vpls[n.vpl].I);
+    EXPECT_EQ(n.rep, n.vpl);
+    return;
+  }
+  const LightNode& l = t.nodes()[n.left];
+  const LightNode& r = t.nodes()[n.right];
+  EXPECT_EQ(n.count, l.count + r.count);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(n.I[c], l.I[c] + r.I[c], 1e-5f * n.I[c]);
+    EXPECT_LE(n.lo[c], std::min(l.lo[c], r.lo[c]));
+    EXPECT_GE(n.hi[c], std::max(l.hi[c], r.hi[c]));
+  }
+  Check(t, vpls, n.left, seen);
+  Check(t, vpls, n.right, seen);
+}
+
+TEST(LightTree, EveryVplInExactlyOneLeafWithConsistentBounds) {
+  VplSet set = BuiltinVpls(5000);
+  LightTree tree(set.vpls);
+  ASSERT_NE(tree.finite_root(), LightTree::kNone);
+  EXPECT_EQ(tree.infinite_root(), LightTree::kNone);
+  EXPECT_EQ(tree.nodes().size(), 2 * set.vpls.size() - 1);
+  std::vector<int> seen(set.vpls.size(), 0);
+  Check(tree, set.vpls, tree.finite_root(), &seen);
+  for (int s : seen) ASSERT_EQ(s, 1);
+  for (const Vpl& v : set.vpls) {
+    const LightNode& root = tree.nodes()[tree.finite_root()];
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_GE(v.p[c], root.lo[c]);
+      EXPECT_LE(v.p[c], root.hi[c]);
+    }
+  }
+}
+
+TEST(LightTree, RepresentativesAreDrawnInProportionToIntensity) {
+  // A node over 8 VPLs with very different intensities: over 40000 sets,
+  // each VPL is the representative with probability I / I_node.
+  std::vector<Vpl> vpls(8);
+  for (int i = 0; i < 8; ++i) {
+    vpls[i].kind = VplKind::kIsotropic;
+    vpls[i].p = Vec3(float(i), 0, 0);
+    vpls[i].I = Color(float(1 + i * i));
+  }
+  LightTree tree(vpls);
+  uint32_t root = tree.finite_root();
+  std::vector<double> count(8, 0);
+  constexpr int kSets = 40000;
+  for (uint32_t s = 0; s < kSets; ++s) count[tree.Representative(root, s)]++;
+  double total = 0, chi2 = 0;
+  for (const Vpl& v : vpls) total += v.I.Luminance();
+  for (int i = 0; i < 8; ++i) {
+    double e = kSets * vpls[i].I.Luminance() / total;
+    chi2 += (count[i] - e) * (count[i] - e) / e;
+  }
+  EXPECT_GT(test::ChiSquarePValue(chi2, 7), 1e-3) << "chi2 " << chi2;
+  // A child's representative is its parent's whenever the descent passes
+  // through it.
+  const LightNode& r = tree.nodes()[root];
+  for (uint32_t s = 0; s < 200; ++s) {
+    uint32_t rep = tree.Representative(root, s);
+    bool in_left = false;
+    std::vector<uint32_t> stack = {r.left};
+    while (!stack.empty()) {
+      const LightNode& n = tree.nodes()[stack.back()];
+      stack.pop_back();
+      if (n.leaf) in_left |= n.vpl == rep;
+      else stack.insert(stack.end(), {n.left, n.right});
+    }
+    EXPECT_EQ(tree.Representative(in_left ? r.left : r.right, s), rep);
+  }
+}
+
+TEST(LightTree, InfiniteVplsGetTheirOwnSubtree) {
+  std::vector<Vpl> vpls(3);
+  vpls[0].kind = VplKind::kInfinite;
+  vpls[0].n = Vec3(0, 0, 1);
+  vpls[0].I = Color(1.f);
+  vpls[1] = vpls[0];
+  vpls[1].n = Vec3(1, 0, 0);
+  vpls[2].kind = VplKind::kIsotropic;
+  vpls[2].I = Color(2.f);
+  LightTree tree(vpls);
+  ASSERT_NE(tree.infinite_root(), LightTree::kNone);
+  EXPECT_EQ(tree.nodes()[tree.infinite_root()].count, 2u);
+  EXPECT_TRUE(tree.nodes()[tree.infinite_root()].infinite);
+  EXPECT_EQ(tree.nodes()[tree.finite_root()].count, 1u);
+}
+
+TEST(LightDataBlob, RoundTripsAndRejectsCorruption) {
+  VplSet set = BuiltinVpls(3000);
+  LightTree tree(set.vpls);
+  std::string blob = SerializeLightData(set, tree);
+  EXPECT_EQ(blob, SerializeLightData(set, tree)) << "same data, same bytes";
+  VplSet back;
+  LightTree back_tree;
+  DeserializeLightData(blob, &back, &back_tree);
+  ASSERT_EQ(back.vpls.size(), set.vpls.size());
+  EXPECT_EQ(back.paths, set.paths);
+  EXPECT_EQ(SerializeLightData(back, back_tree), blob);
+  std::string bad = blob;
+  bad[bad.size() / 2] ^= 0x10;
+  EXPECT_THROW(DeserializeLightData(bad, &back, &back_tree), InputError);
+  EXPECT_THROW(DeserializeLightData(blob.substr(0, 100), &back, &back_tree), InputError);
+  EXPECT_THROW(DeserializeLightData("not a blob", &back, &back_tree), InputError);
+  RecordProperty("bytes_per_vpl", std::to_string(double(blob.size()) / set.vpls.size()));
+  // Memory: VPL + tree nodes per VPL, far below the 256-byte budget.
+  EXPECT_LT(double(set.bytes() + tree.bytes()) / set.vpls.size(), 256.0);
+}
+
+}  // namespace
+}  // namespace bdlc

@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # Shared test helpers (chi-square, scene snippets).
-add_library(bdlc_test_support support/chi_square.cc)
+add_library(bdlc_test_support support/chi_square.cc support/bsdf_cases.cc)
 target_link_libraries(bdlc_test_support PUBLIC bdlc::renderer GTest::gtest)
 
 # bdlc_test(NAME SOURCES... [LABELS label...]): one gtest executable; its
@@ -45,3 +45,4 @@ bdlc_test(light_test SOURCES renderer/lights/light_test.cc)
 bdlc_test(camera_test SOURCES renderer/camera/camera_test.cc)
 bdlc_test(vpl_test SOURCES renderer/vpl/vpl_test.cc)
 bdlc_test(light_tree_test SOURCES renderer/lightcuts/light_tree_test.cc)
+bdlc_test(cone_bound_test SOURCES renderer/materials/cone_bound_test.cc)

@@ -70,6 +70,15 @@ class Bsdf {
   // and light-path intensities); need not be exact.
   virtual Color Albedo(const Vec3& wo, const BsdfContext& ctx) const = 0;
 
+  // Upper bound of max over channels of Eval(wo, wi) for every wi within
+  // `half` radians of the unit `axis` (local frame). Conservative, never an
+  // estimate; infinity when the BSDF cannot bound itself. Lightcuts' M and
+  // D bounds are built from it.
+  virtual float MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+                                const BsdfContext& ctx) const {
+    return kInfinity;
+  }
+
  protected:
   // The sample for a direction a non-delta lobe chose: pdf from Pdf(),
   // weight Eval()/pdf; nullopt when it carries nothing or is not finite.
@@ -92,6 +101,9 @@ class DeltaBsdf : public Bsdf {
   using Bsdf::Bsdf;
   Color Eval(const Vec3&, const Vec3&, const BsdfContext&) const final { return {}; }
   float Pdf(const Vec3&, const Vec3&, const BsdfContext&) const final { return 0; }
+  float MaxEvalOverCone(const Vec3&, const Vec3&, float, const BsdfContext&) const final {
+    return 0;
+  }
 };
 
 }  // namespace bdlc

@@ -58,3 +58,20 @@ Color RoughConductor::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
 }
 
 }  // namespace bdlc
+
+#include "renderer/materials/cone_bound.h"
+
+namespace bdlc {
+
+float RoughConductor::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+                                      const BsdfContext& ctx) const {
+  if (wo.z <= 0) return 0;
+  Cone c{axis, half};
+  if (MaxCosTo(c, Vec3(0, 0, 1)) == 0) return 0;  // the whole cone is below the horizon
+  Cone h;
+  if (!HalfVectorCone(wo, c, &h)) return kInfinity;
+  // F G ≤ 1: Eval ≤ ks D(h) / (4 cosθo).
+  return ks_->Eval(ctx.uv).Max() * MaxDBeyond(mf_, MinAngleTo(h, Vec3(0, 0, 1))) / (4 * wo.z);
+}
+
+}  // namespace bdlc

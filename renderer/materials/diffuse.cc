@@ -1,5 +1,6 @@
 #include "renderer/materials/diffuse.h"
 
+#include "renderer/materials/cone_bound.h"
 #include "renderer/sampling/warp.h"
 
 namespace bdlc {
@@ -27,6 +28,16 @@ std::optional<BsdfSample> Diffuse::Sample(const Vec3& wo, float, Vec2 u,
 
 Color Diffuse::Albedo(const Vec3&, const BsdfContext& ctx) const {
   return reflectance_->Eval(ctx.uv);
+}
+
+}  // namespace bdlc
+
+namespace bdlc {
+
+float Diffuse::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+                               const BsdfContext& ctx) const {
+  if (wo.z <= 0) return 0;
+  return reflectance_->Eval(ctx.uv).Max() * kInvPi * MaxCosTo({axis, half}, Vec3(0, 0, 1));
 }
 
 }  // namespace bdlc

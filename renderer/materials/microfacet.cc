@@ -88,3 +88,19 @@ float Microfacet::Pdf(const Vec3& wo, const Vec3& m) const {
 }
 
 }  // namespace bdlc
+
+#include "renderer/materials/cone_bound.h"
+
+namespace bdlc {
+
+float MaxDBeyond(const Microfacet& mf, float theta_min) {
+  if (theta_min >= 0.5f * kPi) return 0;
+  float a_max = std::max(mf.alpha_u(), mf.alpha_v());
+  float norm = 1 / (kPi * mf.alpha_u() * mf.alpha_v());
+  if (mf.type() == MicrofacetType::kBeckmann) return norm * MaxGaussianLobeOverCos4(theta_min, a_max);
+  // GGX: 1 / (π αu αv cos⁴θ (1 + tan²θ · A)²), A ≥ 1/α_max²: decreasing in θ.
+  float c2 = Sqr(std::cos(theta_min)), t2 = Sqr(std::tan(theta_min));
+  return norm / (c2 * c2 * Sqr(1 + t2 / (a_max * a_max)));
+}
+
+}  // namespace bdlc

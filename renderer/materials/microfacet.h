@@ -42,3 +42,12 @@ class Microfacet {
 };
 
 }  // namespace bdlc
+
+namespace bdlc {
+
+// Upper bound of D(m) over microfacet normals at least `theta_min` from the
+// normal: D decreases with θ for GGX (any α) and for Beckmann with α ≤ 1/√2;
+// beyond, the Beckmann bound uses the maximum of its θ profile.
+float MaxDBeyond(const Microfacet& mf, float theta_min);
+
+}  // namespace bdlc

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "renderer/materials/cone_bound.h"
 #include "renderer/sampling/warp.h"
 
 namespace bdlc {
@@ -20,7 +21,9 @@ float Phong::SpecularProbability(const BsdfContext& ctx) const {
 Color Phong::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
   if (wo.z <= 0 || wi.z <= 0) return {};
   Color result = kd_->Eval(ctx.uv) * kInvPi;
-  float cos_alpha = Dot(Reflect(wo, Vec3(0, 0, 1)), wi);
+  // Clamped: rounding can put the dot of unit vectors above 1, which n = 1e4
+  // would amplify by 0.1 %.
+  float cos_alpha = std::min(1.f, Dot(Reflect(wo, Vec3(0, 0, 1)), wi));
   if (cos_alpha > 0)
     result += ks_->Eval(ctx.uv) * ((n_ + 2) * kInv2Pi * std::pow(cos_alpha, n_));
   return result * wi.z;
@@ -29,7 +32,7 @@ Color Phong::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const 
 float Phong::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
   if (wo.z <= 0 || wi.z <= 0) return 0;
   float ps = SpecularProbability(ctx);
-  float cos_alpha = Dot(Reflect(wo, Vec3(0, 0, 1)), wi);
+  float cos_alpha = std::min(1.f, Dot(Reflect(wo, Vec3(0, 0, 1)), wi));
   float spec = cos_alpha > 0 ? (n_ + 1) * kInv2Pi * std::pow(cos_alpha, n_) : 0.f;
   return ps * spec + (1 - ps) * wi.z * kInvPi;
 }
@@ -54,6 +57,21 @@ std::optional<BsdfSample> Phong::Sample(const Vec3& wo, float u_lobe, Vec2 u,
 
 Color Phong::Albedo(const Vec3&, const BsdfContext& ctx) const {
   return kd_->Eval(ctx.uv) + ks_->Eval(ctx.uv);
+}
+
+}  // namespace bdlc
+
+namespace bdlc {
+
+float Phong::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+                             const BsdfContext& ctx) const {
+  if (wo.z <= 0) return 0;
+  Cone c{axis, half};
+  float cos_i = MaxCosTo(c, Vec3(0, 0, 1));
+  if (cos_i == 0) return 0;
+  float cos_alpha = MaxCosTo(c, Reflect(wo, Vec3(0, 0, 1)));
+  float spec = cos_alpha > 0 ? (n_ + 2) * kInv2Pi * std::pow(cos_alpha, n_) : 0.f;
+  return (kd_->Eval(ctx.uv).Max() * kInvPi + ks_->Eval(ctx.uv).Max() * spec) * cos_i;
 }
 
 }  // namespace bdlc

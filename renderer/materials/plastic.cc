@@ -1,6 +1,7 @@
 #include "renderer/materials/plastic.h"
 
 #include "renderer/materials/fresnel.h"
+#include "renderer/materials/cone_bound.h"
 #include "renderer/sampling/warp.h"
 
 namespace bdlc {
@@ -68,6 +69,33 @@ std::optional<BsdfSample> Plastic::Sample(const Vec3& wo, float u_lobe, Vec2 u,
 Color Plastic::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
   float f = FresnelDielectric(std::max(wo.z, 0.f), p_.eta);
   return p_.specular->Eval(ctx.uv) * f + p_.diffuse->Eval(ctx.uv) * (1 - f);
+}
+
+}  // namespace bdlc
+
+namespace bdlc {
+
+float Plastic::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+                               const BsdfContext& ctx) const {
+  if (wo.z <= 0) return 0;
+  Cone c{axis, half};
+  float cos_i = MaxCosTo(c, Vec3(0, 0, 1));
+  if (cos_i == 0) return 0;
+  // Diffuse layer: 1 - F(θi) is largest where θi is smallest.
+  Color rho = p_.diffuse->Eval(ctx.uv);
+  Color base = p_.nonlinear ? rho / (Color(1.f) - rho * fdr_int_) : rho / (1 - fdr_int_);
+  float t_i = 1 - FresnelDielectric(cos_i, p_.eta), t_o = 1 - FresnelDielectric(wo.z, p_.eta);
+  float bound = base.Max() * kInvPi / (p_.eta * p_.eta) * t_i * t_o * cos_i;
+  if (mf_) {
+    // Coat: F D G / (4 cosθo), G ≤ 1, F(θd) largest at the largest θd.
+    Cone h;
+    float cos_d_min;
+    if (!HalfVectorCone(wo, c, &h, &cos_d_min)) return kInfinity;
+    float f_max = FresnelDielectric(cos_d_min, p_.eta);
+    bound += p_.specular->Eval(ctx.uv).Max() * f_max *
+             MaxDBeyond(*mf_, MinAngleTo(h, Vec3(0, 0, 1))) / (4 * wo.z);
+  }
+  return bound;
 }
 
 }  // namespace bdlc

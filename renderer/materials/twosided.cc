@@ -29,3 +29,13 @@ Color TwoSided::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
 }
 
 }  // namespace bdlc
+
+namespace bdlc {
+
+float TwoSided::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+                                const BsdfContext& ctx) const {
+  if (wo.z >= 0) return front_->MaxEvalOverCone(wo, axis, half, ctx);
+  return back_->MaxEvalOverCone(Vec3(wo.x, wo.y, -wo.z), Vec3(axis.x, axis.y, -axis.z), half, ctx);
+}
+
+}  // namespace bdlc

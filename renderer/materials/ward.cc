@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "renderer/materials/cone_bound.h"
 #include "renderer/sampling/warp.h"
 
 namespace bdlc {
@@ -86,6 +87,47 @@ std::optional<BsdfSample> Ward::Sample(const Vec3& wo, float u_lobe, Vec2 u,
 
 Color Ward::Albedo(const Vec3&, const BsdfContext& ctx) const {
   return kd_->Eval(ctx.uv) + ks_->Eval(ctx.uv);
+}
+
+}  // namespace bdlc
+
+namespace bdlc {
+
+float Ward::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+                            const BsdfContext& ctx) const {
+  if (wo.z <= 0) return 0;
+  Cone c{axis, half};
+  float cos_i = MaxCosTo(c, Vec3(0, 0, 1));
+  if (cos_i == 0) return 0;
+  float diffuse = kd_->Eval(ctx.uv).Max() * kInvPi * cos_i;
+  float ks = ks_->Eval(ctx.uv).Max();
+  Cone h;
+  if (ks == 0) return diffuse;
+  if (!HalfVectorCone(wo, c, &h)) return kInfinity;
+  // exp(-(hx²/αu² + hy²/αv²)/hz²) ≤ exp(-tan²θh / α_max²); θh is capped at
+  // 1.5 rad before tan, which only loosens the bound.
+  float theta_h = MinAngleTo(h, Vec3(0, 0, 1));
+  float a_max = std::max(au_, av_);
+  float spec;
+  switch (variant_) {
+    case WardVariant::kWard:  // √cosθi / (4π αu αv √cosθo) · exp
+      spec = std::sqrt(cos_i) / (4 * kPi * au_ * av_ * std::sqrt(wo.z)) *
+             std::exp(-Sqr(std::tan(std::min(theta_h, 1.5f))) / (a_max * a_max));
+      break;
+    case WardVariant::kWardDuer:  // 1 / (4π αu αv cosθo) · exp
+      spec = 1 / (4 * kPi * au_ * av_ * wo.z) *
+             std::exp(-Sqr(std::tan(std::min(theta_h, 1.5f))) / (a_max * a_max));
+      break;
+    default: {
+      // ⟨h,h⟩ / (π αu αv hz⁴) · cosθi with |h| = 2 cos θd:
+      // = cosθi exp(..) / (4π αu αv cos²θd cos⁴θh).
+      float theta_d_max = 0.5f * (AngleBetween(wo, axis) + half);
+      float cos_d = std::cos(theta_d_max);
+      spec = cos_i * MaxGaussianLobeOverCos4(theta_h, a_max) / (4 * kPi * au_ * av_ * cos_d * cos_d);
+      break;
+    }
+  }
+  return diffuse + ks * spec;
 }
 
 }  // namespace bdlc

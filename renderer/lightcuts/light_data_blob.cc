@@ -77,8 +77,9 @@ std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
     w.Put(v.index), w.Put(v.alpha_d), w.Put(uint8_t(v.kind));
   }
   for (const LightNode& n : tree.nodes()) {
-    w.Put(n.lo), w.Put(n.hi), w.Put(n.I);
-    w.Put(n.left), w.Put(n.right), w.Put(n.vpl), w.Put(n.rep), w.Put(n.count);
+    w.Put(n.lo), w.Put(n.hi), w.Put(n.I), w.Put(n.cone_axis), w.Put(n.cone_half);
+    w.Put(n.d_cos), w.Put(n.d_hemi), w.Put(n.d_omni);
+    w.Put(n.left), w.Put(n.right), w.Put(n.rep);
     w.Put(n.leaf), w.Put(n.infinite);
   }
   uint32_t crc = uint32_t(crc32(0, reinterpret_cast<const Bytef*>(w.out.data()), uInt(w.out.size())));
@@ -100,7 +101,7 @@ void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree)
   if (version != kLightDataVersion)
     ThrowInputError("light data", "version {} but this build reads {}", version, kLightDataVersion);
   uint64_t nv = r.Get<uint64_t>(), nn = r.Get<uint64_t>();
-  constexpr size_t kVplBytes = 6 * 12 + 8 + 4 + 4 + 1, kNodeBytes = 3 * 12 + 5 * 4 + 2;
+  constexpr size_t kVplBytes = 6 * 12 + 8 + 4 + 4 + 1, kNodeBytes = 4 * 12 + 4 * 4 + 3 * 4 + 2;
   if (nv > body / kVplBytes || nn > body / kNodeBytes || nv * kVplBytes + nn * kNodeBytes > body)
     ThrowInputError("light data", "claims {} VPLs and {} nodes, more than its {} bytes", nv, nn, body);
   set->paths = r.Get<uint64_t>();
@@ -118,13 +119,13 @@ void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree)
   std::vector<LightNode> nodes(nn);
   for (uint64_t i = 0; i < nn; ++i) {
     LightNode& n = nodes[i];
-    n.lo = r.GetVec3(), n.hi = r.GetVec3(), n.I = r.GetColor();
-    n.left = r.Get<uint32_t>(), n.right = r.Get<uint32_t>(), n.vpl = r.Get<uint32_t>();
-    n.rep = r.Get<uint32_t>(), n.count = r.Get<uint32_t>();
+    n.lo = r.GetVec3(), n.hi = r.GetVec3(), n.I = r.GetColor(), n.cone_axis = r.GetVec3();
+    n.cone_half = r.Get<float>();
+    n.d_cos = r.Get<float>(), n.d_hemi = r.Get<float>(), n.d_omni = r.Get<float>();
+    n.left = r.Get<uint32_t>(), n.right = r.Get<uint32_t>(), n.rep = r.Get<uint32_t>();
     n.leaf = r.Get<uint8_t>(), n.infinite = r.Get<uint8_t>();
     // Children come after their parent (as Build lays them out): no cycles.
-    bool bad = n.leaf ? (n.vpl >= nv)
-                      : (n.left >= nn || n.right >= nn || n.left <= i || n.right <= i);
+    bool bad = !n.leaf && (n.left >= nn || n.right >= nn || n.left <= i || n.right <= i);
     if (bad || n.rep >= nv) ThrowInputError("light data", "node refers outside the data");
   }
   if ((finite_root != LightTree::kNone && finite_root >= nn) ||

@@ -8,6 +8,7 @@
 namespace bdlc {
 namespace {
 
+
 // The probability of descending into the left child, from intensities.
 float LeftProbability(const LightNode& l, const LightNode& r) {
   float a = l.I.Luminance(), b = r.I.Luminance();
@@ -21,9 +22,49 @@ float HashToUnit(uint32_t node, uint32_t set) {
 
 bool Oriented(VplKind k) { return k == VplKind::kSurface || k == VplKind::kCosine; }
 
+
+// Smallest cone containing both (approximately minimal, always containing).
+void MergeCones(const Vec3& a1, float h1, const Vec3& a2, float h2, Vec3* axis, float* half) {
+  if (h1 < 0) {
+    *axis = a2, *half = h2;
+    return;
+  }
+  if (h2 < 0) {
+    *axis = a1, *half = h1;
+    return;
+  }
+  float theta = std::atan2(Length(Cross(a1, a2)), Dot(a1, a2));
+  if (theta + h2 <= h1) {
+    *axis = a1, *half = h1;
+    return;
+  }
+  if (theta + h1 <= h2) {
+    *axis = a2, *half = h2;
+    return;
+  }
+  float h = 0.5f * (theta + h1 + h2);
+  if (h >= kPi) {
+    *axis = a1, *half = kPi;
+    return;
+  }
+  // Rotate a1 toward a2 by (h - h1) in their plane.
+  Vec3 ortho = a2 - a1 * Dot(a1, a2);
+  float len = Length(ortho);
+  if (!(len > 1e-12f)) {
+    *axis = a1, *half = std::min(kPi, h * 1.0001f);
+    return;
+  }
+  ortho = ortho / len;
+  float r = h - h1;
+  *axis = Normalize(a1 * std::cos(r) + ortho * std::sin(r));
+  *half = std::min(kPi, h * 1.0001f + 1e-6f);  // widened for rounding
+}
+
 }  // namespace
 
-LightTree::LightTree(const std::vector<Vpl>& vpls) {
+
+LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<uint8_t>* glossy)
+    : c_d_(c_d), glossy_(glossy) {
   std::vector<uint32_t> finite, infinite;
   Bounds3 b;
   for (uint32_t i = 0; i < vpls.size(); ++i) {
@@ -52,10 +93,10 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t 
     LightNode& node = nodes_[id];
     node.lo = node.hi = infinite ? v.n : v.p;
     node.I = v.I;
-    node.vpl = node.rep = idx[0];
-    node.count = 1;
+    node.rep = idx[0];
     node.leaf = 1;
     node.infinite = infinite;
+    SetLeafBounds(&node, v, glossy_ && (*glossy_)[idx[0]]);
     return id;
   }
   // The key of a VPL: position (finite) and scaled normal (oriented kinds),
@@ -96,10 +137,43 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t 
   node.I = l.I + r.I;
   node.left = left;
   node.right = right;
-  node.count = l.count + r.count;
   node.infinite = infinite;
   node.rep = HashToUnit(id, 0) < LeftProbability(l, r) ? l.rep : r.rep;
+  MergeCones(l.cone_axis, l.cone_half, r.cone_axis, r.cone_half, &node.cone_axis, &node.cone_half);
+  node.d_cos = std::max(l.d_cos, r.d_cos);
+  node.d_hemi = std::max(l.d_hemi, r.d_hemi);
+  node.d_omni = std::max(l.d_omni, r.d_omni);
   return id;
+}
+
+void LightTree::SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const {
+  switch (v.kind) {
+    case VplKind::kCosine:  // D = cos θ / π about n
+      node->cone_axis = v.n;
+      node->cone_half = 0;
+      node->d_cos = std::min(kInvPi, c_d_);
+      break;
+    case VplKind::kSurface: {
+      node->cone_axis = v.ng;
+      node->cone_half = 0;
+      if (glossy) {
+        // Any lobe: the diffuse-VPL constraint caps min(D, C_D) at C_D.
+        node->d_hemi = c_d_;
+      } else {
+        // Lambertian: D = (ρ/π) |ω·ng| |wi·ns| / (|wi·ng| α) with α ≥ ρ.
+        float ratio = std::abs(Dot(v.wi, v.n)) / std::max(std::abs(Dot(v.wi, v.ng)), 1e-6f);
+        node->d_cos = std::min(kInvPi * ratio * 1.0001f, c_d_);
+      }
+      break;
+    }
+    case VplKind::kIsotropic:
+    case VplKind::kSpot:  // falloff ≤ 1
+      node->d_omni = std::min(kInv4Pi, c_d_);
+      break;
+    case VplKind::kInfinite:
+      node->d_omni = 1;
+      break;
+  }
 }
 
 LightTree LightTree::FromNodes(std::vector<LightNode> nodes, uint32_t finite_root,
@@ -115,7 +189,7 @@ uint32_t LightTree::Representative(uint32_t node, uint32_t set) const {
   if (set == 0) return nodes_[node].rep;
   for (;;) {
     const LightNode& n = nodes_[node];
-    if (n.leaf) return n.vpl;
+    if (n.leaf) return n.rep;
     node = HashToUnit(node, set) < LeftProbability(nodes_[n.left], nodes_[n.right]) ? n.left : n.right;
   }
 }

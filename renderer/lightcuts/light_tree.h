@@ -20,11 +20,17 @@ struct LightNode {
   // bounding box of the unit directions toward the lights.
   Vec3 lo, hi;
   Color I;              // summed intensity of the cluster
+  // Directionality bound of the members (min(D, C_D) with the diffuse-VPL
+  // constraint folded in), toward a direction ω leaving the cluster:
+  //   D̂(ω) ≤ d_cos · max cos(ω, normal cone) + d_hemi · [ω above the cone] + d_omni.
+  // The normal cone bounds the geometric normals of oriented members
+  // (cone_half < 0: there are none).
+  Vec3 cone_axis;
+  float cone_half = -1;
+  float d_cos = 0, d_hemi = 0, d_omni = 0;
   uint32_t left = 0;    // children (inner nodes)
   uint32_t right = 0;
-  uint32_t vpl = 0;     // leaves: the VPL
-  uint32_t rep = 0;     // representative VPL of set 0 (see Representative)
-  uint32_t count = 0;   // VPLs below
+  uint32_t rep = 0;     // representative VPL of set 0 (see Representative); leaves: their VPL
   uint8_t leaf = 0;
   uint8_t infinite = 0;
 };
@@ -34,7 +40,11 @@ class LightTree {
   LightTree() = default;
   // O(n log n): top-down median splits on the widest of position (scaled to
   // the scene) and, for oriented VPLs, normal direction.
-  explicit LightTree(const std::vector<Vpl>& vpls);
+  // `c_d` is the diffuse-VPL constant C_D (infinity: no constraint), and
+  // `glossy` tells, per VPL, that its D is not bounded by d_cos · cos
+  // (from its BSDF); null when every surface VPL is diffuse.
+  explicit LightTree(const std::vector<Vpl>& vpls, float c_d = 1,
+                     const std::vector<uint8_t>* glossy = nullptr);
 
   const std::vector<LightNode>& nodes() const { return nodes_; }
   // Root of the finite subtree and of the subtree at infinity; kNone if empty.
@@ -56,6 +66,10 @@ class LightTree {
  private:
   uint32_t Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t n, bool infinite,
                  float direction_scale);
+  void SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const;
+
+  float c_d_ = 1;
+  const std::vector<uint8_t>* glossy_ = nullptr;
 
   std::vector<LightNode> nodes_;
   uint32_t finite_root_ = kNone, infinite_root_ = kNone;

@@ -25,15 +25,13 @@ VplSet BuiltinVpls(uint64_t n) {
 void Check(const LightTree& t, const std::vector<Vpl>& vpls, uint32_t node, std::vector<int>* seen) {
   const LightNode& n = t.nodes()[node];
   if (n.leaf) {
-    ASSERT_LT(n.vpl, vpls.size());
-    (*seen)[n.vpl]++;
-    EXPECT_EQ(n.I, vpls[n.vpl].I);
-    EXPECT_EQ(n.rep, n.vpl);
+    ASSERT_LT(n.rep, vpls.size());
+    (*seen)[n.rep]++;
+    EXPECT_EQ(n.I, vpls[n.rep].I);
     return;
   }
   const LightNode& l = t.nodes()[n.left];
   const LightNode& r = t.nodes()[n.right];
-  EXPECT_EQ(n.count, l.count + r.count);
   for (int c = 0; c < 3; ++c) {
     EXPECT_NEAR(n.I[c], l.I[c] + r.I[c], 1e-5f * n.I[c]);
     EXPECT_LE(n.lo[c], std::min(l.lo[c], r.lo[c]));
@@ -92,7 +90,7 @@ TEST(LightTree, RepresentativesAreDrawnInProportionToIntensity) {
     while (!stack.empty()) {
       const LightNode& n = tree.nodes()[stack.back()];
       stack.pop_back();
-      if (n.leaf) in_left |= n.vpl == rep;
+      if (n.leaf) in_left |= n.rep == rep;
       else stack.insert(stack.end(), {n.left, n.right});
     }
     EXPECT_EQ(tree.Representative(in_left ? r.left : r.right, s), rep);
@@ -110,9 +108,11 @@ TEST(LightTree, InfiniteVplsGetTheirOwnSubtree) {
   vpls[2].I = Color(2.f);
   LightTree tree(vpls);
   ASSERT_NE(tree.infinite_root(), LightTree::kNone);
-  EXPECT_EQ(tree.nodes()[tree.infinite_root()].count, 2u);
-  EXPECT_TRUE(tree.nodes()[tree.infinite_root()].infinite);
-  EXPECT_EQ(tree.nodes()[tree.finite_root()].count, 1u);
+  const LightNode& inf = tree.nodes()[tree.infinite_root()];
+  EXPECT_FALSE(inf.leaf);
+  EXPECT_TRUE(inf.infinite);
+  EXPECT_EQ(inf.I, Color(2.f));
+  EXPECT_TRUE(tree.nodes()[tree.finite_root()].leaf);
 }
 
 TEST(LightDataBlob, RoundTripsAndRejectsCorruption) {

@@ -37,6 +37,9 @@ add_library(bdlc_renderer
   image/metrics.cc
   integrators/path_tracer.cc
   integrators/vpl_exhaustive.cc
+  integrators/vpl_lightcuts.cc
+  lightcuts/cluster_bound.cc
+  lightcuts/lightcut_solver.cc
   lightcuts/light_tree.cc
   lightcuts/light_data_blob.cc
   vpl/vpl_pass.cc

@@ -89,6 +89,7 @@ struct Color {
   constexpr Color operator*(float s) const { return {r * s, g * s, b * s}; }
   constexpr Color operator/(float s) const { return {r / s, g / s, b / s}; }
   constexpr Color& operator+=(const Color& o) { r += o.r; g += o.g; b += o.b; return *this; }
+  constexpr Color& operator-=(const Color& o) { r -= o.r; g -= o.g; b -= o.b; return *this; }
   constexpr Color& operator*=(const Color& o) { r *= o.r; g *= o.g; b *= o.b; return *this; }
   constexpr Color& operator*=(float s) { r *= s; g *= s; b *= s; return *this; }
   constexpr bool operator==(const Color& o) const = default;

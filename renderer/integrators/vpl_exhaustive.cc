@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "renderer/core/rng.h"
+#include "renderer/vpl/eye_path.h"
 #include "renderer/vpl/vpl_terms.h"
 
 namespace bdlc {
@@ -43,37 +44,8 @@ Color VplExhaustive::RenderPixel(int x, int y, RenderCounters* counters) const {
     Vec2 offset = scene_.filter().Sample(sampler.Next2D());
     Ray ray = cam.GenerateRay(Vec2(x + 0.5f + offset.x, y + 0.5f + offset.y), sampler.Next2D());
     ++counters->camera_samples;
-    Color beta(inv_e), L;
-    // Follow delta bounces; every non-delta vertex becomes a VPS for the
-    // non-delta part of its BSDF, and the path goes on only through a delta lobe.
-    for (int depth = 1;; ++depth) {
-      ++counters->rays;
-      std::optional<SurfaceHit> hit = scene_.Intersect(ray);
-      if (!hit) {
-        for (const Light* l : scene_.infinite_lights()) L += beta * l->Background(ray.d);
-        break;
-      }
-      Vec3 wo_world = -ray.d;
-      if (hit->light) L += beta * hit->light->Emitted(*hit, wo_world);
-      if (s_.max_depth >= 0 && depth >= s_.max_depth) break;
-      Vec3 wo = hit->frame.ToLocal(wo_world);
-      if (Dot(wo_world, hit->ng) * wo.z <= 0) break;
-      const Bsdf* bsdf = hit->bsdf;
-      BsdfContext ctx{hit->uv, Transport::kRadiance};
-      if (bsdf->HasNonDelta()) {
-        float alpha = bsdf->Albedo(wo, ctx).Max();
-        if (alpha > 0) L += ShadeVps(Vps{*hit, wo, beta * alpha, alpha}, counters);
-      }
-      if (!(bsdf->lobes() & kDeltaLobes)) break;
-      float u_lobe = sampler.Next1D();
-      std::optional<BsdfSample> bs = bsdf->Sample(wo, u_lobe, sampler.Next2D(), ctx);
-      if (!bs || !bs->delta) break;
-      Vec3 wi_world = hit->frame.ToWorld(bs->wi);
-      if (Dot(wi_world, hit->ng) * bs->wi.z <= 0) break;
-      beta *= bs->weight;
-      if (beta.IsBlack()) break;
-      ray = hit->SpawnRay(wi_world);
-    }
+    Color L = TraceEyePath(scene_, ray, Color(inv_e), s_.max_depth, sampler, counters,
+                           [&](const Vps& vps) { return ShadeVps(vps, counters); });
     if (!L.IsFinite()) ++counters->nonfinite_samples;
     for (int c = 0; c < 3; ++c) acc[c] += L[c];
   }

@@ -9,6 +9,7 @@
 #include "renderer/integrators/integrator.h"
 #include "renderer/scene/scene.h"
 #include "renderer/vpl/vpl.h"
+#include "renderer/vpl/vpl_terms.h"
 
 namespace bdlc {
 
@@ -32,7 +33,7 @@ class VplExhaustive final : public Integrator {
   uint64_t pairs_evaluated() const { return pairs_.load(); }
 
  private:
-  Color ShadeVps(const struct Vps& vps, RenderCounters* counters) const;
+  Color ShadeVps(const Vps& vps, RenderCounters* counters) const;
 
   const Scene& scene_;
   const VplSet& vpls_;

@@ -97,6 +97,17 @@ void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
 
 }  // namespace
 
+std::vector<uint8_t> GlossyFlags(const Scene& scene, const VplSet& set) {
+  std::vector<uint8_t> flags(set.vpls.size(), 0);
+  for (size_t i = 0; i < flags.size(); ++i) {
+    const Vpl& v = set.vpls[i];
+    if (v.kind != VplKind::kSurface) continue;
+    uint32_t lobes = scene.shapes()[v.index].bsdf->lobes();
+    flags[i] = lobes != kDiffuseReflection;  // only a pure Lambertian has D ∝ cos
+  }
+  return flags;
+}
+
 VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
   auto start = std::chrono::steady_clock::now();
   VplSet set;

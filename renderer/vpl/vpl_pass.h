@@ -24,4 +24,8 @@ struct VplPassSettings {
 
 VplSet TraceVpls(const Scene& scene, const VplPassSettings& settings);
 
+// Per VPL: 1 when its directionality is not a Lambertian cosine (a surface
+// VPL on a BSDF with glossy lobes), for the light tree's bounds.
+std::vector<uint8_t> GlossyFlags(const Scene& scene, const VplSet& set);
+
 }  // namespace bdlc

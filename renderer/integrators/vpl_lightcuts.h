@@ -1,0 +1,42 @@
+// Standard VPL rendering (eye paths of length 1) with a lightcut per VPS:
+// the `vpl` method's solver until the multidimensional (gather tree) form
+// lands. Each eye path i uses the light tree's representative set i mod 64.
+#pragma once
+
+#include <atomic>
+
+#include "renderer/integrators/integrator.h"
+#include "renderer/integrators/vpl_exhaustive.h"
+#include "renderer/lightcuts/lightcut_solver.h"
+
+namespace bdlc {
+
+struct VplLightcutSettings {
+  VplRenderSettings render;
+  float error = 0.02f;
+  int max_cut = 20000;
+  float floor = 0;          // see LightcutSettings::floor
+  int representatives = 64;
+};
+
+class VplLightcuts final : public Integrator {
+ public:
+  VplLightcuts(const Scene& scene, const VplSet& vpls, const LightTree& tree,
+               VplLightcutSettings settings);
+  std::string name() const override { return "vpl"; }
+  Color RenderPixel(int x, int y, RenderCounters* counters) const override;
+
+  uint64_t cut_total() const { return cut_total_.load(); }
+  uint64_t cut_max() const { return cut_max_.load(); }
+  uint64_t cuts() const { return cuts_.load(); }
+  uint64_t pairs() const { return pairs_.load(); }
+
+ private:
+  const Scene& scene_;
+  const VplSet& vpls_;
+  const LightTree& tree_;
+  VplLightcutSettings s_;
+  mutable std::atomic<uint64_t> cut_total_{0}, cut_max_{0}, cuts_{0}, pairs_{0};
+};
+
+}  // namespace bdlc

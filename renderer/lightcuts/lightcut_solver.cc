@@ -1,0 +1,100 @@
+#include "renderer/lightcuts/lightcut_solver.h"
+
+#include <algorithm>
+#include <queue>
+#include <vector>
+
+#include "renderer/lightcuts/cluster_bound.h"
+#include "renderer/materials/bsdf.h"
+
+namespace bdlc {
+namespace {
+
+struct Entry {
+  uint32_t node;
+  uint32_t rep;
+  float bound;
+  Color value;     // PairValue of the representative, per unit intensity
+  Color estimate;  // value × node intensity
+  bool operator<(const Entry& o) const { return bound < o.bound; }
+};
+
+}  // namespace
+
+Color PairValue(const Scene& scene, const Vps& vps, const Vpl& vpl, float c_clamp, float c_d,
+                LightcutStats* stats) {
+  ++stats->pairs;
+  PairTerms t = EvaluatePair(scene, vps, vpl);
+  if (!t.valid) return {};
+  Color mtd = t.M * t.D * t.T;
+  float w = 1;
+  float m = mtd.Max(), d = t.D.Max();
+  if (m > 0) w = std::min(w, c_clamp / m);
+  if (d > 0) w = std::min(w, c_d / d);
+  if (!(w > 0)) return {};
+  ++stats->shadow_rays;
+  if (scene.Occluded(t.shadow)) return {};
+  return mtd * w;
+}
+
+float NodeErrorBound(const Vps& vps, const LightNode& n, const LightcutSettings& s) {
+  if (n.leaf) return 0;
+  const SurfaceHit& x = vps.hit;
+  Cone c = DirectionConeToCluster(x.p, n);
+  float t_hat = n.infinite ? 1.f : 1.f / MinDistance2(x.p, n);
+  float d_hat = MaxDirectionality(n, Cone{-c.axis, c.half});
+  if (d_hat == 0) return 0;
+  float m_hat = x.bsdf->MaxEvalOverCone(vps.wo, x.frame.ToLocal(c.axis), c.half,
+                                        BsdfContext{x.uv, Transport::kRadiance}) /
+                vps.alpha_m;
+  float mtd = m_hat * t_hat * d_hat;
+  if (std::isnan(mtd)) mtd = kInfinity;  // 0 · ∞: no bound
+  return vps.S.Max() * n.I.Max() * std::min(s.c_clamp, mtd);
+}
+
+Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tree, const Vps& vps,
+                    const LightcutSettings& s, LightcutStats* stats) {
+  const auto& nodes = tree.nodes();
+  float s_max = vps.S.Max();
+
+  auto bound = [&](const LightNode& n) { return NodeErrorBound(vps, n, s); };
+  auto make = [&](uint32_t node, uint32_t rep, const Color* known_value) {
+    const LightNode& n = nodes[node];
+    Color value = known_value ? *known_value
+                              : PairValue(scene, vps, vpls.vpls[rep], s.c_clamp, s.c_d, stats);
+    // Lightcuts' cluster estimate: the representative's terms, the cluster's intensity.
+    return Entry{node, rep, bound(n), value, value * n.I};
+  };
+
+  std::priority_queue<Entry> queue;
+  Color total;
+  for (uint32_t root : {tree.finite_root(), tree.infinite_root()}) {
+    if (root == LightTree::kNone) continue;
+    Entry e = make(root, tree.Representative(root, s.representative_set), nullptr);
+    total += e.estimate;
+    queue.push(e);
+  }
+  uint64_t cut = queue.size();
+  float floor = s.floor * s_max;
+  while (!queue.empty()) {
+    const Entry& top = queue.top();
+    // Refine the cluster with the largest error bound until all are small.
+    if (top.bound <= s.error * std::max(total.Max() * s_max, floor) || int(cut) >= s.max_cut) break;
+    Entry e = top;
+    queue.pop();
+    total -= e.estimate;
+    const LightNode& n = nodes[e.node];
+    for (uint32_t child : {n.left, n.right}) {
+      uint32_t rep = tree.Representative(child, s.representative_set);
+      // The child holding the parent's representative reuses its evaluation.
+      Entry c = make(child, rep, rep == e.rep ? &e.value : nullptr);
+      total += c.estimate;
+      queue.push(c);
+    }
+    ++cut;
+  }
+  stats->cut_size += cut;
+  return total * vps.S;
+}
+
+}  // namespace bdlc

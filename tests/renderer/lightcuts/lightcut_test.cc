@@ -1,0 +1,126 @@
+// Lightcuts against the exhaustive sum, and the bounds it relies on.
+#include <gtest/gtest.h>
+
+#include "renderer/core/rng.h"
+#include "renderer/image/metrics.h"
+#include "renderer/integrators/vpl_exhaustive.h"
+#include "renderer/integrators/vpl_lightcuts.h"
+#include "renderer/lightcuts/cluster_bound.h"
+#include "renderer/render/render_image.h"
+#include "renderer/vpl/vpl_pass.h"
+#include "tests/support/test_scenes.h"
+
+namespace bdlc {
+namespace {
+
+struct Fixture {
+  std::unique_ptr<Scene> scene;
+  VplSet vpls;
+  LightTree tree;
+};
+
+Fixture Builtin(int res, uint64_t n_vpls, float c_d) {
+  Fixture f;
+  f.scene = MakeBuiltinScene();
+  CameraParams cp = f.scene->camera().params();
+  cp.width = cp.height = res;
+  f.scene->SetCamera(cp);
+  f.scene->Finalize();
+  f.vpls = TraceVpls(*f.scene, {.target_vpls = n_vpls, .seed = 11});
+  std::vector<uint8_t> glossy = GlossyFlags(*f.scene, f.vpls);
+  f.tree = LightTree(f.vpls.vpls, c_d, &glossy);
+  return f;
+}
+
+// Random VPSs: first hits of random camera rays.
+std::vector<Vps> RandomVps(const Scene& scene, int n) {
+  std::vector<Vps> out;
+  Sampler s(5, 6, 7, 8);
+  while (int(out.size()) < n) {
+    Vec2 u = s.Next2D();
+    Ray r = scene.camera().GenerateRay(Vec2(u.x * scene.camera().width(), u.y * scene.camera().height()), {});
+    auto hit = scene.Intersect(r);
+    if (!hit || !hit->bsdf->HasNonDelta()) continue;
+    Vec3 wo = hit->frame.ToLocal(-r.d);
+    float alpha = hit->bsdf->Albedo(wo, {hit->uv}).Max();
+    if (wo.z <= 0 || alpha <= 0) continue;
+    out.push_back(Vps{*hit, wo, Color(1.f) * alpha, alpha});
+  }
+  return out;
+}
+
+TEST(ClusterBounds, NodeBoundCoversEveryMembersWeightedContribution) {
+  // For random VPSs and every node of a small tree: the node's bound is at
+  // least S Σ w M T D I over its VPLs (visibility taken as 1).
+  Fixture f = Builtin(64, 1500, 1);
+  LightcutSettings s{.c_clamp = 50.f, .c_d = 1};
+  std::vector<Vps> vpss = RandomVps(*f.scene, 40);
+  const auto& nodes = f.tree.nodes();
+  // Members of each node, by one bottom-up pass (children follow parents).
+  std::vector<std::vector<uint32_t>> members(nodes.size());
+  for (size_t i = nodes.size(); i-- > 0;) {
+    if (nodes[i].leaf) members[i] = {nodes[i].rep};
+    else {
+      members[i] = members[nodes[i].left];
+      members[i].insert(members[i].end(), members[nodes[i].right].begin(), members[nodes[i].right].end());
+    }
+  }
+  int checked = 0, violations = 0;
+  for (const Vps& v : vpss) {
+    for (size_t i = 0; i < nodes.size(); i += 7) {
+      if (nodes[i].leaf) continue;
+      float bound = NodeErrorBound(v, nodes[i], s);
+      double sum_c[3] = {0, 0, 0};
+      for (uint32_t m : members[i]) {
+        PairTerms t = EvaluatePair(*f.scene, v, f.vpls.vpls[m]);
+        if (!t.valid) continue;
+        Color mtd = t.M * t.D * t.T;
+        float w = std::min({1.f, s.c_clamp / std::max(mtd.Max(), 1e-30f), s.c_d / std::max(t.D.Max(), 1e-30f)});
+        Color c = mtd * f.vpls.vpls[m].I * w * v.S;
+        for (int k = 0; k < 3; ++k) sum_c[k] += c[k];
+      }
+      // Per channel: the error of any one channel is what the bound covers.
+      double sum = std::max({sum_c[0], sum_c[1], sum_c[2]});
+      ++checked;
+      if (sum > bound * 1.001 + 1e-9) {
+        if (++violations < 5) ADD_FAILURE() << "node " << i << ": sum " << sum << " > bound " << bound;
+      }
+    }
+  }
+  EXPECT_EQ(violations, 0);
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(Lightcuts, MatchExhaustiveSumWithinTheErrorForNearlyAllPixels) {
+  Fixture f = Builtin(24, 3000, 1);
+  VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .c_clamp = 50.f, .c_d = 1};
+  VplExhaustive exact(*f.scene, f.vpls, r);
+  VplLightcuts cuts(*f.scene, f.vpls, f.tree, {.render = r, .error = 0.02f, .max_cut = 20000});
+  Image a = RenderImage(exact, 24, 24, 8, 0, nullptr);
+  Image b = RenderImage(cuts, 24, 24, 8, 0, nullptr);
+  int within = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    float ea = a.pixels[i].Max(), eb = b.pixels[i].Max();
+    if (std::abs(ea - eb) <= 0.02f * ea + 1e-4f) ++within;
+  }
+  double fraction = double(within) / a.pixels.size();
+  std::vector<float> rel;
+  for (size_t i = 0; i < a.pixels.size(); ++i) rel.push_back(std::abs(a.pixels[i].Max() - b.pixels[i].Max()) / std::max(a.pixels[i].Max(), 1e-6f));
+  std::sort(rel.begin(), rel.end());
+  RecordProperty("relative_error_p99", std::to_string(rel[rel.size() * 99 / 100]));
+  RecordProperty("fraction_within_error", std::to_string(fraction));
+  // Each cluster's bound is below 2 % of the estimate, so a pixel's total
+  // error may exceed 2 % where several clusters err the same way. Measured
+  // at 24², 3000 VPLs: 93.6 % of pixels within 2 %, 99 % within 3.3 %,
+  // median 0.7 %, maximum 6.3 %.
+  EXPECT_GE(fraction, 0.90) << "pixels within 2 % of the exhaustive sum";
+  EXPECT_LE(rel[rel.size() * 99 / 100], 0.04);
+  ImageMetrics m = CompareImages(b, a);
+  EXPECT_NEAR(m.energy_ratio, 1.0, 0.01);
+  double mean_cut = double(cuts.cut_total()) / double(cuts.cuts());
+  RecordProperty("mean_cut", std::to_string(mean_cut));
+  EXPECT_LT(mean_cut, 0.5 * f.vpls.vpls.size()) << "the cut must be much smaller than the VPL count";
+}
+
+}  // namespace
+}  // namespace bdlc

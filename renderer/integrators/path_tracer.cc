@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "renderer/core/math.h"
+#include "renderer/integrators/camera_sample.h"
 
 namespace bdlc {
 
@@ -15,9 +16,7 @@ Color PathTracer::RenderPixel(int x, int y, RenderCounters* counters) const {
   double sum[3] = {0, 0, 0};
   for (int i = 0; i < s_.spp; ++i) {
     Sampler sampler(s_.seed, kCameraDomain, pixel, uint64_t(i));
-    Vec2 offset = scene_.filter().Sample(sampler.Next2D());
-    Vec2 film(x + 0.5f + offset.x, y + 0.5f + offset.y);
-    Ray ray = cam.GenerateRay(film, sampler.Next2D());
+    Ray ray = CameraRay(scene_, x, y, sampler);
     Color L = Li(ray, sampler, counters);
     ++counters->camera_samples;
     // Never masked: a non-finite sample is a bug to fix at its source, so it

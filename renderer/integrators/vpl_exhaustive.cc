@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "renderer/core/rng.h"
+#include "renderer/integrators/camera_sample.h"
 #include "renderer/vpl/eye_path.h"
 #include "renderer/vpl/vpl_terms.h"
 
@@ -41,8 +42,7 @@ Color VplExhaustive::RenderPixel(int x, int y, RenderCounters* counters) const {
   float inv_e = 1.f / float(s_.eye_paths);
   for (int e = 0; e < s_.eye_paths; ++e) {
     Sampler sampler(s_.seed, kCameraDomain, pixel, uint64_t(e));
-    Vec2 offset = scene_.filter().Sample(sampler.Next2D());
-    Ray ray = cam.GenerateRay(Vec2(x + 0.5f + offset.x, y + 0.5f + offset.y), sampler.Next2D());
+    Ray ray = CameraRay(scene_, x, y, sampler);
     ++counters->camera_samples;
     Color L = TraceEyePath(scene_, ray, Color(inv_e), s_.max_depth, sampler, counters,
                            [&](const Vps& vps) { return ShadeVps(vps, counters); });

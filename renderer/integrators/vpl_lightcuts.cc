@@ -1,6 +1,7 @@
 #include "renderer/integrators/vpl_lightcuts.h"
 
 #include "renderer/core/rng.h"
+#include "renderer/integrators/camera_sample.h"
 #include "renderer/vpl/eye_path.h"
 
 namespace bdlc {
@@ -17,8 +18,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
   float inv_e = 1.f / float(r.eye_paths);
   for (int e = 0; e < r.eye_paths; ++e) {
     Sampler sampler(r.seed, kCameraDomain, pixel, uint64_t(e));
-    Vec2 offset = scene_.filter().Sample(sampler.Next2D());
-    Ray ray = cam.GenerateRay(Vec2(x + 0.5f + offset.x, y + 0.5f + offset.y), sampler.Next2D());
+    Ray ray = CameraRay(scene_, x, y, sampler);
     ++counters->camera_samples;
     LightcutSettings lc{s_.error, s_.max_cut, r.c_clamp, r.c_d, uint32_t(e % s_.representatives),
                         s_.floor};

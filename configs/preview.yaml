@@ -1,4 +1,6 @@
-# Fast look at a scene: few samples, short paths.
-method: pt
-spp: 16
-max_depth: 6
+# A fast look with the VPL method: fewer VPLs and eye paths, looser cuts.
+method: vpl
+vpls: 100000
+eye_paths: 8
+error: 0.05
+max_cut: 2000

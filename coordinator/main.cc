@@ -27,7 +27,11 @@ int main(int argc, char** argv) {
   render->add_option("--set", r.sets, "setting override key=value (repeatable)");
   render->add_option("-D,--define", defines, "scene parameter name=value for $name (repeatable)");
   render->add_option("-o,--output", r.output, "output OpenEXR file")->capture_default_str();
-  render->add_option("--method", r.method, "rendering method: pt");
+  render->add_option("--method", r.method, "rendering method: pt, vpl");
+  render->add_option("--vpls", r.vpls, "vpl: number of VPLs (default 1000000)");
+  render->add_option("--eye-paths", r.eye_paths, "vpl: eye paths per pixel (default 64)");
+  render->add_option("--error", r.error, "vpl: lightcut error threshold (default 0.02)");
+  render->add_option("--max-cut", r.max_cut, "vpl: maximum cut size (default 20000)");
   render->add_option("--res", r.resolution, "image size WIDTHxHEIGHT");
   render->add_option("--spp", r.spp, "samples per pixel");
   render->add_option("--max-depth", r.max_depth, "maximum path depth (-1: unbounded)");

@@ -13,6 +13,8 @@
 #include "renderer/image/image_io.h"
 #include "renderer/image/metrics.h"
 #include "renderer/integrators/path_tracer.h"
+#include "renderer/integrators/vpl_lightcuts.h"
+#include "renderer/vpl/vpl_frame.h"
 #include "renderer/render/render_image.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/scene/loader/scene_loader.h"
@@ -34,6 +36,10 @@ RenderSettings ResolveSettings(const RenderCommandOptions& o) {
   if (o.threads) s.Set("threads", std::to_string(*o.threads), "--threads");
   if (o.max_depth) s.Set("max_depth", std::to_string(*o.max_depth), "--max-depth");
   if (o.seed) s.seed = *o.seed;
+  if (o.vpls) s.Set("vpls", *o.vpls, "--vpls");
+  if (o.eye_paths) s.Set("eye_paths", *o.eye_paths, "--eye-paths");
+  if (o.error) s.Set("error", *o.error, "--error");
+  if (o.max_cut) s.Set("max_cut", *o.max_cut, "--max-cut");
   if (o.resolution) {
     const std::string& r = *o.resolution;
     size_t x = r.find('x');
@@ -72,19 +78,49 @@ int RunRender(const RenderCommandOptions& o) {
   double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const SceneHints& hints = scene->hints();
+  uint64_t seed = settings.seed.value_or(hints.seed.value_or(0));
+  int max_depth = settings.max_depth.value_or(hints.max_depth);
+  std::unique_ptr<Integrator> integrator;
+  std::optional<VplFrame> frame;
+  const VplLightcuts* lightcuts = nullptr;
+  nlohmann::json settings_json = {{"max_depth", max_depth}, {"seed", seed},
+                                  {"tile_size", settings.tile_size}};
   PathTracerSettings pt;
-  pt.spp = settings.spp.value_or(hints.spp > 0 ? hints.spp : 64);
-  pt.max_depth = settings.max_depth.value_or(hints.max_depth);
-  pt.rr_depth = settings.rr_depth.value_or(hints.rr_depth);
-  pt.seed = settings.seed.value_or(hints.seed.value_or(0));
-  PathTracer integrator(*scene, pt);
+  if (settings.method == "pt") {
+    pt.spp = settings.spp.value_or(hints.spp > 0 ? hints.spp : 64);
+    pt.max_depth = max_depth;
+    pt.rr_depth = settings.rr_depth.value_or(hints.rr_depth);
+    pt.seed = seed;
+    settings_json["spp"] = pt.spp;
+    settings_json["rr_depth"] = pt.rr_depth;
+    integrator = std::make_unique<PathTracer>(*scene, pt);
+  } else {
+    frame = PrepareVplFrame(*scene, {.vpls = settings.vpls, .seed = seed, .max_depth = max_depth,
+                                     .c_d = settings.c_d, .clamp = settings.clamp,
+                                     .adaptation = settings.adaptation});
+    spdlog::info("vpl: {} VPLs from {} light paths in {:.2f} s, tree {:.2f} s, L_a {:.4g}, C_clamp {:.4g}",
+                 frame->vpls.vpls.size(), frame->vpls.paths, frame->vpls.seconds,
+                 frame->tree_seconds, frame->adaptation, frame->c_clamp);
+    VplLightcutSettings ls;
+    ls.render = {.eye_paths = settings.eye_paths, .seed = seed, .max_depth = max_depth,
+                 .c_clamp = frame->c_clamp, .c_d = settings.c_d};
+    ls.error = settings.error;
+    ls.max_cut = settings.max_cut;
+    ls.floor = 0.01f * frame->adaptation;
+    auto lc = std::make_unique<VplLightcuts>(*scene, frame->vpls, frame->tree, ls);
+    lightcuts = lc.get();
+    integrator = std::move(lc);
+    settings_json.update({{"vpls", settings.vpls},     {"eye_paths", settings.eye_paths},
+                          {"error", settings.error},   {"max_cut", settings.max_cut},
+                          {"c_clamp", frame->c_clamp}, {"adaptation", frame->adaptation},
+                          {"c_d", settings.c_d}});
+  }
 
   int w = scene->camera().width(), h = scene->camera().height();
-  spdlog::info("{}: {}x{}, {} spp, max depth {}, seed {}", integrator.name(), w, h, pt.spp,
-               pt.max_depth, pt.seed);
+  spdlog::info("{}: {}x{}, max depth {}, seed {}", integrator->name(), w, h, max_depth, seed);
   ProgressBar bar;
   ImageRenderStats stats;
-  Image image = RenderImage(integrator, w, h, settings.tile_size, settings.threads, &stats,
+  Image image = RenderImage(*integrator, w, h, settings.tile_size, settings.threads, &stats,
                             [&](size_t done, size_t total, const RenderCounters& c) {
                               bar.Update(done, total, c.rays + c.shadow_rays);
                             });
@@ -93,16 +129,14 @@ int RunRender(const RenderCommandOptions& o) {
   size_t nonfinite = CountNonFinite(image);
   if (nonfinite) spdlog::error("{} pixels are not finite: this is a bug, please report it", nonfinite);
 
-  nlohmann::json settings_json = {{"spp", pt.spp},           {"max_depth", pt.max_depth},
-                                  {"rr_depth", pt.rr_depth}, {"seed", pt.seed},
-                                  {"tile_size", settings.tile_size}};
   ImageMetadata meta = {
-      {"method", integrator.name()},
+      {"method", integrator->name()},
       {"scene", o.scene.empty() ? "builtin" : o.scene},
       {"settings", settings_json.dump()},
-      {"seed", std::to_string(pt.seed)},
+      {"seed", std::to_string(seed)},
       {"filter", scene->filter().Describe()},
       {"seconds", nlohmann::json({{"total", total_seconds}, {"load", load_seconds},
+                                  {"vpl_pass", frame ? frame->vpls.seconds + frame->tree_seconds : 0.0},
                                   {"pixel_pass", stats.seconds}})
                       .dump()},
   };
@@ -115,27 +149,41 @@ int RunRender(const RenderCommandOptions& o) {
   }
   if (!o.stats_path.empty()) {
     unsigned hw = std::thread::hardware_concurrency();
+    double pixels = double(w) * h;
+    double cuts = lightcuts ? double(lightcuts->cuts()) : 0;
     nlohmann::json j = {
-        {"method", integrator.name()},
+        {"method", integrator->name()},
         {"scene", o.scene.empty() ? "builtin" : o.scene},
         {"width", w},
         {"height", h},
-        {"spp", pt.spp},
-        {"seed", pt.seed},
+        {"seed", seed},
+        {"settings", settings_json},
         {"seconds",
-         {{"total", total_seconds}, {"load", load_seconds}, {"vpl_pass", 0.0},
-          {"pixel_pass", stats.seconds}, {"broadcast", 0.0}}},
-        {"vpls", 0},
-        {"eye_paths_per_pixel", pt.spp},
-        {"vps_per_pixel", 0},
-        {"cut_size", {{"mean", 0}, {"max", 0}}},
-        {"pairs_evaluated", 0},
+         {{"total", total_seconds},
+          {"load", load_seconds},
+          {"vpl_pass", frame ? frame->vpls.seconds : 0.0},
+          {"tree_build", frame ? frame->tree_seconds : 0.0},
+          {"prepass", frame ? frame->prepass_seconds : 0.0},
+          {"pixel_pass", stats.seconds},
+          {"broadcast", 0.0}}},
+        {"vpls", frame ? frame->vpls.vpls.size() : 0},
+        {"light_paths", frame ? frame->vpls.paths : 0},
+        {"eye_paths_per_pixel", frame ? settings.eye_paths : pt.spp},
+        {"vps_per_pixel", cuts / pixels},
+        {"cut_size",
+         {{"mean", cuts > 0 ? double(lightcuts->cut_total()) / cuts : 0.0},
+          {"max", lightcuts ? lightcuts->cut_max() : 0}}},
+        {"pairs_evaluated", lightcuts ? lightcuts->pairs() : 0},
         {"rays", stats.counters.rays + stats.counters.shadow_rays},
         {"closest_hit_rays", stats.counters.rays},
         {"shadow_rays", stats.counters.shadow_rays},
         {"camera_samples", stats.counters.camera_samples},
         {"nonfinite_samples", stats.counters.nonfinite_samples},
-        {"shared_bytes", 0},
+        {"shared_bytes", frame ? frame->vpls.bytes() + frame->tree.bytes() : 0},
+        {"bytes_per_vpl", frame && !frame->vpls.vpls.empty()
+                              ? double(frame->vpls.bytes() + frame->tree.bytes()) /
+                                    double(frame->vpls.vpls.size())
+                              : 0.0},
         {"nonfinite_pixels", nonfinite},
         {"mean_luminance", MeanLuminance(image)},
         {"threads", settings.threads > 0 ? unsigned(settings.threads) : hw},

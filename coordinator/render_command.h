@@ -18,6 +18,7 @@ struct RenderCommandOptions {
   std::optional<std::string> method;
   std::optional<std::string> resolution;  // WxH
   std::optional<int> spp, threads, max_depth;
+  std::optional<std::string> vpls, eye_paths, error, max_cut;  // as typed: validated by settings
   std::optional<uint64_t> seed;
   std::string stats_path;
   bool png = false;

@@ -44,6 +44,7 @@ add_library(bdlc_renderer
   lightcuts/light_data_blob.cc
   vpl/vpl_pass.cc
   vpl/vpl_terms.cc
+  vpl/vpl_frame.cc
   render/tile.cc
   render/render_image.cc
   render/render_settings.cc

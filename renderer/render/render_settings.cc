@@ -1,6 +1,7 @@
 #include "renderer/render/render_settings.h"
 
 #include <charconv>
+#include <cmath>
 #include <functional>
 #include <map>
 
@@ -22,14 +23,25 @@ T ParseInt(const std::string& key, const std::string& v, const std::string& wher
   return out;
 }
 
+float ParseFloat(const std::string& key, const std::string& v, const std::string& where, float lo,
+                 float hi) {
+  float out = 0;
+  auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+  if (ec != std::errc() || ptr != v.data() + v.size() || !std::isfinite(out))
+    ThrowInputError(where, "setting '{}': '{}' is not a number", key, v);
+  if (out < lo || out > hi)
+    ThrowInputError(where, "setting '{}': {} is out of range [{}, {}]", key, v, lo, hi);
+  return out;
+}
+
 using Setter = std::function<void(RenderSettings&, const std::string&, const std::string&)>;
 
 const std::map<std::string, Setter>& Setters() {
   static const std::map<std::string, Setter> kSetters = {
       {"method",
        [](RenderSettings& s, const std::string& v, const std::string& w) {
-         if (v != "pt")
-           ThrowInputError(w, "setting 'method': '{}' is not available (available: pt)", v);
+         if (v != "pt" && v != "vpl")
+           ThrowInputError(w, "setting 'method': '{}' is not available (available: pt, vpl)", v);
          s.method = v;
        }},
       {"spp", [](RenderSettings& s, const std::string& v,
@@ -52,6 +64,30 @@ const std::map<std::string, Setter>& Setters() {
                    const std::string& w) { s.width = ParseInt<int>("width", v, w, 1, 65536); }},
       {"height", [](RenderSettings& s, const std::string& v,
                     const std::string& w) { s.height = ParseInt<int>("height", v, w, 1, 65536); }},
+      {"vpls", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         s.vpls = ParseInt<uint64_t>("vpls", v, w, 1, uint64_t(1) << 31);
+       }},
+      {"eye_paths", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         s.eye_paths = ParseInt<int>("eye_paths", v, w, 1, 1 << 16);
+       }},
+      {"error", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         s.error = ParseFloat("error", v, w, 1e-6f, 1.f);
+       }},
+      {"max_cut", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         s.max_cut = ParseInt<int>("max_cut", v, w, 1, 1 << 24);
+       }},
+      {"clamp", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         if (v == "auto") s.clamp.reset();
+         else if (v == "off") s.clamp = INFINITY;
+         else s.clamp = ParseFloat("clamp", v, w, 0.f, 1e30f);
+       }},
+      {"adaptation", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         if (v == "auto") s.adaptation.reset();
+         else s.adaptation = ParseFloat("adaptation", v, w, 1e-30f, 1e30f);
+       }},
+      {"c_d", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         s.c_d = v == "off" ? INFINITY : ParseFloat("c_d", v, w, 1e-6f, 1e30f);
+       }},
   };
   return kSetters;
 }

@@ -1,7 +1,7 @@
 // Render settings: one struct, defaults in one place.
 //
 //   key         type     default            meaning
-//   method      string   pt                 rendering method (pt)
+//   method      string   pt                 rendering method: pt, vpl
 //   spp         int      scene's, else 64   camera samples per pixel (pt)
 //   max_depth   int      scene's, else -1   max path vertices, -1 unbounded (Mitsuba semantics)
 //   rr_depth    int      scene's, else 5    depth from which Russian roulette applies
@@ -10,6 +10,13 @@
 //   tile_size   int      32                 tile edge in pixels
 //   width       int      scene's            image width (overrides the film)
 //   height      int      scene's            image height
+//   vpls        int      1000000            vpl: VPL count to reach in pass 1
+//   eye_paths   int      64                 vpl: eye paths (VPSs) per pixel
+//   error       float    0.02               vpl: lightcut error threshold (relative)
+//   max_cut     int      20000              vpl: maximum lightcut size
+//   clamp       float    auto               vpl: C_clamp; auto = L_a / (800 I_avg), off = none
+//   adaptation  float    auto               vpl: L_a, the adaptation luminance (auto: pre-pass)
+//   c_d         float    1                  vpl: diffuse-VPL constant C_D (off = none)
 //
 // Sources, later ones winning: the scene file, each -c CONFIG.yaml in order,
 // each --set key=value, then dedicated flags (--spp, --seed, ...). Unknown
@@ -32,6 +39,13 @@ struct RenderSettings {
   int threads = 0;
   int tile_size = 32;
   std::optional<int> width, height;
+  uint64_t vpls = 1000000;
+  int eye_paths = 64;
+  float error = 0.02f;
+  int max_cut = 20000;
+  std::optional<float> clamp;       // unset: automatic; infinity: off
+  std::optional<float> adaptation;  // unset: automatic
+  float c_d = 1;
 
   // Sets `key` from its text form; throws InputError naming `where`.
   void Set(const std::string& key, const std::string& value, const std::string& where);

@@ -64,6 +64,26 @@ TEST(Cli, RendersTheBuiltinSceneWithMetadataPngAndStats) {
   fs::remove_all(d);
 }
 
+TEST(Cli, VplMethodWithThePaperConfigRendersAndReportsItsCuts) {
+  fs::path d = TempDir();
+  std::string exr = (d / "vpl.exr").string(), stats = (d / "vpl.json").string();
+  std::string paper = std::string(BDLC_SOURCE_DIR) + "/configs/paper.yaml";
+  CommandResult r = Bdlc("render -c " + paper +
+                         " --set vpls=3000 --eye-paths 2 --res 16x16 -o " + exr + " --stats " + stats);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(stats);
+  nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["method"], "vpl");
+  EXPECT_GE(j["vpls"].get<int>(), 3000);
+  EXPECT_GT(j["cut_size"]["mean"].get<double>(), 0);
+  EXPECT_GT(j["pairs_evaluated"].get<uint64_t>(), 0u);
+  EXPECT_EQ(j["settings"]["error"].get<double>(), 0.019999999552965164);
+  EXPECT_EQ(j["settings"]["max_cut"], 20000);
+  EXPECT_EQ(j["nonfinite_pixels"], 0);
+  EXPECT_GT(j["shared_bytes"].get<uint64_t>(), 0u);
+  fs::remove_all(d);
+}
+
 TEST(Cli, SameSeedSameImage) {
   fs::path d = TempDir();
   std::string a = (d / "a.exr").string(), b = (d / "b.exr").string();
@@ -106,11 +126,14 @@ TEST(Cli, BadSettingsAreRejectedByName) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("WIDTHxHEIGHT"), std::string::npos) << r.output;
   fs::path d = TempDir();
-  std::ofstream(d / "c.yaml") << "spp: 4\nmax_cut: 20000\n";
+  std::ofstream(d / "c.yaml") << "spp: 4\nmax_cuts: 20000\n";
   r = Bdlc("render -c " + (d / "c.yaml").string() + " -o /dev/null");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("c.yaml:2"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("unknown setting 'max_cut'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown setting 'max_cuts'"), std::string::npos) << r.output;
+  r = Bdlc("render --method vpl --error 1.5 -o /dev/null");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("setting 'error'"), std::string::npos) << r.output;
   r = Bdlc("render --method bdlc -o /dev/null");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("'bdlc' is not available"), std::string::npos) << r.output;

@@ -1,0 +1,37 @@
+// What a frame of VPL rendering shares across all pixels (and, later, all
+// workers): the VPLs, their light tree, and the clamping constant.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "renderer/lightcuts/light_tree.h"
+#include "renderer/scene/scene.h"
+#include "renderer/vpl/vpl.h"
+
+namespace bdlc {
+
+struct VplFrameSettings {
+  uint64_t vpls = 1000000;
+  uint64_t seed = 0;
+  int max_depth = -1;
+  float c_d = 1;                    // diffuse-VPL constant (infinity: off)
+  std::optional<float> clamp;       // C_clamp; unset: L_a / (800 I_avg)
+  std::optional<float> adaptation;  // L_a; unset: estimated by a pre-pass
+};
+
+struct VplFrame {
+  VplSet vpls;
+  LightTree tree;
+  float adaptation = 0;  // L_a
+  float c_clamp = 0;
+  double tree_seconds = 0, prepass_seconds = 0;
+};
+
+VplFrame PrepareVplFrame(const Scene& scene, const VplFrameSettings& settings);
+
+// L_a: the log-average luminance of a cheap path-traced pre-pass on a 32×32
+// grid of the image's pixels (16 spp): the brightness of a mid-grey surface.
+float EstimateAdaptationLuminance(const Scene& scene, uint64_t seed, int max_depth);
+
+}  // namespace bdlc

@@ -1,0 +1,120 @@
+// The vpl method end to end: energy against the path tracer, determinism,
+// and finite values in the hard cases of VPL rendering.
+#include <gtest/gtest.h>
+
+#include "renderer/image/metrics.h"
+#include "renderer/integrators/vpl_lightcuts.h"
+#include "renderer/materials/ward.h"
+#include "renderer/render/render_image.h"
+#include "renderer/vpl/vpl_frame.h"
+#include "tests/support/test_scenes.h"
+
+namespace bdlc {
+namespace {
+
+std::unique_ptr<Scene> Box(int res) {
+  return test::LoadXml(test::SceneXml(R"(
+    <shape type="cube"><boolean name="flip_normals" value="true"/>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.7, 0.6, 0.5"/></bsdf></shape>
+    <shape type="sphere"><point name="center" x="0.3" y="-0.5" z="-0.2"/><float name="radius" value="0.4"/>
+      <bsdf type="ward"><float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.05"/>
+        <rgb name="diffuse_reflectance" value="0.2"/><rgb name="specular_reflectance" value="0.3"/></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="0.25"/>
+      <rotate x="1" angle="90"/><translate y="0.98"/></transform>
+      <emitter type="area"><rgb name="radiance" value="10"/></emitter></shape>)",
+                                      res, res, R"(<lookat origin="0,0.3,0.95" target="0,-1,-0.6" up="0,1,0"/>)",
+                                      70));
+}
+
+Image RenderVpl(const Scene& scene, const VplFrame& f, int eye_paths, int threads) {
+  VplLightcutSettings s;
+  s.render = {.eye_paths = eye_paths, .seed = 1, .max_depth = -1, .c_clamp = f.c_clamp, .c_d = 1};
+  s.floor = 0.01f * f.adaptation;
+  VplLightcuts lc(scene, f.vpls, f.tree, s);
+  return RenderImage(lc, scene.camera().width(), scene.camera().height(), 8, threads, nullptr);
+}
+
+TEST(VplMethod, NeverExceedsThePathTracedEnergyAndLosesLittle) {
+  auto scene = Box(24);
+  VplFrameSettings fs;
+  fs.vpls = 20000;
+  fs.seed = 2;
+  VplFrame f = PrepareVplFrame(*scene, fs);
+  Image vpl = RenderVpl(*scene, f, 4, 0);
+  Image pt = test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2});
+  ASSERT_EQ(CountNonFinite(vpl), 0u);
+  ImageMetrics m = CompareImages(vpl, pt);
+  RecordProperty("energy_ratio", std::to_string(m.energy_ratio));
+  // Clamping only removes energy. Measured: 0.889 with C_clamp = L_a/(800
+  // I_avg); 0.960 with clamping off (the diffuse-VPL cap C_D = 1 on the
+  // glossy sphere); 0.978 with no weight at all, the rest being the noise of
+  // the sphere's highlight, which point lights render as sparse lobes.
+  EXPECT_LT(m.energy_ratio, 1.02);
+  EXPECT_GT(m.energy_ratio, 0.8) << "clamping should lose a tenth here, not more";
+}
+
+TEST(VplMethod, SameImageForOneAndTwoThreads) {
+  auto scene = Box(16);
+  VplFrameSettings fs;
+  fs.vpls = 5000;
+  fs.seed = 3;
+  VplFrame f = PrepareVplFrame(*scene, fs);
+  Image a = RenderVpl(*scene, f, 2, 1), b = RenderVpl(*scene, f, 2, 2);
+  for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]);
+}
+
+TEST(VplMethod, HardPairsStayFinite) {
+  auto scene = Box(8);
+  // A VPS on the floor (-y face of the cube at y = -1) looking up.
+  Ray down{Vec3(0.1f, 0, 0), Vec3(0, -1, 0)};
+  std::optional<SurfaceHit> hit = scene->Intersect(down);
+  ASSERT_TRUE(hit);
+  auto ward = std::make_shared<Ward>(MakeConstant(Color(0.05f)), MakeConstant(Color(0.5f)), 0.005f,
+                                     0.005f, WardVariant::kWard);
+  SurfaceHit glossy = *hit;
+  glossy.bsdf = ward.get();
+  for (const SurfaceHit& h : {*hit, glossy}) {
+    for (Vec3 wo_world : {Vec3(0, 1, 0), Normalize(Vec3(1, 1e-6f, 0)), Normalize(Vec3(0.3f, 1, 0))}) {
+      Vec3 wo = h.frame.ToLocal(wo_world);
+      if (wo.z <= 0) continue;
+      Vps vps{h, wo, Color(0.25f), 0.5f};
+      // VPLs: at the VPS itself, 1e-20 away, at grazing, at the mirror
+      // direction of the sharp lobe, and two coincident ones.
+      std::vector<Vpl> vpls;
+      Vpl v;
+      v.kind = VplKind::kSurface;
+      v.n = v.ng = Vec3(0, 1, 0);
+      v.s = Vec3(1, 0, 0);
+      v.wi = Vec3(0, 1, 0);
+      v.I = Color(1.f);
+      v.index = h.shape;
+      v.alpha_d = 0.5f;
+      for (Vec3 p : {h.p, h.p + Vec3(1e-20f, 0, 0), h.p + Vec3(1, 1e-5f, 0),
+                     h.p + Reflect(wo_world, Vec3(0, 1, 0)) * 0.5f}) {
+        v.p = p;
+        vpls.push_back(v);
+        vpls.push_back(v);
+      }
+      VplSet set;
+      set.vpls = vpls;
+      LightTree tree(set.vpls);
+      for (float clamp : {kInfinity, 1e-3f}) {
+        LightcutStats st;
+        for (const Vpl& vpl : vpls) {
+          Color c = PairValue(*scene, vps, vpl, clamp, 1, &st);
+          EXPECT_TRUE(c.IsFinite() && c.r >= 0) << fmt::format("{}", c);
+        }
+        for (const LightNode& n : tree.nodes()) {
+          float b = NodeErrorBound(vps, n, {.c_clamp = clamp});
+          EXPECT_FALSE(std::isnan(b));
+          EXPECT_GE(b, 0);
+        }
+        Color L = SolveLightcut(*scene, set, tree, vps, {.c_clamp = clamp}, &st);
+        EXPECT_TRUE(L.IsFinite()) << fmt::format("{}", L);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bdlc

@@ -82,6 +82,7 @@ LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<
   if (!finite.empty()) finite_root_ = Build(vpls, finite.data(), uint32_t(finite.size()), false, scale);
   if (!infinite.empty())
     infinite_root_ = Build(vpls, infinite.data(), uint32_t(infinite.size()), true, 1.f);
+  glossy_ = nullptr;  // the caller's flags are needed during the build only
 }
 
 uint32_t LightTree::Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t n, bool infinite,

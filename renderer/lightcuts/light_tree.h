@@ -68,6 +68,7 @@ class LightTree {
                  float direction_scale);
   void SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const;
 
+  // Build inputs, valid during construction only.
   float c_d_ = 1;
   const std::vector<uint8_t>* glossy_ = nullptr;
 

@@ -13,6 +13,8 @@
 #include "renderer/lights/area_light.h"
 #include "renderer/render/render_image.h"
 #include "renderer/scene/loader/scene_loader.h"
+#include "renderer/integrators/vpl_lightcuts.h"
+#include "renderer/vpl/vpl_frame.h"
 #include "renderer/vpl/vpl_pass.h"
 
 namespace bdlc {
@@ -124,6 +126,29 @@ void BM_LightTreeBuild(benchmark::State& state) {
   state.SetLabel("VPLs/s");
 }
 BENCHMARK(BM_LightTreeBuild)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
+// The lightcut solve of the vpl method (per-VPS cuts), 64×64 pixels of the
+// built-in scene at 8 eye paths, all threads: pixels/s and pairs/s.
+void BM_LightcutSolve(benchmark::State& state) {
+  const Scene& scene = Builtin();
+  VplFrameSettings fs;
+  fs.vpls = uint64_t(state.range(0));
+  VplFrame frame = PrepareVplFrame(scene, fs);
+  VplLightcutSettings ls;
+  ls.render = {.eye_paths = 8, .seed = 0, .max_depth = -1, .c_clamp = frame.c_clamp, .c_d = 1};
+  ls.floor = 0.01f * frame.adaptation;
+  uint64_t pairs = 0;
+  for (auto _ : state) {
+    VplLightcuts lc(scene, frame.vpls, frame.tree, ls);
+    Image img = RenderImage(lc, 64, 64, 8, 0, nullptr);
+    benchmark::DoNotOptimize(img.pixels.data());
+    pairs += lc.pairs();
+  }
+  state.SetItemsProcessed(state.iterations() * 64 * 64);
+  state.counters["pairs_per_second"] = benchmark::Counter(double(pairs), benchmark::Counter::kIsRate);
+  state.SetLabel("pixels/s");
+}
+BENCHMARK(BM_LightcutSolve)->Arg(10000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace bdlc

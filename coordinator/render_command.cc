@@ -107,13 +107,14 @@ int RunRender(const RenderCommandOptions& o) {
     ls.error = settings.error;
     ls.max_cut = settings.max_cut;
     ls.floor = 0.01f * frame->adaptation;
+    ls.multidimensional = settings.cut == "pixel";
     auto lc = std::make_unique<VplLightcuts>(*scene, frame->vpls, frame->tree, ls);
     lightcuts = lc.get();
     integrator = std::move(lc);
     settings_json.update({{"vpls", settings.vpls},     {"eye_paths", settings.eye_paths},
                           {"error", settings.error},   {"max_cut", settings.max_cut},
                           {"c_clamp", frame->c_clamp}, {"adaptation", frame->adaptation},
-                          {"c_d", settings.c_d}});
+                          {"c_d", settings.c_d},       {"cut", settings.cut}});
   }
 
   int w = scene->camera().width(), h = scene->camera().height();

@@ -40,6 +40,8 @@ add_library(bdlc_renderer
   integrators/vpl_lightcuts.cc
   lightcuts/cluster_bound.cc
   lightcuts/lightcut_solver.cc
+  lightcuts/gather_tree.cc
+  lightcuts/multidim_solver.cc
   lightcuts/light_tree.cc
   lightcuts/light_data_blob.cc
   vpl/vpl_pass.cc

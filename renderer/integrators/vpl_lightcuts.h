@@ -1,6 +1,7 @@
-// Standard VPL rendering (eye paths of length 1) with a lightcut per VPS:
-// the `vpl` method's solver until the multidimensional (gather tree) form
-// lands. Each eye path i uses the light tree's representative set i mod 64.
+// Standard VPL rendering (eye paths of length 1) with lightcuts: one cut per
+// VPS (the default), or one multidimensional cut per pixel over (gather tree
+// of its VPSs × light tree). Eye path i uses the light tree's
+// representative set i mod 64.
 #pragma once
 
 #include <atomic>
@@ -8,6 +9,7 @@
 #include "renderer/integrators/integrator.h"
 #include "renderer/integrators/vpl_exhaustive.h"
 #include "renderer/lightcuts/lightcut_solver.h"
+#include "renderer/lightcuts/multidim_solver.h"
 
 namespace bdlc {
 
@@ -17,6 +19,10 @@ struct VplLightcutSettings {
   int max_cut = 20000;
   float floor = 0;          // see LightcutSettings::floor
   int representatives = 64;
+  // One cut per pixel over (gather × light) instead of one per VPS. Faster,
+  // but its error is not yet within the threshold as often (see
+  // lightcut_test); off by default until it is.
+  bool multidimensional = false;
 };
 
 class VplLightcuts final : public Integrator {
@@ -26,12 +32,15 @@ class VplLightcuts final : public Integrator {
   std::string name() const override { return "vpl"; }
   Color RenderPixel(int x, int y, RenderCounters* counters) const override;
 
+  // Cuts: one per pixel (multidimensional) or per VPS; their sizes in pairs.
   uint64_t cut_total() const { return cut_total_.load(); }
   uint64_t cut_max() const { return cut_max_.load(); }
   uint64_t cuts() const { return cuts_.load(); }
   uint64_t pairs() const { return pairs_.load(); }
 
  private:
+  void RecordCut(uint64_t size) const;
+
   const Scene& scene_;
   const VplSet& vpls_;
   const LightTree& tree_;

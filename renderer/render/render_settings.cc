@@ -85,6 +85,11 @@ const std::map<std::string, Setter>& Setters() {
          if (v == "auto") s.adaptation.reset();
          else s.adaptation = ParseFloat("adaptation", v, w, 1e-30f, 1e30f);
        }},
+      {"cut", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         if (v != "vps" && v != "pixel")
+           ThrowInputError(w, "setting 'cut': '{}' is not one of vps, pixel", v);
+         s.cut = v;
+       }},
       {"c_d", [](RenderSettings& s, const std::string& v, const std::string& w) {
          s.c_d = v == "off" ? INFINITY : ParseFloat("c_d", v, w, 1e-6f, 1e30f);
        }},

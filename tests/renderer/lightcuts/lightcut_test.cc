@@ -6,6 +6,7 @@
 #include "renderer/integrators/vpl_exhaustive.h"
 #include "renderer/integrators/vpl_lightcuts.h"
 #include "renderer/lightcuts/cluster_bound.h"
+#include "renderer/lightcuts/multidim_solver.h"
 #include "renderer/render/render_image.h"
 #include "renderer/vpl/vpl_pass.h"
 #include "tests/support/test_scenes.h"
@@ -89,6 +90,75 @@ TEST(ClusterBounds, NodeBoundCoversEveryMembersWeightedContribution) {
   }
   EXPECT_EQ(violations, 0);
   EXPECT_GT(checked, 1000);
+}
+
+TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
+  Fixture f = Builtin(64, 1500, 1);
+  MultidimSettings s{.c_clamp = 50.f, .c_d = 1};
+  const auto& nodes = f.tree.nodes();
+  std::vector<std::vector<uint32_t>> members(nodes.size());
+  for (size_t i = nodes.size(); i-- > 0;) {
+    if (nodes[i].leaf) members[i] = {nodes[i].rep};
+    else {
+      members[i] = members[nodes[i].left];
+      members[i].insert(members[i].end(), members[nodes[i].right].begin(), members[nodes[i].right].end());
+    }
+  }
+  int checked = 0, violations = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    std::vector<Vps> vps = RandomVps(*f.scene, 16 + trial * 8);
+    for (Vps& v : vps) v.S = Color(1.f / 16) * v.alpha_m;
+    GatherTree gather(vps, uint64_t(trial));
+    for (uint32_t g = 0; g < gather.nodes().size(); ++g) {
+      const GatherNode& G = gather.nodes()[g];
+      for (size_t l = 0; l < nodes.size(); l += 37) {
+        float bound = PairErrorBound(vps, gather, g, nodes[l], s);
+        double sum_c[3] = {0, 0, 0};
+        for (uint32_t k = G.first; k < G.first + G.count; ++k) {
+          const Vps& v = vps[gather.order()[k]];
+          for (uint32_t m : members[l]) {
+            PairTerms t = EvaluatePair(*f.scene, v, f.vpls.vpls[m]);
+            if (!t.valid) continue;
+            Color mtd = t.M * t.D * t.T;
+            float w = std::min({1.f, s.c_clamp / std::max(mtd.Max(), 1e-30f), s.c_d / std::max(t.D.Max(), 1e-30f)});
+            Color c = mtd * f.vpls.vpls[m].I * w * v.S;
+            for (int q = 0; q < 3; ++q) sum_c[q] += c[q];
+          }
+        }
+        double sum = std::max({sum_c[0], sum_c[1], sum_c[2]});
+        if (G.leaf && nodes[l].leaf) continue;
+        ++checked;
+        if (sum > bound * 1.001 + 1e-9 && ++violations < 5)
+          ADD_FAILURE() << "gather " << g << " (" << G.count << " VPSs), light " << l << ": sum " << sum << " > bound " << bound;
+      }
+    }
+  }
+  EXPECT_EQ(violations, 0);
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(Lightcuts, MultidimensionalCutsMatchExhaustiveSumAsMeasured) {
+  // One cut per pixel over (gather × light). Measured at 24², 3000 VPLs,
+  // 4 eye paths: 72 % of pixels within 2 %, 99 % within 7.7 % — short of the
+  // per-VPS cuts below; kept as a regression guard until it matches them.
+  Fixture f = Builtin(24, 3000, 1);
+  VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .c_clamp = 50.f, .c_d = 1};
+  VplExhaustive exact(*f.scene, f.vpls, r);
+  VplLightcutSettings ls{.render = r, .error = 0.02f, .max_cut = 20000};
+  ls.multidimensional = true;
+  VplLightcuts cuts(*f.scene, f.vpls, f.tree, ls);
+  Image a = RenderImage(exact, 24, 24, 8, 0, nullptr);
+  Image b = RenderImage(cuts, 24, 24, 8, 0, nullptr);
+  std::vector<float> rel;
+  for (size_t i = 0; i < a.pixels.size(); ++i)
+    rel.push_back(std::abs(a.pixels[i].Max() - b.pixels[i].Max()) / std::max(a.pixels[i].Max(), 1e-6f));
+  std::sort(rel.begin(), rel.end());
+  double within = double(std::count_if(rel.begin(), rel.end(), [](float x) { return x <= 0.02f; })) / rel.size();
+  EXPECT_GE(within, 0.65);
+  EXPECT_LE(rel[rel.size() * 99 / 100], 0.10);
+  EXPECT_NEAR(CompareImages(b, a).energy_ratio, 1.0, 0.02);
+  EXPECT_LE(cuts.cuts(), 24u * 24u) << "at most one cut per pixel";
+  EXPECT_GT(cuts.cuts(), 24u * 20u);
 }
 
 TEST(Lightcuts, MatchExhaustiveSumWithinTheErrorForNearlyAllPixels) {

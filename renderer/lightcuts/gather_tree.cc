@@ -1,0 +1,71 @@
+#include "renderer/lightcuts/gather_tree.h"
+
+#include <algorithm>
+
+#include "renderer/core/rng.h"
+
+namespace bdlc {
+
+GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) : seed_(seed) {
+  order_.resize(vps.size());
+  for (uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  nodes_.reserve(2 * vps.size());
+  if (!vps.empty()) Build(vps, 0, uint32_t(vps.size()), seed);
+}
+
+uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t count,
+                           uint64_t seed) {
+  uint32_t id = uint32_t(nodes_.size());
+  nodes_.emplace_back();
+  if (count == 1) {
+    GatherNode& n = nodes_[id];
+    const Vps& v = vps[order_[first]];
+    n.lo = n.hi = v.hit.p;
+    n.S = v.S;
+    n.rep = order_[first];
+    n.first = first;
+    n.count = 1;
+    n.leaf = 1;
+    return id;
+  }
+  Bounds3 b;
+  for (uint32_t k = first; k < first + count; ++k) b.Extend(vps[order_[k]].hit.p);
+  Vec3 extent = b.Diagonal();
+  int axis = extent.x > extent.y ? (extent.x > extent.z ? 0 : 2) : (extent.y > extent.z ? 1 : 2);
+  uint32_t mid = count / 2;
+  std::nth_element(order_.begin() + first, order_.begin() + first + mid,
+                   order_.begin() + first + count, [&](uint32_t a, uint32_t c) {
+                     float ka = vps[a].hit.p[axis], kc = vps[c].hit.p[axis];
+                     return ka < kc || (ka == kc && a < c);
+                   });
+  uint32_t left = Build(vps, first, mid, seed);
+  uint32_t right = Build(vps, first + mid, count - mid, seed);
+  GatherNode& n = nodes_[id];
+  const GatherNode& l = nodes_[left];
+  const GatherNode& r = nodes_[right];
+  n.lo = b.lo;
+  n.hi = b.hi;
+  n.S = l.S + r.S;
+  n.left = left;
+  n.right = right;
+  n.first = first;
+  n.count = count;
+  float a = l.S.Luminance(), c = r.S.Luminance();
+  float p_left = a + c > 0 ? a / (a + c) : 0.5f;
+  float u = float(Mix64(HashCombine(seed, id)) >> 40) * 0x1p-24f;
+  n.rep = u < p_left ? l.rep : r.rep;
+  return id;
+}
+
+uint32_t GatherTree::Representative(uint32_t node, uint32_t salt) const {
+  for (;;) {
+    const GatherNode& n = nodes_[node];
+    if (n.leaf) return n.rep;
+    float a = nodes_[n.left].S.Luminance(), c = nodes_[n.right].S.Luminance();
+    float p_left = a + c > 0 ? a / (a + c) : 0.5f;
+    float u = float(Mix64(HashCombine(HashCombine(seed_, node), salt)) >> 40) * 0x1p-24f;
+    node = u < p_left ? n.left : n.right;
+  }
+}
+
+}  // namespace bdlc

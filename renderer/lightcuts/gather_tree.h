@@ -1,0 +1,49 @@
+// The gather tree: a binary tree over one pixel's VPSs (Walter et al. 2006),
+// built per pixel, so that multidimensional lightcuts can treat groups of
+// sensor points as one cluster.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "renderer/vpl/vpl_terms.h"
+
+namespace bdlc {
+
+struct GatherNode {
+  Vec3 lo, hi;        // bounding box of the VPS positions
+  Color S;            // summed strength
+  uint32_t left = 0, right = 0;
+  uint32_t rep = 0;   // representative VPS (∝ strength); leaves: their VPS
+  uint32_t first = 0, count = 0;  // the VPSs below: order[first, first + count)
+  uint8_t leaf = 0;
+};
+
+class GatherTree {
+ public:
+  // `seed` makes the representative choice deterministic per pixel.
+  GatherTree(const std::vector<Vps>& vps, uint64_t seed);
+
+  const std::vector<GatherNode>& nodes() const { return nodes_; }
+  // VPS indices in tree order: node n covers order()[first, first + count).
+  const std::vector<uint32_t>& order() const { return order_; }
+  uint32_t root() const { return 0; }
+
+  // A representative VPS of `node` for pairing with the light cluster
+  // `salt`: a descent choosing children in proportion to their strength with
+  // a hash of (pixel seed, node, salt). One fixed representative per gather
+  // cluster would make its error the same for every light cluster it meets,
+  // and many small errors of one sign add up; per-pair representatives make
+  // them independent. For one salt, a child's representative equals its
+  // parent's whenever the parent's descent passes through it.
+  uint32_t Representative(uint32_t node, uint32_t salt) const;
+
+ private:
+  uint32_t Build(const std::vector<Vps>& vps, uint32_t first, uint32_t count, uint64_t seed);
+
+  std::vector<GatherNode> nodes_;
+  std::vector<uint32_t> order_;
+  uint64_t seed_ = 0;
+};
+
+}  // namespace bdlc

@@ -1,0 +1,134 @@
+#include "renderer/lightcuts/multidim_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "renderer/lightcuts/cluster_bound.h"
+#include "renderer/materials/bsdf.h"
+
+namespace bdlc {
+namespace {
+
+float BoxBoxDistance2(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
+  float d2 = 0;
+  for (int i = 0; i < 3; ++i) {
+    float v = std::max(std::max(blo[i] - ahi[i], alo[i] - bhi[i]), 0.f);
+    d2 += v * v;
+  }
+  return d2;
+}
+
+struct Entry {
+  uint32_t g, l;    // nodes
+  uint32_t gv, lv;  // representative VPS and VPL
+  float bound;
+  Color value;      // PairValue(gv, lv): per unit strength and intensity
+  Color estimate;   // S_G ⊙ value ⊙ I_L
+  bool operator<(const Entry& o) const { return bound < o.bound; }
+};
+
+}  // namespace
+
+float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint32_t g,
+                     const LightNode& L, const MultidimSettings& s) {
+  const GatherNode& G = gather.nodes()[g];
+  if (G.leaf && L.leaf) return 0;
+  Cone c;
+  float t_hat;
+  if (L.infinite) {
+    c = DirectionConeToCluster(Vec3(0), L);
+    t_hat = 1;
+  } else {
+    Vec3 cg = (G.lo + G.hi) * 0.5f, cl = (L.lo + L.hi) * 0.5f;
+    float rg = 0.5f * Length(G.hi - G.lo), rl = 0.5f * Length(L.hi - L.lo);
+    Vec3 d = cl - cg;
+    float dist = Length(d);
+    if (dist > rg + rl) {
+      c = {d / dist, std::asin(std::min(1.f, (rg + rl) / dist)) * 1.0001f + 1e-6f};
+    } else {
+      c = {Vec3(0, 0, 1), kPi};
+    }
+    t_hat = 1 / BoxBoxDistance2(G.lo, G.hi, L.lo, L.hi);
+  }
+  float d_hat = MaxDirectionality(L, Cone{-c.axis, c.half});
+  if (d_hat == 0) return 0;
+  float m_hat = 0;
+  const auto& order = gather.order();
+  for (uint32_t k = G.first; k < G.first + G.count; ++k) {
+    const Vps& v = vps[order[k]];
+    float m = v.hit.bsdf->MaxEvalOverCone(v.wo, v.hit.frame.ToLocal(c.axis), c.half,
+                                          BsdfContext{v.hit.uv, Transport::kRadiance}) /
+              v.alpha_m;
+    m_hat = std::max(m_hat, m);
+    if (!(m_hat < kInfinity)) break;
+  }
+  float mtd = m_hat * t_hat * d_hat;
+  if (std::isnan(mtd)) mtd = kInfinity;
+  return G.S.Max() * L.I.Max() * std::min(s.c_clamp, mtd);
+}
+
+Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightTree& lights,
+                            const std::vector<Vps>& vps, const std::vector<uint32_t>& eye,
+                            const GatherTree& gather, const MultidimSettings& s,
+                            LightcutStats* stats) {
+  const auto& gn = gather.nodes();
+  const auto& ln = lights.nodes();
+  auto set_of = [&](uint32_t gv) { return eye[gv] % uint32_t(s.representatives); };
+  auto make = [&](uint32_t g, uint32_t l, uint32_t gv, uint32_t lv, const Color* known) {
+    Color value = known ? *known : PairValue(scene, vps[gv], vpls.vpls[lv], s.c_clamp, s.c_d, stats);
+    return Entry{g, l, gv, lv, PairErrorBound(vps, gather, g, ln[l], s), value,
+                 gn[g].S * value * ln[l].I};
+  };
+  std::priority_queue<Entry> queue;
+  Color total;
+  uint32_t g0 = gather.root();
+  for (uint32_t root : {lights.finite_root(), lights.infinite_root()}) {
+    if (root == LightTree::kNone) continue;
+    uint32_t gv0 = gather.Representative(g0, root);
+    Entry e = make(g0, root, gv0, lights.Representative(root, set_of(gv0)), nullptr);
+    total += e.estimate;
+    queue.push(e);
+  }
+  float floor = s.floor * gn[g0].S.Max();
+  uint64_t cut = queue.size();
+  while (!queue.empty()) {
+    const Entry& top = queue.top();
+    if (top.bound <= s.error * std::max(total.Max(), floor) || int(cut) >= s.max_cut) break;
+    Entry e = top;
+    queue.pop();
+    total -= e.estimate;
+    const GatherNode& G = gn[e.g];
+    const LightNode& L = ln[e.l];
+    // Split the side whose cluster is larger (the other one when it is a leaf).
+    bool split_light;
+    if (G.leaf) split_light = true;
+    else if (L.leaf) split_light = false;
+    else if (L.infinite) split_light = true;
+    else split_light = LengthSquared(L.hi - L.lo) >= LengthSquared(G.hi - G.lo);
+    if (split_light) {
+      for (uint32_t child : {L.left, L.right}) {
+        uint32_t gv = gather.Representative(e.g, child);
+        uint32_t lv = lights.Representative(child, set_of(gv));
+        bool same = gv == e.gv && lv == e.lv;
+        Entry c = make(e.g, child, gv, lv, same ? &e.value : nullptr);
+        total += c.estimate;
+        queue.push(c);
+      }
+    } else {
+      for (uint32_t child : {G.left, G.right}) {
+        uint32_t gv = gather.Representative(child, e.l);
+        uint32_t lv = lights.Representative(e.l, set_of(gv));
+        bool same = gv == e.gv && lv == e.lv;
+        Entry c = make(child, e.l, gv, lv, same ? &e.value : nullptr);
+        total += c.estimate;
+        queue.push(c);
+      }
+    }
+    ++cut;
+  }
+  stats->cut_size += cut;
+  return total;
+}
+
+}  // namespace bdlc

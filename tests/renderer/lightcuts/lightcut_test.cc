@@ -50,6 +50,36 @@ std::vector<Vps> RandomVps(const Scene& scene, int n) {
   return out;
 }
 
+// The VPLs below each node, by one bottom-up pass (children follow parents).
+std::vector<std::vector<uint32_t>> Members(const LightTree& tree) {
+  const auto& nodes = tree.nodes();
+  std::vector<std::vector<uint32_t>> members(nodes.size());
+  for (size_t i = nodes.size(); i-- > 0;) {
+    if (nodes[i].leaf) {
+      members[i] = {nodes[i].rep};
+    } else {
+      members[i] = members[nodes[i].left];
+      members[i].insert(members[i].end(), members[nodes[i].right].begin(),
+                        members[nodes[i].right].end());
+    }
+  }
+  return members;
+}
+
+// S Σ w M T D I of one VPS over VPLs, per channel, visibility taken as 1.
+Color WeightedSum(const Scene& scene, const VplSet& set, const Vps& v,
+                  const std::vector<uint32_t>& vpls, float c_clamp, float c_d) {
+  Color sum;
+  for (uint32_t m : vpls) {
+    PairTerms t = EvaluatePair(scene, v, set.vpls[m]);
+    if (!t.valid) continue;
+    Color mtd = t.M * t.D * t.T;
+    float w = std::min({1.f, c_clamp / std::max(mtd.Max(), 1e-30f), c_d / std::max(t.D.Max(), 1e-30f)});
+    sum += mtd * set.vpls[m].I * w * v.S;
+  }
+  return sum;
+}
+
 TEST(ClusterBounds, NodeBoundCoversEveryMembersWeightedContribution) {
   // For random VPSs and every node of a small tree: the node's bound is at
   // least S Σ w M T D I over its VPLs (visibility taken as 1).
@@ -57,31 +87,14 @@ TEST(ClusterBounds, NodeBoundCoversEveryMembersWeightedContribution) {
   LightcutSettings s{.c_clamp = 50.f, .c_d = 1};
   std::vector<Vps> vpss = RandomVps(*f.scene, 40);
   const auto& nodes = f.tree.nodes();
-  // Members of each node, by one bottom-up pass (children follow parents).
-  std::vector<std::vector<uint32_t>> members(nodes.size());
-  for (size_t i = nodes.size(); i-- > 0;) {
-    if (nodes[i].leaf) members[i] = {nodes[i].rep};
-    else {
-      members[i] = members[nodes[i].left];
-      members[i].insert(members[i].end(), members[nodes[i].right].begin(), members[nodes[i].right].end());
-    }
-  }
+  std::vector<std::vector<uint32_t>> members = Members(f.tree);
   int checked = 0, violations = 0;
   for (const Vps& v : vpss) {
     for (size_t i = 0; i < nodes.size(); i += 7) {
       if (nodes[i].leaf) continue;
       float bound = NodeErrorBound(v, nodes[i], s);
-      double sum_c[3] = {0, 0, 0};
-      for (uint32_t m : members[i]) {
-        PairTerms t = EvaluatePair(*f.scene, v, f.vpls.vpls[m]);
-        if (!t.valid) continue;
-        Color mtd = t.M * t.D * t.T;
-        float w = std::min({1.f, s.c_clamp / std::max(mtd.Max(), 1e-30f), s.c_d / std::max(t.D.Max(), 1e-30f)});
-        Color c = mtd * f.vpls.vpls[m].I * w * v.S;
-        for (int k = 0; k < 3; ++k) sum_c[k] += c[k];
-      }
       // Per channel: the error of any one channel is what the bound covers.
-      double sum = std::max({sum_c[0], sum_c[1], sum_c[2]});
+      double sum = WeightedSum(*f.scene, f.vpls, v, members[i], s.c_clamp, s.c_d).Max();
       ++checked;
       if (sum > bound * 1.001 + 1e-9) {
         if (++violations < 5) ADD_FAILURE() << "node " << i << ": sum " << sum << " > bound " << bound;
@@ -96,14 +109,7 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
   Fixture f = Builtin(64, 1500, 1);
   MultidimSettings s{.c_clamp = 50.f, .c_d = 1};
   const auto& nodes = f.tree.nodes();
-  std::vector<std::vector<uint32_t>> members(nodes.size());
-  for (size_t i = nodes.size(); i-- > 0;) {
-    if (nodes[i].leaf) members[i] = {nodes[i].rep};
-    else {
-      members[i] = members[nodes[i].left];
-      members[i].insert(members[i].end(), members[nodes[i].right].begin(), members[nodes[i].right].end());
-    }
-  }
+  std::vector<std::vector<uint32_t>> members = Members(f.tree);
   int checked = 0, violations = 0;
   for (int trial = 0; trial < 6; ++trial) {
     std::vector<Vps> vps = RandomVps(*f.scene, 16 + trial * 8);
@@ -113,19 +119,10 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
       const GatherNode& G = gather.nodes()[g];
       for (size_t l = 0; l < nodes.size(); l += 37) {
         float bound = PairErrorBound(vps, gather, g, nodes[l], s);
-        double sum_c[3] = {0, 0, 0};
-        for (uint32_t k = G.first; k < G.first + G.count; ++k) {
-          const Vps& v = vps[gather.order()[k]];
-          for (uint32_t m : members[l]) {
-            PairTerms t = EvaluatePair(*f.scene, v, f.vpls.vpls[m]);
-            if (!t.valid) continue;
-            Color mtd = t.M * t.D * t.T;
-            float w = std::min({1.f, s.c_clamp / std::max(mtd.Max(), 1e-30f), s.c_d / std::max(t.D.Max(), 1e-30f)});
-            Color c = mtd * f.vpls.vpls[m].I * w * v.S;
-            for (int q = 0; q < 3; ++q) sum_c[q] += c[q];
-          }
-        }
-        double sum = std::max({sum_c[0], sum_c[1], sum_c[2]});
+        Color total;
+        for (uint32_t k = G.first; k < G.first + G.count; ++k)
+          total += WeightedSum(*f.scene, f.vpls, vps[gather.order()[k]], members[l], s.c_clamp, s.c_d);
+        double sum = total.Max();
         if (G.leaf && nodes[l].leaf) continue;
         ++checked;
         if (sum > bound * 1.001 + 1e-9 && ++violations < 5)

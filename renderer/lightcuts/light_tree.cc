@@ -186,6 +186,15 @@ LightTree LightTree::FromNodes(std::vector<LightNode> nodes, uint32_t finite_roo
   return t;
 }
 
+uint32_t LightTree::ChildRepresentative(uint32_t parent, uint32_t parent_rep, uint32_t child,
+                                        uint32_t set) const {
+  if (set == 0) return nodes_[child].rep;
+  const LightNode& n = nodes_[parent];
+  uint32_t chosen =
+      HashToUnit(parent, set) < LeftProbability(nodes_[n.left], nodes_[n.right]) ? n.left : n.right;
+  return chosen == child ? parent_rep : Representative(child, set);
+}
+
 uint32_t LightTree::Representative(uint32_t node, uint32_t set) const {
   if (set == 0) return nodes_[node].rep;
   for (;;) {

@@ -58,6 +58,11 @@ class LightTree {
   // the intensities; a child's representative equals its parent's whenever
   // the parent's descent passes through it; set 0 is stored (rep).
   uint32_t Representative(uint32_t node, uint32_t set) const;
+  // The same for `child` of `parent`, knowing the parent's: the parent's
+  // descent passes through one child, which shares its representative; only
+  // the other child needs a descent.
+  uint32_t ChildRepresentative(uint32_t parent, uint32_t parent_rep, uint32_t child,
+                               uint32_t set) const;
 
   // For deserialisation: adopts nodes and roots as they were serialised.
   static LightTree FromNodes(std::vector<LightNode> nodes, uint32_t finite_root,

@@ -85,7 +85,7 @@ Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tre
     total -= e.estimate;
     const LightNode& n = nodes[e.node];
     for (uint32_t child : {n.left, n.right}) {
-      uint32_t rep = tree.Representative(child, s.representative_set);
+      uint32_t rep = tree.ChildRepresentative(e.node, e.rep, child, s.representative_set);
       // The child holding the parent's representative reuses its evaluation.
       Entry c = make(child, rep, rep == e.rep ? &e.value : nullptr);
       total += c.estimate;

@@ -109,7 +109,8 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
     if (split_light) {
       for (uint32_t child : {L.left, L.right}) {
         uint32_t gv = gather.Representative(e.g, child);
-        uint32_t lv = lights.Representative(child, set_of(gv));
+        uint32_t lv = gv == e.gv ? lights.ChildRepresentative(e.l, e.lv, child, set_of(gv))
+                                 : lights.Representative(child, set_of(gv));
         bool same = gv == e.gv && lv == e.lv;
         Entry c = make(e.g, child, gv, lv, same ? &e.value : nullptr);
         total += c.estimate;

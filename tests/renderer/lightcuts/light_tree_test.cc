@@ -97,6 +97,19 @@ TEST(LightTree, RepresentativesAreDrawnInProportionToIntensity) {
   }
 }
 
+TEST(LightTree, ChildRepresentativeAgreesWithTheDescent) {
+  VplSet set = BuiltinVpls(2000);
+  LightTree tree(set.vpls);
+  for (uint32_t s = 0; s < 64; ++s)
+    for (uint32_t n = 0; n < tree.nodes().size(); n += 13) {
+      const LightNode& node = tree.nodes()[n];
+      if (node.leaf) continue;
+      uint32_t rep = tree.Representative(n, s);
+      for (uint32_t c : {node.left, node.right})
+        ASSERT_EQ(tree.ChildRepresentative(n, rep, c, s), tree.Representative(c, s));
+    }
+}
+
 TEST(LightTree, InfiniteVplsGetTheirOwnSubtree) {
   std::vector<Vpl> vpls(3);
   vpls[0].kind = VplKind::kInfinite;

@@ -83,6 +83,34 @@ LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<
   if (!infinite.empty())
     infinite_root_ = Build(vpls, infinite.data(), uint32_t(infinite.size()), true, 1.f);
   glossy_ = nullptr;  // the caller's flags are needed during the build only
+  BuildRepresentativeTable();
+}
+
+void LightTree::BuildRepresentativeTable() {
+  table_.clear();
+  size_t leaves = (nodes_.size() + 1) / 2;
+  int max_depth = 0;
+  while ((size_t(1) << (2 * (max_depth + 1))) <= leaves) ++max_depth;  // ≈ log2(n) / 2
+  std::vector<std::pair<uint32_t, int>> stack;
+  for (uint32_t root : {finite_root_, infinite_root_})
+    if (root != kNone) stack.push_back({root, 0});
+  uint32_t slots = 0;
+  while (!stack.empty()) {
+    auto [node, depth] = stack.back();
+    stack.pop_back();
+    LightNode& n = nodes_[node];
+    n.slot = 0xffff;
+    if (n.leaf || depth >= max_depth || slots >= 0xffff) continue;
+    n.slot = uint16_t(slots++);
+    stack.push_back({n.left, depth + 1});
+    stack.push_back({n.right, depth + 1});
+  }
+  table_.resize(size_t(slots) * kTabulatedSets);
+  for (uint32_t i = 0; i < nodes_.size(); ++i) {
+    if (nodes_[i].slot == 0xffff) continue;
+    for (uint32_t s = 0; s < kTabulatedSets; ++s)
+      table_[size_t(nodes_[i].slot) * kTabulatedSets + s] = Descend(i, s);
+  }
 }
 
 uint32_t LightTree::Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t n, bool infinite,
@@ -183,6 +211,7 @@ LightTree LightTree::FromNodes(std::vector<LightNode> nodes, uint32_t finite_roo
   t.nodes_ = std::move(nodes);
   t.finite_root_ = finite_root;
   t.infinite_root_ = infinite_root;
+  t.BuildRepresentativeTable();
   return t;
 }
 
@@ -196,6 +225,13 @@ uint32_t LightTree::ChildRepresentative(uint32_t parent, uint32_t parent_rep, ui
 }
 
 uint32_t LightTree::Representative(uint32_t node, uint32_t set) const {
+  if (set == 0) return nodes_[node].rep;
+  const LightNode& n = nodes_[node];
+  if (n.slot != 0xffff && set < kTabulatedSets) return table_[size_t(n.slot) * kTabulatedSets + set];
+  return Descend(node, set);
+}
+
+uint32_t LightTree::Descend(uint32_t node, uint32_t set) const {
   if (set == 0) return nodes_[node].rep;
   for (;;) {
     const LightNode& n = nodes_[node];

@@ -33,6 +33,9 @@ struct LightNode {
   uint32_t rep = 0;     // representative VPL of set 0 (see Representative); leaves: their VPL
   uint8_t leaf = 0;
   uint8_t infinite = 0;
+  // Row of the node in the representative table (upper levels only), or
+  // kNoSlot. Not serialised: rebuilt from the nodes.
+  uint16_t slot = 0xffff;
 };
 
 class LightTree {
@@ -51,7 +54,12 @@ class LightTree {
   static constexpr uint32_t kNone = 0xffffffffu;
   uint32_t finite_root() const { return finite_root_; }
   uint32_t infinite_root() const { return infinite_root_; }
-  size_t bytes() const { return nodes_.size() * sizeof(LightNode); }
+  size_t bytes() const {
+    return nodes_.size() * sizeof(LightNode) + table_.size() * sizeof(uint32_t);
+  }
+  // Representative sets tabulated for the upper levels (where descents are
+  // longest); the rest are descended on demand.
+  static constexpr uint32_t kTabulatedSets = 64;
 
   // Representative VPL `set` of a node: a descent that picks each child in
   // proportion to its intensity with a hash of (node, set). Distributed as
@@ -72,7 +80,12 @@ class LightTree {
   uint32_t Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t n, bool infinite,
                  float direction_scale);
   void SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const;
+  uint32_t Descend(uint32_t node, uint32_t set) const;
+  // Tabulates the representatives of the nodes above depth log2(n)/2, so the
+  // table stays a small fraction of the tree at any size.
+  void BuildRepresentativeTable();
 
+  std::vector<uint32_t> table_;  // slot × kTabulatedSets
   // Build inputs, valid during construction only.
   float c_d_ = 1;
   const std::vector<uint8_t>* glossy_ = nullptr;

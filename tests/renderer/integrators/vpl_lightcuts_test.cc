@@ -26,6 +26,13 @@ std::unique_ptr<Scene> Box(int res) {
                                       70));
 }
 
+VplFrame Frame(const Scene& scene, uint64_t vpls, uint64_t seed) {
+  VplFrameSettings fs;
+  fs.vpls = vpls;
+  fs.seed = seed;
+  return PrepareVplFrame(scene, fs);
+}
+
 Image RenderVpl(const Scene& scene, const VplFrame& f, int eye_paths, int threads) {
   VplLightcutSettings s;
   s.render = {.eye_paths = eye_paths, .seed = 1, .max_depth = -1, .c_clamp = f.c_clamp, .c_d = 1};
@@ -36,10 +43,7 @@ Image RenderVpl(const Scene& scene, const VplFrame& f, int eye_paths, int thread
 
 TEST(VplMethod, NeverExceedsThePathTracedEnergyAndLosesLittle) {
   auto scene = Box(24);
-  VplFrameSettings fs;
-  fs.vpls = 20000;
-  fs.seed = 2;
-  VplFrame f = PrepareVplFrame(*scene, fs);
+  VplFrame f = Frame(*scene, 20000, 2);
   Image vpl = RenderVpl(*scene, f, 4, 0);
   Image pt = test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2});
   ASSERT_EQ(CountNonFinite(vpl), 0u);
@@ -55,10 +59,7 @@ TEST(VplMethod, NeverExceedsThePathTracedEnergyAndLosesLittle) {
 
 TEST(VplMethod, SameImageForOneAndTwoThreads) {
   auto scene = Box(16);
-  VplFrameSettings fs;
-  fs.vpls = 5000;
-  fs.seed = 3;
-  VplFrame f = PrepareVplFrame(*scene, fs);
+  VplFrame f = Frame(*scene, 5000, 3);
   Image a = RenderVpl(*scene, f, 2, 1), b = RenderVpl(*scene, f, 2, 2);
   for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]);
 }

@@ -11,13 +11,13 @@ Cone DirectionConeToCluster(const Vec3& x, const LightNode& n) {
     // Unit directions inside a box of centre c and half-diagonal r: within
     // asin(r / |c|) of c when |c| > r.
     float len = Length(center);
-    if (!(len > radius)) return {Vec3(0, 0, 1), kPi};
-    return {center / len, std::asin(std::min(1.f, radius / len)) * 1.0001f + 1e-6f};
+    if (!(len > radius)) return Cone::Sphere();
+    return Cone::FromSine(center / len, radius / len * 1.0001f + 1e-6f);
   }
   Vec3 d = center - x;
   float dist = Length(d);
-  if (!(dist > radius)) return {Vec3(0, 0, 1), kPi};
-  return {d / dist, std::asin(std::min(1.f, radius / dist)) * 1.0001f + 1e-6f};
+  if (!(dist > radius)) return Cone::Sphere();
+  return Cone::FromSine(d / dist, radius / dist * 1.0001f + 1e-6f);  // widened for rounding
 }
 
 float MinDistance2(const Vec3& x, const LightNode& n) {
@@ -31,11 +31,10 @@ float MinDistance2(const Vec3& x, const LightNode& n) {
 
 float MaxDirectionality(const LightNode& n, const Cone& toward_x) {
   float d = n.d_omni;
-  if (n.cone_half >= 0 && (n.d_cos > 0 || n.d_hemi > 0)) {
-    float gap = AngleBetween(n.cone_axis, toward_x.axis) - n.cone_half - toward_x.half;
-    if (gap < 0.5f * kPi) {
-      d += n.d_cos * (gap <= 0 ? 1.f : std::cos(gap)) + n.d_hemi;
-    }
+  if (n.oriented && (n.d_cos > 0 || n.d_hemi > 0)) {
+    // The largest cos between a member's normal and a direction toward x.
+    float cos_gap = MaxCosTo(n.cone.Widened(toward_x), toward_x.axis);
+    if (cos_gap > 0) d += n.d_cos * cos_gap + n.d_hemi;
   }
   return d;
 }

@@ -73,14 +73,16 @@ std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
   w.Put(tree.finite_root());
   w.Put(tree.infinite_root());
   for (const Vpl& v : set.vpls) {
-    w.Put(v.p), w.Put(v.n), w.Put(v.ng), w.Put(v.s), w.Put(v.wi), w.Put(v.I), w.Put(v.uv);
+    w.Put(v.p), w.Put(v.n.bits()), w.Put(v.ng.bits()), w.Put(v.s.bits()), w.Put(v.wi.bits());
+    w.Put(v.I), w.Put(v.uv);
     w.Put(v.index), w.Put(v.alpha_d), w.Put(uint8_t(v.kind));
   }
   for (const LightNode& n : tree.nodes()) {
-    w.Put(n.lo), w.Put(n.hi), w.Put(n.I), w.Put(n.cone_axis), w.Put(n.cone_half);
+    w.Put(n.lo), w.Put(n.hi), w.Put(n.I), w.Put(n.cone.axis), w.Put(n.cone.cos_half);
+    w.Put(n.cone.sin_half);
     w.Put(n.d_cos), w.Put(n.d_hemi), w.Put(n.d_omni);
     w.Put(n.left), w.Put(n.right), w.Put(n.rep);
-    w.Put(n.leaf), w.Put(n.infinite);
+    w.Put(uint8_t(n.leaf | n.infinite << 1 | n.oriented << 2));
   }
   uint32_t crc = uint32_t(crc32(0, reinterpret_cast<const Bytef*>(w.out.data()), uInt(w.out.size())));
   w.Put(crc);
@@ -101,7 +103,7 @@ void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree)
   if (version != kLightDataVersion)
     ThrowInputError("light data", "version {} but this build reads {}", version, kLightDataVersion);
   uint64_t nv = r.Get<uint64_t>(), nn = r.Get<uint64_t>();
-  constexpr size_t kVplBytes = 6 * 12 + 8 + 4 + 4 + 1, kNodeBytes = 4 * 12 + 4 * 4 + 3 * 4 + 2;
+  constexpr size_t kVplBytes = 2 * 12 + 4 * 4 + 8 + 4 + 4 + 1, kNodeBytes = 4 * 12 + 5 * 4 + 3 * 4 + 1;
   if (nv > body / kVplBytes || nn > body / kNodeBytes || nv * kVplBytes + nn * kNodeBytes > body)
     ThrowInputError("light data", "claims {} VPLs and {} nodes, more than its {} bytes", nv, nn, body);
   set->paths = r.Get<uint64_t>();
@@ -109,8 +111,10 @@ void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree)
   uint32_t finite_root = r.Get<uint32_t>(), infinite_root = r.Get<uint32_t>();
   set->vpls.resize(nv);
   for (Vpl& v : set->vpls) {
-    v.p = r.GetVec3(), v.n = r.GetVec3(), v.ng = r.GetVec3(), v.s = r.GetVec3();
-    v.wi = r.GetVec3(), v.I = r.GetColor(), v.uv = r.GetVec2();
+    v.p = r.GetVec3();
+    v.n = PackedUnit::FromBits(r.Get<uint32_t>()), v.ng = PackedUnit::FromBits(r.Get<uint32_t>());
+    v.s = PackedUnit::FromBits(r.Get<uint32_t>()), v.wi = PackedUnit::FromBits(r.Get<uint32_t>());
+    v.I = r.GetColor(), v.uv = r.GetVec2();
     v.index = r.Get<uint32_t>(), v.alpha_d = r.Get<float>();
     uint8_t kind = r.Get<uint8_t>();
     if (kind > uint8_t(VplKind::kInfinite)) ThrowInputError("light data", "bad VPL kind {}", kind);
@@ -119,11 +123,13 @@ void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree)
   std::vector<LightNode> nodes(nn);
   for (uint64_t i = 0; i < nn; ++i) {
     LightNode& n = nodes[i];
-    n.lo = r.GetVec3(), n.hi = r.GetVec3(), n.I = r.GetColor(), n.cone_axis = r.GetVec3();
-    n.cone_half = r.Get<float>();
+    n.lo = r.GetVec3(), n.hi = r.GetVec3(), n.I = r.GetColor(), n.cone.axis = r.GetVec3();
+    n.cone.cos_half = r.Get<float>(), n.cone.sin_half = r.Get<float>();
     n.d_cos = r.Get<float>(), n.d_hemi = r.Get<float>(), n.d_omni = r.Get<float>();
     n.left = r.Get<uint32_t>(), n.right = r.Get<uint32_t>(), n.rep = r.Get<uint32_t>();
-    n.leaf = r.Get<uint8_t>(), n.infinite = r.Get<uint8_t>();
+    uint8_t flags = r.Get<uint8_t>();
+    if (flags > 7) ThrowInputError("light data", "bad flags {} of node {}", flags, i);
+    n.leaf = flags & 1, n.infinite = (flags >> 1) & 1, n.oriented = (flags >> 2) & 1;
     // Children come after their parent (as Build lays them out): no cycles.
     bool bad = !n.leaf && (n.left >= nn || n.right >= nn || n.left <= i || n.right <= i);
     if (bad || n.rep >= nv) ThrowInputError("light data", "node refers outside the data");

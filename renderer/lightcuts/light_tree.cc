@@ -24,40 +24,22 @@ bool Oriented(VplKind k) { return k == VplKind::kSurface || k == VplKind::kCosin
 
 
 // Smallest cone containing both (approximately minimal, always containing).
-void MergeCones(const Vec3& a1, float h1, const Vec3& a2, float h2, Vec3* axis, float* half) {
-  if (h1 < 0) {
-    *axis = a2, *half = h2;
-    return;
-  }
-  if (h2 < 0) {
-    *axis = a1, *half = h1;
-    return;
-  }
-  float theta = std::atan2(Length(Cross(a1, a2)), Dot(a1, a2));
-  if (theta + h2 <= h1) {
-    *axis = a1, *half = h1;
-    return;
-  }
-  if (theta + h1 <= h2) {
-    *axis = a2, *half = h2;
-    return;
-  }
+Cone MergeCones(const Cone& c1, const Cone& c2) {
+  if (c1.IsSphere() || c2.IsSphere()) return Cone::Sphere();
+  float h1 = c1.Half(), h2 = c2.Half();
+  float theta = AngleBetween(c1.axis, c2.axis);
+  if (theta + h2 <= h1) return c1;
+  if (theta + h1 <= h2) return c2;
   float h = 0.5f * (theta + h1 + h2);
-  if (h >= kPi) {
-    *axis = a1, *half = kPi;
-    return;
-  }
+  if (h >= kPi) return Cone::Sphere();
   // Rotate a1 toward a2 by (h - h1) in their plane.
-  Vec3 ortho = a2 - a1 * Dot(a1, a2);
+  Vec3 ortho = c2.axis - c1.axis * Dot(c1.axis, c2.axis);
   float len = Length(ortho);
-  if (!(len > 1e-12f)) {
-    *axis = a1, *half = std::min(kPi, h * 1.0001f);
-    return;
-  }
+  if (!(len > 1e-12f)) return Cone::FromAngle(c1.axis, h * 1.0001f);
   ortho = ortho / len;
   float r = h - h1;
-  *axis = Normalize(a1 * std::cos(r) + ortho * std::sin(r));
-  *half = std::min(kPi, h * 1.0001f + 1e-6f);  // widened for rounding
+  Vec3 axis = Normalize(c1.axis * std::cos(r) + ortho * std::sin(r));
+  return Cone::FromAngle(axis, h * 1.0001f + 1e-6f);  // widened for rounding
 }
 
 }  // namespace
@@ -66,6 +48,8 @@ void MergeCones(const Vec3& a1, float h1, const Vec3& a2, float h2, Vec3* axis, 
 LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<uint8_t>* glossy)
     : c_d_(c_d), glossy_(glossy) {
   std::vector<uint32_t> finite, infinite;
+  normals_.reserve(vpls.size());
+  for (const Vpl& v : vpls) normals_.push_back(v.n);  // decoded once for the splits
   Bounds3 b;
   for (uint32_t i = 0; i < vpls.size(); ++i) {
     if (vpls[i].kind == VplKind::kInfinite) {
@@ -83,6 +67,7 @@ LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<
   if (!infinite.empty())
     infinite_root_ = Build(vpls, infinite.data(), uint32_t(infinite.size()), true, 1.f);
   glossy_ = nullptr;  // the caller's flags are needed during the build only
+  std::vector<Vec3>().swap(normals_);
   BuildRepresentativeTable();
 }
 
@@ -120,7 +105,7 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t 
   if (n == 1) {
     const Vpl& v = vpls[idx[0]];
     LightNode& node = nodes_[id];
-    node.lo = node.hi = infinite ? v.n : v.p;
+    node.lo = node.hi = infinite ? Vec3(v.n) : v.p;
     node.I = v.I;
     node.rep = idx[0];
     node.leaf = 1;
@@ -132,9 +117,9 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t 
   // or its direction (infinite). Split at the median of the widest axis.
   auto key = [&](uint32_t i, int axis) -> float {
     const Vpl& v = vpls[i];
-    if (infinite) return axis < 3 ? v.n[axis] : 0.f;
+    if (infinite) return axis < 3 ? normals_[i][axis] : 0.f;
     if (axis < 3) return v.p[axis];
-    return Oriented(v.kind) ? v.n[axis - 3] * direction_scale : 0.f;
+    return Oriented(v.kind) ? normals_[i][axis - 3] * direction_scale : 0.f;
   };
   int dims = infinite ? 3 : 6;
   int best = 0;
@@ -168,7 +153,9 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t 
   node.right = right;
   node.infinite = infinite;
   node.rep = HashToUnit(id, 0) < LeftProbability(l, r) ? l.rep : r.rep;
-  MergeCones(l.cone_axis, l.cone_half, r.cone_axis, r.cone_half, &node.cone_axis, &node.cone_half);
+  node.oriented = l.oriented || r.oriented;
+  if (l.oriented && r.oriented) node.cone = MergeCones(l.cone, r.cone);
+  else node.cone = l.oriented ? l.cone : r.cone;
   node.d_cos = std::max(l.d_cos, r.d_cos);
   node.d_hemi = std::max(l.d_hemi, r.d_hemi);
   node.d_omni = std::max(l.d_omni, r.d_omni);
@@ -178,19 +165,20 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t 
 void LightTree::SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const {
   switch (v.kind) {
     case VplKind::kCosine:  // D = cos θ / π about n
-      node->cone_axis = v.n;
-      node->cone_half = 0;
+      node->cone = Cone{v.n, 1, 0};
+      node->oriented = 1;
       node->d_cos = std::min(kInvPi, c_d_);
       break;
     case VplKind::kSurface: {
-      node->cone_axis = v.ng;
-      node->cone_half = 0;
+      node->cone = Cone{v.ng, 1, 0};
+      node->oriented = 1;
       if (glossy) {
         // Any lobe: the diffuse-VPL constraint caps min(D, C_D) at C_D.
         node->d_hemi = c_d_;
       } else {
         // Lambertian: D = (ρ/π) |ω·ng| |wi·ns| / (|wi·ng| α) with α ≥ ρ.
-        float ratio = std::abs(Dot(v.wi, v.n)) / std::max(std::abs(Dot(v.wi, v.ng)), 1e-6f);
+        Vec3 wi = v.wi;
+        float ratio = std::abs(Dot(wi, v.n)) / std::max(std::abs(Dot(wi, v.ng)), 1e-6f);
         node->d_cos = std::min(kInvPi * ratio * 1.0001f, c_d_);
       }
       break;

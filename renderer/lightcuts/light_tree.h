@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "renderer/core/vec.h"
+#include "renderer/materials/cone_bound.h"
 #include "renderer/vpl/vpl.h"
 
 namespace bdlc {
@@ -24,15 +25,15 @@ struct LightNode {
   // constraint folded in), toward a direction ω leaving the cluster:
   //   D̂(ω) ≤ d_cos · max cos(ω, normal cone) + d_hemi · [ω above the cone] + d_omni.
   // The normal cone bounds the geometric normals of oriented members
-  // (cone_half < 0: there are none).
-  Vec3 cone_axis;
-  float cone_half = -1;
+  // (meaningless when `oriented` is 0: there are none).
+  Cone cone;
   float d_cos = 0, d_hemi = 0, d_omni = 0;
   uint32_t left = 0;    // children (inner nodes)
   uint32_t right = 0;
   uint32_t rep = 0;     // representative VPL of set 0 (see Representative); leaves: their VPL
-  uint8_t leaf = 0;
-  uint8_t infinite = 0;
+  uint8_t leaf : 1 = 0;
+  uint8_t infinite : 1 = 0;
+  uint8_t oriented : 1 = 0;
   // Row of the node in the representative table (upper levels only), or
   // kNoSlot. Not serialised: rebuilt from the nodes.
   uint16_t slot = 0xffff;
@@ -89,6 +90,7 @@ class LightTree {
   // Build inputs, valid during construction only.
   float c_d_ = 1;
   const std::vector<uint8_t>* glossy_ = nullptr;
+  std::vector<Vec3> normals_;  // the VPLs' n, decoded
 
   std::vector<LightNode> nodes_;
   uint32_t finite_root_ = kNone, infinite_root_ = kNone;

@@ -42,9 +42,9 @@ float NodeErrorBound(const Vps& vps, const LightNode& n, const LightcutSettings&
   const SurfaceHit& x = vps.hit;
   Cone c = DirectionConeToCluster(x.p, n);
   float t_hat = n.infinite ? 1.f : 1.f / MinDistance2(x.p, n);
-  float d_hat = MaxDirectionality(n, Cone{-c.axis, c.half});
+  float d_hat = MaxDirectionality(n, c.Reversed());
   if (d_hat == 0) return 0;
-  float m_hat = x.bsdf->MaxEvalOverCone(vps.wo, x.frame.ToLocal(c.axis), c.half,
+  float m_hat = x.bsdf->MaxEvalOverCone(vps.wo, c.WithAxis(x.frame.ToLocal(c.axis)),
                                         BsdfContext{x.uv, Transport::kRadiance}) /
                 vps.alpha_m;
   float mtd = m_hat * t_hat * d_hat;

@@ -45,19 +45,19 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
     Vec3 d = cl - cg;
     float dist = Length(d);
     if (dist > rg + rl) {
-      c = {d / dist, std::asin(std::min(1.f, (rg + rl) / dist)) * 1.0001f + 1e-6f};
+      c = Cone::FromSine(d / dist, (rg + rl) / dist * 1.0001f + 1e-6f);
     } else {
-      c = {Vec3(0, 0, 1), kPi};
+      c = Cone::Sphere();
     }
     t_hat = 1 / BoxBoxDistance2(G.lo, G.hi, L.lo, L.hi);
   }
-  float d_hat = MaxDirectionality(L, Cone{-c.axis, c.half});
+  float d_hat = MaxDirectionality(L, c.Reversed());
   if (d_hat == 0) return 0;
   float m_hat = 0;
   const auto& order = gather.order();
   for (uint32_t k = G.first; k < G.first + G.count; ++k) {
     const Vps& v = vps[order[k]];
-    float m = v.hit.bsdf->MaxEvalOverCone(v.wo, v.hit.frame.ToLocal(c.axis), c.half,
+    float m = v.hit.bsdf->MaxEvalOverCone(v.wo, c.WithAxis(v.hit.frame.ToLocal(c.axis)),
                                           BsdfContext{v.hit.uv, Transport::kRadiance}) /
               v.alpha_m;
     m_hat = std::max(m_hat, m);

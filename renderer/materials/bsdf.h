@@ -23,6 +23,7 @@
 
 #include "renderer/core/frame.h"
 #include "renderer/core/vec.h"
+#include "renderer/materials/cone_bound.h"
 
 namespace bdlc {
 
@@ -70,11 +71,11 @@ class Bsdf {
   // and light-path intensities); need not be exact.
   virtual Color Albedo(const Vec3& wo, const BsdfContext& ctx) const = 0;
 
-  // Upper bound of max over channels of Eval(wo, wi) for every wi within
-  // `half` radians of the unit `axis` (local frame). Conservative, never an
+  // Upper bound of max over channels of Eval(wo, wi) for every wi in the
+  // cone (local frame). Conservative, never an
   // estimate; infinity when the BSDF cannot bound itself. Lightcuts' M and
   // D bounds are built from it.
-  virtual float MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+  virtual float MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                                 const BsdfContext& ctx) const {
     return kInfinity;
   }
@@ -101,7 +102,7 @@ class DeltaBsdf : public Bsdf {
   using Bsdf::Bsdf;
   Color Eval(const Vec3&, const Vec3&, const BsdfContext&) const final { return {}; }
   float Pdf(const Vec3&, const Vec3&, const BsdfContext&) const final { return 0; }
-  float MaxEvalOverCone(const Vec3&, const Vec3&, float, const BsdfContext&) const final {
+  float MaxEvalOverCone(const Vec3&, const Cone&, const BsdfContext&) const final {
     return 0;
   }
 };

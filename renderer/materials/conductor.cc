@@ -63,10 +63,10 @@ Color RoughConductor::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
 
 namespace bdlc {
 
-float RoughConductor::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+float RoughConductor::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                                       const BsdfContext& ctx) const {
   if (wo.z <= 0) return 0;
-  Cone c{axis, half};
+  const Cone& c = cone;
   if (MaxCosTo(c, Vec3(0, 0, 1)) == 0) return 0;  // the whole cone is below the horizon
   Cone h;
   if (!HalfVectorCone(wo, c, &h)) return kInfinity;

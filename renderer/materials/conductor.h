@@ -37,7 +37,7 @@ class RoughConductor final : public Bsdf {
   std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
                                    const BsdfContext& ctx) const override;
   Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;
-  float MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+  float MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                         const BsdfContext& ctx) const override;
 
  private:

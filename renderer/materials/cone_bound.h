@@ -13,9 +13,36 @@
 
 namespace bdlc {
 
+// A cone of directions, kept as the cosine and sine of its half angle so
+// that the tests lightcuts makes millions of times need no trigonometry.
 struct Cone {
-  Vec3 axis;        // unit
-  float half = 0;   // half angle in radians, in [0, π]
+  Vec3 axis{0, 0, 1};     // unit
+  float cos_half = 1;     // half angle θ in [0, π]: cos θ and sin θ ≥ 0
+  float sin_half = 0;
+
+  static Cone FromAngle(const Vec3& axis, float half) {
+    half = std::clamp(half, 0.f, kPi);
+    return {axis, std::cos(half), std::sin(half)};
+  }
+  // A cone no wider than a hemisphere, from the sine of its half angle.
+  static Cone FromSine(const Vec3& axis, float sin_half) {
+    sin_half = std::clamp(sin_half, 0.f, 1.f);
+    return {axis, std::sqrt(1 - sin_half * sin_half), sin_half};
+  }
+  static Cone Sphere() { return {Vec3(0, 0, 1), -1, 0}; }
+
+  Cone Reversed() const { return {-axis, cos_half, sin_half}; }
+  Cone WithAxis(const Vec3& a) const { return {a, cos_half, sin_half}; }
+  float Half() const { return std::atan2(sin_half, cos_half); }
+  bool IsSphere() const { return cos_half <= -1; }
+  // Widened by `extra` radians (cos and sin of the angle sum).
+  Cone Widened(float cos_extra, float sin_extra) const {
+    // h + e ≥ π  ⇔  e ≥ π − h  ⇔  cos e ≤ −cos h.
+    if (cos_extra + cos_half <= 0) return Sphere();
+    return {axis, cos_half * cos_extra - sin_half * sin_extra,
+            sin_half * cos_extra + cos_half * sin_extra};
+  }
+  Cone Widened(const Cone& other) const { return Widened(other.cos_half, other.sin_half); }
 };
 
 // Angle between unit vectors, precise near 0 and π.
@@ -23,15 +50,23 @@ inline float AngleBetween(const Vec3& a, const Vec3& b) {
   return std::atan2(Length(Cross(a, b)), Dot(a, b));
 }
 
-// The smallest angle between direction `d` and any direction of the cone.
-inline float MinAngleTo(const Cone& c, const Vec3& d) {
-  return std::max(0.f, AngleBetween(c.axis, d) - c.half);
+// Maximum of cos(angle to the unit `d`) over the cone, clamped to ≥ 0:
+// cos(θ − h) = cos θ cos h + sin θ sin h outside the cone.
+inline float MaxCosTo(const Cone& c, const Vec3& d) {
+  float cos_t = Dot(c.axis, d);
+  if (cos_t >= c.cos_half) return 1;
+  float sin_t = Length(Cross(c.axis, d));
+  return std::clamp(cos_t * c.cos_half + sin_t * c.sin_half, 0.f, 1.f);
 }
 
-// Maximum of cos(angle to `d`) over the cone, clamped to ≥ 0.
-inline float MaxCosTo(const Cone& c, const Vec3& d) {
-  float a = MinAngleTo(c, d);
-  return a >= 0.5f * kPi ? 0.f : std::cos(a);
+// The smallest angle between direction `d` and any direction of the cone.
+inline float MinAngleTo(const Cone& c, const Vec3& d) {
+  float cos_t = Dot(c.axis, d);
+  if (cos_t >= c.cos_half) return 0;
+  float sin_t = Length(Cross(c.axis, d));
+  // sin and cos of θ − h, with θ > h.
+  return std::max(0.f, std::atan2(sin_t * c.cos_half - cos_t * c.sin_half,
+                                  cos_t * c.cos_half + sin_t * c.sin_half));
 }
 
 // The cone of half vectors normalize(wo + wi) for wi in `c` (wo fixed,
@@ -40,15 +75,14 @@ inline float MaxCosTo(const Cone& c, const Vec3& d) {
 // exists (wi can be nearly opposite to wo).
 // `cos_d_min`, when given, receives the smallest cos θd over the cone.
 inline bool HalfVectorCone(const Vec3& wo, const Cone& c, Cone* h, float* cos_d_min = nullptr) {
-  float theta_d_max = 0.5f * (AngleBetween(wo, c.axis) + c.half);
+  float theta_d_max = 0.5f * (AngleBetween(wo, c.axis) + c.Half());
   if (theta_d_max >= 0.49f * kPi) return false;
   if (cos_d_min) *cos_d_min = std::cos(theta_d_max);
   Vec3 sum = wo + c.axis;
   float len = Length(sum);
   if (!(len > 0)) return false;
-  h->axis = sum / len;
   // Slightly widened: float rounding in axis and angles.
-  h->half = std::min(kPi, c.half / (2 * std::cos(theta_d_max)) * 1.0001f + 1e-6f);
+  *h = Cone::FromAngle(sum / len, c.Half() / (2 * std::cos(theta_d_max)) * 1.0001f + 1e-6f);
   return true;
 }
 

@@ -34,10 +34,10 @@ Color Diffuse::Albedo(const Vec3&, const BsdfContext& ctx) const {
 
 namespace bdlc {
 
-float Diffuse::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+float Diffuse::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                                const BsdfContext& ctx) const {
   if (wo.z <= 0) return 0;
-  return reflectance_->Eval(ctx.uv).Max() * kInvPi * MaxCosTo({axis, half}, Vec3(0, 0, 1));
+  return reflectance_->Eval(ctx.uv).Max() * kInvPi * MaxCosTo(cone, Vec3(0, 0, 1));
 }
 
 }  // namespace bdlc

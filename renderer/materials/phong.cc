@@ -63,10 +63,10 @@ Color Phong::Albedo(const Vec3&, const BsdfContext& ctx) const {
 
 namespace bdlc {
 
-float Phong::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+float Phong::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                              const BsdfContext& ctx) const {
   if (wo.z <= 0) return 0;
-  Cone c{axis, half};
+  const Cone& c = cone;
   float cos_i = MaxCosTo(c, Vec3(0, 0, 1));
   if (cos_i == 0) return 0;
   float cos_alpha = MaxCosTo(c, Reflect(wo, Vec3(0, 0, 1)));

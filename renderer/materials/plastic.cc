@@ -75,10 +75,10 @@ Color Plastic::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
 
 namespace bdlc {
 
-float Plastic::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+float Plastic::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                                const BsdfContext& ctx) const {
   if (wo.z <= 0) return 0;
-  Cone c{axis, half};
+  const Cone& c = cone;
   float cos_i = MaxCosTo(c, Vec3(0, 0, 1));
   if (cos_i == 0) return 0;
   // Diffuse layer: 1 - F(θi) is largest where θi is smallest.

@@ -32,10 +32,11 @@ Color TwoSided::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
 
 namespace bdlc {
 
-float TwoSided::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+float TwoSided::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                                 const BsdfContext& ctx) const {
-  if (wo.z >= 0) return front_->MaxEvalOverCone(wo, axis, half, ctx);
-  return back_->MaxEvalOverCone(Vec3(wo.x, wo.y, -wo.z), Vec3(axis.x, axis.y, -axis.z), half, ctx);
+  if (wo.z >= 0) return front_->MaxEvalOverCone(wo, cone, ctx);
+  Cone mirrored{Vec3(cone.axis.x, cone.axis.y, -cone.axis.z), cone.cos_half, cone.sin_half};
+  return back_->MaxEvalOverCone(Vec3(wo.x, wo.y, -wo.z), mirrored, ctx);
 }
 
 }  // namespace bdlc

@@ -93,10 +93,10 @@ Color Ward::Albedo(const Vec3&, const BsdfContext& ctx) const {
 
 namespace bdlc {
 
-float Ward::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
+float Ward::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                             const BsdfContext& ctx) const {
   if (wo.z <= 0) return 0;
-  Cone c{axis, half};
+  const Cone& c = cone;
   float cos_i = MaxCosTo(c, Vec3(0, 0, 1));
   if (cos_i == 0) return 0;
   float diffuse = kd_->Eval(ctx.uv).Max() * kInvPi * cos_i;
@@ -121,7 +121,7 @@ float Ward::MaxEvalOverCone(const Vec3& wo, const Vec3& axis, float half,
     default: {
       // ⟨h,h⟩ / (π αu αv hz⁴) · cosθi with |h| = 2 cos θd:
       // = cosθi exp(..) / (4π αu αv cos²θd cos⁴θh).
-      float theta_d_max = 0.5f * (AngleBetween(wo, axis) + half);
+      float theta_d_max = 0.5f * (AngleBetween(wo, c.axis) + c.Half());
       float cos_d = std::cos(theta_d_max);
       spec = cos_i * MaxGaussianLobeOverCos4(theta_h, a_max) / (4 * kPi * au_ * av_ * cos_d * cos_d);
       break;

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "renderer/core/packed_unit.h"
 #include "renderer/core/vec.h"
 
 namespace bdlc {
@@ -24,12 +25,12 @@ enum class VplKind : uint8_t {
 };
 
 struct Vpl {
-  Vec3 p;        // position (unused for kInfinite)
-  Vec3 n;        // shading normal (kSurface), emitter normal (kCosine), spot axis, or
-                 // unit direction toward the light (kInfinite)
-  Vec3 ng;       // geometric normal (kSurface, kCosine)
-  Vec3 s;        // shading tangent (kSurface): the frame is (s, n × s, n)
-  Vec3 wi;       // kSurface: unit direction toward where the light came from
+  Vec3 p;          // position (unused for kInfinite)
+  PackedUnit n;    // shading normal (kSurface), emitter normal (kCosine), spot axis, or
+                   // unit direction toward the light (kInfinite)
+  PackedUnit ng;   // geometric normal (kSurface, kCosine)
+  PackedUnit s;    // shading tangent (kSurface): the frame is (s, n × s, n)
+  PackedUnit wi;   // kSurface: unit direction toward where the light came from
   Color I;       // intensity
   Vec2 uv;       // kSurface: texture coordinates
   uint32_t index = 0;  // kSurface: shape (for its BSDF); kSpot: light

@@ -22,16 +22,17 @@ Color VplDirectionality(const Scene& scene, const Vpl& v, const Vec3& w) {
     case VplKind::kSurface:
       break;
   }
-  Frame f(v.s, Cross(v.n, v.s), v.n);
-  Vec3 wi = f.ToLocal(v.wi), wo = f.ToLocal(w);
-  float cos_g = Dot(w, v.ng);
+  Vec3 n = v.n, s = v.s, ng = v.ng, wi_world = v.wi;
+  Frame f(s, Cross(n, s), n);
+  Vec3 wi = f.ToLocal(wi_world), wo = f.ToLocal(w);
+  float cos_g = Dot(w, ng);
   if (cos_g * wo.z <= 0) return {};
   const Bsdf& bsdf = *scene.shapes()[v.index].bsdf;
   // Importance transport: light arrives from wi and leaves toward w. With
   // the adjoint shading-normal correction of Veach (eq. 5.19).
   Color f_cos = bsdf.Eval(wi, wo, BsdfContext{v.uv, Transport::kImportance});
   if (f_cos.IsBlack()) return {};
-  float correction = std::abs(wi.z * cos_g) / std::abs(Dot(v.wi, v.ng) * wo.z);
+  float correction = std::abs(wi.z * cos_g) / std::abs(Dot(wi_world, ng) * wo.z);
   return f_cos * (correction / v.alpha_d);
 }
 

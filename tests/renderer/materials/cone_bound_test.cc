@@ -36,7 +36,7 @@ TEST_P(ConeBoundTest, NoSampleExceedsTheBound) {
                             std::cos(off)));
     }
     float half = kHalves[config % 7];
-    float bound = bsdf->MaxEvalOverCone(wo, axis, half, ctx);
+    float bound = bsdf->MaxEvalOverCone(wo, Cone::FromAngle(axis, half), ctx);
     ASSERT_FALSE(std::isnan(bound));
     ASSERT_GE(bound, 0);
     Frame f = Frame::FromNormal(axis);

@@ -1,0 +1,50 @@
+// The trigonometry-free cone tests agree with the same tests done on angles,
+// for cones of every width up to the whole sphere.
+#include <gtest/gtest.h>
+
+#include "renderer/core/rng.h"
+#include "renderer/materials/cone_bound.h"
+#include "renderer/sampling/warp.h"
+
+namespace bdlc {
+namespace {
+
+TEST(Cone, MaxCosAndMinAngleMatchTheAngleFormulas) {
+  Sampler s(1, 2, 3, 4);
+  for (int i = 0; i < 100000; ++i) {
+    Vec3 axis = SquareToUniformSphere(s.Next2D()), d = SquareToUniformSphere(s.Next2D());
+    float half = kPi * s.Next1D();
+    Cone c = Cone::FromAngle(axis, half);
+    float gap = std::max(0.f, AngleBetween(axis, d) - half);
+    ASSERT_NEAR(MinAngleTo(c, d), gap, 2e-5f) << i;
+    ASSERT_NEAR(MaxCosTo(c, d), gap >= 0.5f * kPi ? 0.f : std::cos(gap), 2e-5f) << i;
+    ASSERT_NEAR(c.Half(), half, 2e-5f);
+  }
+}
+
+TEST(Cone, WideningAddsAnglesAndSaturatesAtTheSphere) {
+  Sampler s(4, 3, 2, 1);
+  for (int i = 0; i < 100000; ++i) {
+    float h = kPi * s.Next1D(), e = kPi * s.Next1D();
+    Cone c = Cone::FromAngle(Vec3(0, 0, 1), h).Widened(Cone::FromAngle(Vec3(1, 0, 0), e));
+    if (h + e >= kPi + 1e-5f) {
+      ASSERT_TRUE(c.IsSphere()) << h << " + " << e;
+    } else if (h + e < kPi - 1e-5f) {
+      ASSERT_NEAR(c.Half(), h + e, 3e-5f) << h << " + " << e;
+    }
+  }
+  EXPECT_TRUE(Cone::Sphere().Widened(Cone::Sphere()).IsSphere());
+  EXPECT_TRUE(Cone::FromAngle(Vec3(0, 0, 1), 0.5f * kPi)
+                  .Widened(Cone::FromAngle(Vec3(0, 0, 1), 0.5f * kPi))
+                  .IsSphere());
+  EXPECT_EQ(MaxCosTo(Cone::Sphere(), Vec3(0, 0, -1)), 1.f);
+}
+
+TEST(Cone, FromSineIsAtMostAHemisphere) {
+  EXPECT_NEAR(Cone::FromSine(Vec3(0, 0, 1), 0.5f).Half(), kPi / 6, 1e-6f);
+  EXPECT_NEAR(Cone::FromSine(Vec3(0, 0, 1), 2.f).Half(), 0.5f * kPi, 1e-6f);
+  EXPECT_EQ(Cone::FromSine(Vec3(0, 0, 1), -1.f).Half(), 0.f);
+}
+
+}  // namespace
+}  // namespace bdlc

@@ -3,14 +3,36 @@
 #include <algorithm>
 
 #include "renderer/core/rng.h"
+#include "renderer/materials/bsdf.h"
 
 namespace bdlc {
 
 GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) : seed_(seed) {
   order_.resize(vps.size());
   for (uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  m_cos_.resize(vps.size());
+  for (size_t i = 0; i < vps.size(); ++i) {
+    const Vps& v = vps[i];
+    m_cos_[i] = v.hit.bsdf->CosineLobeBound(v.wo, BsdfContext{v.hit.uv, Transport::kRadiance}) /
+                v.alpha_m;
+    if (!(m_cos_[i] < kInfinity)) m_cos_[i] = kInfinity;  // NaN too: bound member by member
+  }
   nodes_.reserve(2 * vps.size());
-  if (!vps.empty()) Build(vps, 0, uint32_t(vps.size()), seed);
+  if (vps.empty()) return;
+  Build(vps, 0, uint32_t(vps.size()), seed);
+  // A node's glossy members are contiguous in the tree order: index them by
+  // the count of glossy members before each position.
+  std::vector<uint32_t> before(order_.size() + 1, 0);
+  for (size_t k = 0; k < order_.size(); ++k) {
+    bool glossy = m_cos_[order_[k]] == kInfinity;
+    before[k + 1] = before[k] + glossy;
+    if (glossy) glossy_.push_back(order_[k]);
+  }
+  for (GatherNode& n : nodes_) {
+    n.glossy_first = before[n.first];
+    n.glossy_count = before[n.first + n.count] - before[n.first];
+  }
+  std::vector<float>().swap(m_cos_);
 }
 
 uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t count,
@@ -26,6 +48,12 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
     n.first = first;
     n.count = 1;
     n.leaf = 1;
+    if (m_cos_[n.rep] < kInfinity) {
+      // The lobe is on wo's side of the shading normal (CosineLobeBound).
+      Vec3 normal = v.hit.frame.n * (v.wo.z >= 0 ? 1.f : -1.f);
+      n.normals = Cone{normal, 1, 0};
+      n.m_cos = m_cos_[n.rep];
+    }
     return id;
   }
   Bounds3 b;
@@ -50,6 +78,9 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
   n.right = right;
   n.first = first;
   n.count = count;
+  n.m_cos = std::max(l.m_cos, r.m_cos);
+  if (l.m_cos > 0 && r.m_cos > 0) n.normals = ConeUnion(l.normals, r.normals);
+  else n.normals = l.m_cos > 0 ? l.normals : r.normals;
   float a = l.S.Luminance(), c = r.S.Luminance();
   float p_left = a + c > 0 ? a / (a + c) : 0.5f;
   float u = float(Mix64(HashCombine(seed, id)) >> 40) * 0x1p-24f;

@@ -13,6 +13,13 @@ namespace bdlc {
 struct GatherNode {
   Vec3 lo, hi;        // bounding box of the VPS positions
   Color S;            // summed strength
+  // Material bound M̂(ψ) of the members. Those whose BSDF has a cosine-lobe
+  // bound contribute m_cos · max(0, cos(ψ, n)) for a normal n in `normals`
+  // (O(1) per bound, exact for Lambertian); the others — glossy — are bounded
+  // one by one: GatherTree::glossy()[glossy_first, glossy_first + glossy_count).
+  Cone normals;
+  float m_cos = 0;    // 0: no cosine-bounded member
+  uint32_t glossy_first = 0, glossy_count = 0;
   uint32_t left = 0, right = 0;
   uint32_t rep = 0;   // representative VPS (∝ strength); leaves: their VPS
   uint32_t first = 0, count = 0;  // the VPSs below: order[first, first + count)
@@ -27,6 +34,8 @@ class GatherTree {
   const std::vector<GatherNode>& nodes() const { return nodes_; }
   // VPS indices in tree order: node n covers order()[first, first + count).
   const std::vector<uint32_t>& order() const { return order_; }
+  // The VPSs without a cosine-lobe bound, in tree order.
+  const std::vector<uint32_t>& glossy() const { return glossy_; }
   uint32_t root() const { return 0; }
 
   // A representative VPS of `node` for pairing with the light cluster
@@ -43,6 +52,8 @@ class GatherTree {
 
   std::vector<GatherNode> nodes_;
   std::vector<uint32_t> order_;
+  std::vector<uint32_t> glossy_;
+  std::vector<float> m_cos_;  // per VPS, during the build: its cosine-lobe bound or ∞
   uint64_t seed_ = 0;
 };
 

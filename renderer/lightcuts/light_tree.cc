@@ -23,25 +23,6 @@ float HashToUnit(uint32_t node, uint32_t set) {
 bool Oriented(VplKind k) { return k == VplKind::kSurface || k == VplKind::kCosine; }
 
 
-// Smallest cone containing both (approximately minimal, always containing).
-Cone MergeCones(const Cone& c1, const Cone& c2) {
-  if (c1.IsSphere() || c2.IsSphere()) return Cone::Sphere();
-  float h1 = c1.Half(), h2 = c2.Half();
-  float theta = AngleBetween(c1.axis, c2.axis);
-  if (theta + h2 <= h1) return c1;
-  if (theta + h1 <= h2) return c2;
-  float h = 0.5f * (theta + h1 + h2);
-  if (h >= kPi) return Cone::Sphere();
-  // Rotate a1 toward a2 by (h - h1) in their plane.
-  Vec3 ortho = c2.axis - c1.axis * Dot(c1.axis, c2.axis);
-  float len = Length(ortho);
-  if (!(len > 1e-12f)) return Cone::FromAngle(c1.axis, h * 1.0001f);
-  ortho = ortho / len;
-  float r = h - h1;
-  Vec3 axis = Normalize(c1.axis * std::cos(r) + ortho * std::sin(r));
-  return Cone::FromAngle(axis, h * 1.0001f + 1e-6f);  // widened for rounding
-}
-
 }  // namespace
 
 
@@ -154,7 +135,7 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t 
   node.infinite = infinite;
   node.rep = HashToUnit(id, 0) < LeftProbability(l, r) ? l.rep : r.rep;
   node.oriented = l.oriented || r.oriented;
-  if (l.oriented && r.oriented) node.cone = MergeCones(l.cone, r.cone);
+  if (l.oriented && r.oriented) node.cone = ConeUnion(l.cone, r.cone);
   else node.cone = l.oriented ? l.cone : r.cone;
   node.d_cos = std::max(l.d_cos, r.d_cos);
   node.d_hemi = std::max(l.d_hemi, r.d_hemi);

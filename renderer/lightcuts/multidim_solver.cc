@@ -53,10 +53,10 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   }
   float d_hat = MaxDirectionality(L, c.Reversed());
   if (d_hat == 0) return 0;
-  float m_hat = 0;
-  const auto& order = gather.order();
-  for (uint32_t k = G.first; k < G.first + G.count; ++k) {
-    const Vps& v = vps[order[k]];
+  float m_hat = G.m_cos > 0 ? G.m_cos * MaxCosTo(G.normals.Widened(c), c.axis) : 0.f;
+  const auto& glossy = gather.glossy();
+  for (uint32_t k = G.glossy_first; k < G.glossy_first + G.glossy_count; ++k) {
+    const Vps& v = vps[glossy[k]];
     float m = v.hit.bsdf->MaxEvalOverCone(v.wo, c.WithAxis(v.hit.frame.ToLocal(c.axis)),
                                           BsdfContext{v.hit.uv, Transport::kRadiance}) /
               v.alpha_m;

@@ -79,6 +79,12 @@ class Bsdf {
                                 const BsdfContext& ctx) const {
     return kInfinity;
   }
+  // A constant c with Eval(wo, wi) ≤ c · max(0, wi.z · sign(wo.z)) for every
+  // wi, or infinity. With it a cluster of sensor points bounds its materials
+  // by one cone of normals, in O(1) and exactly for Lambertian surfaces.
+  virtual float CosineLobeBound(const Vec3& wo, const BsdfContext& ctx) const {
+    return kInfinity;
+  }
 
  protected:
   // The sample for a direction a non-delta lobe chose: pdf from Pdf(),
@@ -105,6 +111,7 @@ class DeltaBsdf : public Bsdf {
   float MaxEvalOverCone(const Vec3&, const Cone&, const BsdfContext&) const final {
     return 0;
   }
+  float CosineLobeBound(const Vec3&, const BsdfContext&) const final { return 0; }
 };
 
 }  // namespace bdlc

@@ -69,6 +69,25 @@ inline float MinAngleTo(const Cone& c, const Vec3& d) {
                                   cos_t * c.cos_half + sin_t * c.sin_half));
 }
 
+// A cone containing both (near the smallest one).
+inline Cone ConeUnion(const Cone& c1, const Cone& c2) {
+  if (c1.IsSphere() || c2.IsSphere()) return Cone::Sphere();
+  float h1 = c1.Half(), h2 = c2.Half();
+  float theta = AngleBetween(c1.axis, c2.axis);
+  if (theta + h2 <= h1) return c1;
+  if (theta + h1 <= h2) return c2;
+  float h = 0.5f * (theta + h1 + h2);
+  if (h >= kPi) return Cone::Sphere();
+  // Rotate axis 1 toward axis 2 by h − h1 in their plane.
+  Vec3 ortho = c2.axis - c1.axis * Dot(c1.axis, c2.axis);
+  float len = Length(ortho);
+  if (!(len > 1e-12f)) return Cone::FromAngle(c1.axis, h * 1.0001f);
+  ortho = ortho / len;
+  float r = h - h1;
+  Vec3 axis = Normalize(c1.axis * std::cos(r) + ortho * std::sin(r));
+  return Cone::FromAngle(axis, h * 1.0001f + 1e-6f);  // widened for rounding
+}
+
 // The cone of half vectors normalize(wo + wi) for wi in `c` (wo fixed,
 // unit). The half-vector map stretches angles by at most 1 / (2 cos θd),
 // θd half the angle between wo and wi; returns false when no useful cone

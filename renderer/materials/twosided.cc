@@ -39,4 +39,10 @@ float TwoSided::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
   return back_->MaxEvalOverCone(Vec3(wo.x, wo.y, -wo.z), mirrored, ctx);
 }
 
+float TwoSided::CosineLobeBound(const Vec3& wo, const BsdfContext& ctx) const {
+  // Mirroring keeps the lobe on wo's side, as the contract's sign(wo.z) says.
+  if (wo.z >= 0) return front_->CosineLobeBound(wo, ctx);
+  return back_->CosineLobeBound(Vec3(wo.x, wo.y, -wo.z), ctx);
+}
+
 }  // namespace bdlc

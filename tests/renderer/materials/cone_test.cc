@@ -40,6 +40,21 @@ TEST(Cone, WideningAddsAnglesAndSaturatesAtTheSphere) {
   EXPECT_EQ(MaxCosTo(Cone::Sphere(), Vec3(0, 0, -1)), 1.f);
 }
 
+TEST(Cone, UnionContainsBothCones) {
+  Sampler s(9, 9, 9, 9);
+  for (int i = 0; i < 20000; ++i) {
+    Cone a = Cone::FromAngle(SquareToUniformSphere(s.Next2D()), 0.5f * kPi * s.Next1D());
+    Cone b = Cone::FromAngle(SquareToUniformSphere(s.Next2D()), i % 10 ? 0.f : kPi * s.Next1D());
+    Cone u = ConeUnion(a, b);
+    if (AngleBetween(a.axis, b.axis) + a.Half() + b.Half() < 1.9f * kPi) ASSERT_FALSE(u.IsSphere());
+    if (u.IsSphere()) continue;
+    for (const Cone& c : {a, b}) {
+      // Every direction of c: its axis and its boundary toward and away from u's axis.
+      ASSERT_LE(AngleBetween(u.axis, c.axis) + c.Half(), u.Half() + 1e-5f) << i;
+    }
+  }
+}
+
 TEST(Cone, FromSineIsAtMostAHemisphere) {
   EXPECT_NEAR(Cone::FromSine(Vec3(0, 0, 1), 0.5f).Half(), kPi / 6, 1e-6f);
   EXPECT_NEAR(Cone::FromSine(Vec3(0, 0, 1), 2.f).Half(), 0.5f * kPi, 1e-6f);

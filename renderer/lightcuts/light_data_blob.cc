@@ -130,8 +130,9 @@ void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree)
     uint8_t flags = r.Get<uint8_t>();
     if (flags > 7) ThrowInputError("light data", "bad flags {} of node {}", flags, i);
     n.leaf = flags & 1, n.infinite = (flags >> 1) & 1, n.oriented = (flags >> 2) & 1;
-    // Children come after their parent (as Build lays them out): no cycles.
-    bool bad = !n.leaf && (n.left >= nn || n.right >= nn || n.left <= i || n.right <= i);
+    // Children come after their parent, the left one next (as Build lays
+    // them out and descents assume): no cycles.
+    bool bad = !n.leaf && (n.left != i + 1 || n.right >= nn || n.right <= n.left);
     if (bad || n.rep >= nv) ThrowInputError("light data", "node refers outside the data");
   }
   if ((finite_root != LightTree::kNone && finite_root >= nn) ||

@@ -49,7 +49,17 @@ LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<
     infinite_root_ = Build(vpls, infinite.data(), uint32_t(infinite.size()), true, 1.f);
   glossy_ = nullptr;  // the caller's flags are needed during the build only
   std::vector<Vec3>().swap(normals_);
+  BuildDescentSteps();
   BuildRepresentativeTable();
+}
+
+void LightTree::BuildDescentSteps() {
+  descent_.resize(nodes_.size());
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    const LightNode& n = nodes_[i];
+    descent_[i] = n.leaf ? DescentStep{n.rep, -1.f}
+                         : DescentStep{n.right, LeftProbability(nodes_[n.left], nodes_[n.right])};
+  }
 }
 
 void LightTree::BuildRepresentativeTable() {
@@ -180,6 +190,7 @@ LightTree LightTree::FromNodes(std::vector<LightNode> nodes, uint32_t finite_roo
   t.nodes_ = std::move(nodes);
   t.finite_root_ = finite_root;
   t.infinite_root_ = infinite_root;
+  t.BuildDescentSteps();
   t.BuildRepresentativeTable();
   return t;
 }
@@ -187,9 +198,8 @@ LightTree LightTree::FromNodes(std::vector<LightNode> nodes, uint32_t finite_roo
 uint32_t LightTree::ChildRepresentative(uint32_t parent, uint32_t parent_rep, uint32_t child,
                                         uint32_t set) const {
   if (set == 0) return nodes_[child].rep;
-  const LightNode& n = nodes_[parent];
-  uint32_t chosen =
-      HashToUnit(parent, set) < LeftProbability(nodes_[n.left], nodes_[n.right]) ? n.left : n.right;
+  const DescentStep& d = descent_[parent];
+  uint32_t chosen = HashToUnit(parent, set) < d.p_left ? parent + 1 : d.right;
   return chosen == child ? parent_rep : Representative(child, set);
 }
 
@@ -203,9 +213,9 @@ uint32_t LightTree::Representative(uint32_t node, uint32_t set) const {
 uint32_t LightTree::Descend(uint32_t node, uint32_t set) const {
   if (set == 0) return nodes_[node].rep;
   for (;;) {
-    const LightNode& n = nodes_[node];
-    if (n.leaf) return n.rep;
-    node = HashToUnit(node, set) < LeftProbability(nodes_[n.left], nodes_[n.right]) ? n.left : n.right;
+    const DescentStep& d = descent_[node];
+    if (d.p_left < 0) return d.right;
+    node = HashToUnit(node, set) < d.p_left ? node + 1 : d.right;
   }
 }
 

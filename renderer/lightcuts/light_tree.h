@@ -28,7 +28,7 @@ struct LightNode {
   // (meaningless when `oriented` is 0: there are none).
   Cone cone;
   float d_cos = 0, d_hemi = 0, d_omni = 0;
-  uint32_t left = 0;    // children (inner nodes)
+  uint32_t left = 0;    // children (inner nodes); left is always the next node
   uint32_t right = 0;
   uint32_t rep = 0;     // representative VPL of set 0 (see Representative); leaves: their VPL
   uint8_t leaf : 1 = 0;
@@ -56,7 +56,8 @@ class LightTree {
   uint32_t finite_root() const { return finite_root_; }
   uint32_t infinite_root() const { return infinite_root_; }
   size_t bytes() const {
-    return nodes_.size() * sizeof(LightNode) + table_.size() * sizeof(uint32_t);
+    return nodes_.size() * (sizeof(LightNode) + sizeof(DescentStep)) +
+           table_.size() * sizeof(uint32_t);
   }
   // Representative sets tabulated for the upper levels (where descents are
   // longest); the rest are descended on demand.
@@ -86,6 +87,17 @@ class LightTree {
   // table stays a small fraction of the tree at any size.
   void BuildRepresentativeTable();
 
+  // What a representative descent reads, 8 bytes per node so that a descent
+  // touches one cache line per few levels: the right child (the left one is
+  // the next node) and the probability of going left; leaves: the VPL, and
+  // p_left < 0. Rebuilt from the nodes, not serialised.
+  struct DescentStep {
+    uint32_t right;
+    float p_left;
+  };
+  void BuildDescentSteps();
+
+  std::vector<DescentStep> descent_;
   std::vector<uint32_t> table_;  // slot × kTabulatedSets
   // Build inputs, valid during construction only.
   float c_d_ = 1;

@@ -39,6 +39,7 @@ add_library(bdlc_renderer
   integrators/vpl_exhaustive.cc
   integrators/vpl_lightcuts.cc
   lightcuts/cluster_bound.cc
+  lightcuts/cube_map_bound.cc
   lightcuts/lightcut_solver.cc
   lightcuts/gather_tree.cc
   lightcuts/multidim_solver.cc

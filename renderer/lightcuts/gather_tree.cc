@@ -33,6 +33,40 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) : seed_(seed)
     n.glossy_count = before[n.first + n.count] - before[n.first];
   }
   std::vector<float>().swap(m_cos_);
+  BuildMaps(vps);
+}
+
+float MaxMaterialOverCone(const Vps& v, const Cone& world) {
+  return v.hit.bsdf->MaxEvalOverCone(v.wo, world.WithAxis(v.hit.frame.ToLocal(world.axis)),
+                                     BsdfContext{v.hit.uv, Transport::kRadiance}) /
+         v.alpha_m;
+}
+
+void GatherTree::BuildMaps(const std::vector<Vps>& vps) {
+  // Children come after their parent: build bottom-up. A child without its
+  // own map gets a temporary one from its members.
+  auto members_map = [&](const GatherNode& n) {
+    return CubeMapBound::Build(
+        [&](const Cone& c) {
+          float m = 0;
+          for (uint32_t k = n.glossy_first; k < n.glossy_first + n.glossy_count; ++k)
+            m = std::max(m, MaxMaterialOverCone(vps[glossy_[k]], c));
+          return m;
+        },
+        kMapCells);
+  };
+  for (size_t i = nodes_.size(); i-- > 0;) {
+    GatherNode& n = nodes_[i];
+    if (n.leaf || n.glossy_count < kMapMembers) continue;
+    CubeMapBound map;
+    for (uint32_t child : {n.left, n.right}) {
+      const GatherNode& c = nodes_[child];
+      if (c.map != GatherNode::kNoMap) map = CubeMapBound::Max(map, maps_[c.map], kMapCells);
+      else if (c.glossy_count > 0) map = CubeMapBound::Max(map, members_map(c), kMapCells);
+    }
+    nodes_[i].map = uint32_t(maps_.size());
+    maps_.push_back(std::move(map));
+  }
 }
 
 uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t count,

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "renderer/lightcuts/cube_map_bound.h"
 #include "renderer/vpl/vpl_terms.h"
 
 namespace bdlc {
@@ -16,18 +17,30 @@ struct GatherNode {
   // Material bound M̂(ψ) of the members. Those whose BSDF has a cosine-lobe
   // bound contribute m_cos · max(0, cos(ψ, n)) for a normal n in `normals`
   // (O(1) per bound, exact for Lambertian); the others — glossy — are bounded
-  // one by one: GatherTree::glossy()[glossy_first, glossy_first + glossy_count).
+  // one by one: GatherTree::glossy()[glossy_first, glossy_first + glossy_count),
+  // or, for clusters of many, by a cube map: GatherTree::maps()[map].
   Cone normals;
   float m_cos = 0;    // 0: no cosine-bounded member
   uint32_t glossy_first = 0, glossy_count = 0;
+  uint32_t map = kNoMap;
+  static constexpr uint32_t kNoMap = 0xffffffffu;
   uint32_t left = 0, right = 0;
   uint32_t rep = 0;   // representative VPS (∝ strength); leaves: their VPS
   uint32_t first = 0, count = 0;  // the VPSs below: order[first, first + count)
   uint8_t leaf = 0;
 };
 
+// Upper bound of a VPS's M over the directions of a world-space cone.
+float MaxMaterialOverCone(const Vps& v, const Cone& world);
+
 class GatherTree {
  public:
+  // Clusters of at least this many glossy VPSs bound them by a cube map of
+  // at most kMapCells cells (one bound costs a map lookup instead of one
+  // BSDF bound per member).
+  static constexpr uint32_t kMapMembers = 16;
+  static constexpr int kMapCells = 256;
+
   // `seed` makes the representative choice deterministic per pixel.
   GatherTree(const std::vector<Vps>& vps, uint64_t seed);
 
@@ -36,6 +49,7 @@ class GatherTree {
   const std::vector<uint32_t>& order() const { return order_; }
   // The VPSs without a cosine-lobe bound, in tree order.
   const std::vector<uint32_t>& glossy() const { return glossy_; }
+  const std::vector<CubeMapBound>& maps() const { return maps_; }
   uint32_t root() const { return 0; }
 
   // A representative VPS of `node` for pairing with the light cluster
@@ -49,10 +63,12 @@ class GatherTree {
 
  private:
   uint32_t Build(const std::vector<Vps>& vps, uint32_t first, uint32_t count, uint64_t seed);
+  void BuildMaps(const std::vector<Vps>& vps);
 
   std::vector<GatherNode> nodes_;
   std::vector<uint32_t> order_;
   std::vector<uint32_t> glossy_;
+  std::vector<CubeMapBound> maps_;
   std::vector<float> m_cos_;  // per VPS, during the build: its cosine-lobe bound or ∞
   uint64_t seed_ = 0;
 };

@@ -54,14 +54,14 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   float d_hat = MaxDirectionality(L, c.Reversed());
   if (d_hat == 0) return 0;
   float m_hat = G.m_cos > 0 ? G.m_cos * MaxCosTo(G.normals.Widened(c), c.axis) : 0.f;
-  const auto& glossy = gather.glossy();
-  for (uint32_t k = G.glossy_first; k < G.glossy_first + G.glossy_count; ++k) {
-    const Vps& v = vps[glossy[k]];
-    float m = v.hit.bsdf->MaxEvalOverCone(v.wo, c.WithAxis(v.hit.frame.ToLocal(c.axis)),
-                                          BsdfContext{v.hit.uv, Transport::kRadiance}) /
-              v.alpha_m;
-    m_hat = std::max(m_hat, m);
-    if (!(m_hat < kInfinity)) break;
+  if (G.map != GatherNode::kNoMap) {
+    m_hat = std::max(m_hat, gather.maps()[G.map].MaxOver(c));
+  } else {
+    const auto& glossy = gather.glossy();
+    for (uint32_t k = G.glossy_first; k < G.glossy_first + G.glossy_count; ++k) {
+      m_hat = std::max(m_hat, MaxMaterialOverCone(vps[glossy[k]], c));
+      if (!(m_hat < kInfinity)) break;
+    }
   }
   float mtd = m_hat * t_hat * d_hat;
   if (std::isnan(mtd)) mtd = kInfinity;

@@ -33,8 +33,9 @@ Fixture Builtin(int res, uint64_t n_vpls, float c_d) {
   return f;
 }
 
-// Random VPSs: first hits of random camera rays.
-std::vector<Vps> RandomVps(const Scene& scene, int n) {
+// Random VPSs: first hits of random camera rays (on glossy surfaces only:
+// those without a cosine-lobe bound).
+std::vector<Vps> RandomVps(const Scene& scene, int n, bool glossy_only = false) {
   std::vector<Vps> out;
   Sampler s(5, 6, 7, 8);
   while (int(out.size()) < n) {
@@ -45,6 +46,7 @@ std::vector<Vps> RandomVps(const Scene& scene, int n) {
     Vec3 wo = hit->frame.ToLocal(-r.d);
     float alpha = hit->bsdf->Albedo(wo, {hit->uv}).Max();
     if (wo.z <= 0 || alpha <= 0) continue;
+    if (glossy_only && hit->bsdf->CosineLobeBound(wo, {hit->uv}) < kInfinity) continue;
     out.push_back(Vps{*hit, wo, Color(1.f) * alpha, alpha});
   }
   return out;
@@ -111,12 +113,16 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
   const auto& nodes = f.tree.nodes();
   std::vector<std::vector<uint32_t>> members = Members(f.tree);
   int checked = 0, violations = 0;
-  for (int trial = 0; trial < 6; ++trial) {
-    std::vector<Vps> vps = RandomVps(*f.scene, 16 + trial * 8);
+  int mapped = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    // The last trials: glossy clusters large enough for cube-map bounds.
+    std::vector<Vps> vps = trial < 6 ? RandomVps(*f.scene, 16 + trial * 8)
+                                     : RandomVps(*f.scene, 32 << (trial - 6), true);
     for (Vps& v : vps) v.S = Color(1.f / 16) * v.alpha_m;
     GatherTree gather(vps, uint64_t(trial));
     for (uint32_t g = 0; g < gather.nodes().size(); ++g) {
       const GatherNode& G = gather.nodes()[g];
+      mapped += G.map != GatherNode::kNoMap;
       for (size_t l = 0; l < nodes.size(); l += 37) {
         float bound = PairErrorBound(vps, gather, g, nodes[l], s);
         Color total;
@@ -132,6 +138,7 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
   }
   EXPECT_EQ(violations, 0);
   EXPECT_GT(checked, 1000);
+  EXPECT_GE(mapped, 8);
 }
 
 TEST(Lightcuts, MultidimensionalCutsMatchExhaustiveSumAsMeasured) {

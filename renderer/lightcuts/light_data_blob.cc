@@ -81,7 +81,7 @@ std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
     w.Put(n.lo), w.Put(n.hi), w.Put(n.I), w.Put(n.cone.axis), w.Put(n.cone.cos_half);
     w.Put(n.cone.sin_half);
     w.Put(n.d_cos), w.Put(n.d_hemi), w.Put(n.d_omni);
-    w.Put(n.left), w.Put(n.right), w.Put(n.rep);
+    w.Put(n.right), w.Put(n.rep);
     w.Put(uint8_t(n.leaf | n.infinite << 1 | n.oriented << 2));
   }
   uint32_t crc = uint32_t(crc32(0, reinterpret_cast<const Bytef*>(w.out.data()), uInt(w.out.size())));
@@ -103,7 +103,7 @@ void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree)
   if (version != kLightDataVersion)
     ThrowInputError("light data", "version {} but this build reads {}", version, kLightDataVersion);
   uint64_t nv = r.Get<uint64_t>(), nn = r.Get<uint64_t>();
-  constexpr size_t kVplBytes = 2 * 12 + 4 * 4 + 8 + 4 + 4 + 1, kNodeBytes = 4 * 12 + 5 * 4 + 3 * 4 + 1;
+  constexpr size_t kVplBytes = 2 * 12 + 4 * 4 + 8 + 4 + 4 + 1, kNodeBytes = 4 * 12 + 5 * 4 + 2 * 4 + 1;
   if (nv > body / kVplBytes || nn > body / kNodeBytes || nv * kVplBytes + nn * kNodeBytes > body)
     ThrowInputError("light data", "claims {} VPLs and {} nodes, more than its {} bytes", nv, nn, body);
   set->paths = r.Get<uint64_t>();
@@ -126,13 +126,13 @@ void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree)
     n.lo = r.GetVec3(), n.hi = r.GetVec3(), n.I = r.GetColor(), n.cone.axis = r.GetVec3();
     n.cone.cos_half = r.Get<float>(), n.cone.sin_half = r.Get<float>();
     n.d_cos = r.Get<float>(), n.d_hemi = r.Get<float>(), n.d_omni = r.Get<float>();
-    n.left = r.Get<uint32_t>(), n.right = r.Get<uint32_t>(), n.rep = r.Get<uint32_t>();
+    n.right = r.Get<uint32_t>(), n.rep = r.Get<uint32_t>();
     uint8_t flags = r.Get<uint8_t>();
     if (flags > 7) ThrowInputError("light data", "bad flags {} of node {}", flags, i);
     n.leaf = flags & 1, n.infinite = (flags >> 1) & 1, n.oriented = (flags >> 2) & 1;
     // Children come after their parent, the left one next (as Build lays
     // them out and descents assume): no cycles.
-    bool bad = !n.leaf && (n.left != i + 1 || n.right >= nn || n.right <= n.left);
+    bool bad = !n.leaf && (i + 1 >= nn || n.right >= nn || n.right <= i + 1);
     if (bad || n.rep >= nv) ThrowInputError("light data", "node refers outside the data");
   }
   if ((finite_root != LightTree::kNone && finite_root >= nn) ||

@@ -1,6 +1,7 @@
 #include "renderer/lightcuts/light_tree.h"
 
 #include <algorithm>
+#include <cassert>
 #include <numeric>
 
 #include "renderer/core/rng.h"
@@ -58,7 +59,7 @@ void LightTree::BuildDescentSteps() {
   for (size_t i = 0; i < nodes_.size(); ++i) {
     const LightNode& n = nodes_[i];
     descent_[i] = n.leaf ? DescentStep{n.rep, -1.f}
-                         : DescentStep{n.right, LeftProbability(nodes_[n.left], nodes_[n.right])};
+                         : DescentStep{n.right, LeftProbability(nodes_[Left(uint32_t(i))], nodes_[n.right])};
   }
 }
 
@@ -78,7 +79,7 @@ void LightTree::BuildRepresentativeTable() {
     n.slot = 0xffff;
     if (n.leaf || depth >= max_depth || slots >= 0xffff) continue;
     n.slot = uint16_t(slots++);
-    stack.push_back({n.left, depth + 1});
+    stack.push_back({Left(node), depth + 1});
     stack.push_back({n.right, depth + 1});
   }
   table_.resize(size_t(slots) * kTabulatedSets);
@@ -140,7 +141,7 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t 
   node.lo = Min(l.lo, r.lo);
   node.hi = Max(l.hi, r.hi);
   node.I = l.I + r.I;
-  node.left = left;
+  assert(left == Left(id));
   node.right = right;
   node.infinite = infinite;
   node.rep = HashToUnit(id, 0) < LeftProbability(l, r) ? l.rep : r.rep;

@@ -28,8 +28,7 @@ struct LightNode {
   // (meaningless when `oriented` is 0: there are none).
   Cone cone;
   float d_cos = 0, d_hemi = 0, d_omni = 0;
-  uint32_t left = 0;    // children (inner nodes); left is always the next node
-  uint32_t right = 0;
+  uint32_t right = 0;   // the right child (inner nodes); the left one is the next node
   uint32_t rep = 0;     // representative VPL of set 0 (see Representative); leaves: their VPL
   uint8_t leaf : 1 = 0;
   uint8_t infinite : 1 = 0;
@@ -51,6 +50,8 @@ class LightTree {
                      const std::vector<uint8_t>* glossy = nullptr);
 
   const std::vector<LightNode>& nodes() const { return nodes_; }
+  // Nodes are laid out depth first: a left child follows its parent.
+  static uint32_t Left(uint32_t node) { return node + 1; }
   // Root of the finite subtree and of the subtree at infinity; kNone if empty.
   static constexpr uint32_t kNone = 0xffffffffu;
   uint32_t finite_root() const { return finite_root_; }

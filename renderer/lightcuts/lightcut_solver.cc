@@ -84,7 +84,7 @@ Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tre
     queue.pop();
     total -= e.estimate;
     const LightNode& n = nodes[e.node];
-    for (uint32_t child : {n.left, n.right}) {
+    for (uint32_t child : {LightTree::Left(e.node), n.right}) {
       uint32_t rep = tree.ChildRepresentative(e.node, e.rep, child, s.representative_set);
       // The child holding the parent's representative reuses its evaluation.
       Entry c = make(child, rep, rep == e.rep ? &e.value : nullptr);

@@ -107,7 +107,7 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
     else if (L.infinite) split_light = true;
     else split_light = LengthSquared(L.hi - L.lo) >= LengthSquared(G.hi - G.lo);
     if (split_light) {
-      for (uint32_t child : {L.left, L.right}) {
+      for (uint32_t child : {LightTree::Left(e.l), L.right}) {
         uint32_t gv = gather.Representative(e.g, child);
         uint32_t lv = gv == e.gv ? lights.ChildRepresentative(e.l, e.lv, child, set_of(gv))
                                  : lights.Representative(child, set_of(gv));

@@ -30,14 +30,14 @@ void Check(const LightTree& t, const std::vector<Vpl>& vpls, uint32_t node, std:
     EXPECT_EQ(n.I, vpls[n.rep].I);
     return;
   }
-  const LightNode& l = t.nodes()[n.left];
+  const LightNode& l = t.nodes()[LightTree::Left(node)];
   const LightNode& r = t.nodes()[n.right];
   for (int c = 0; c < 3; ++c) {
     EXPECT_NEAR(n.I[c], l.I[c] + r.I[c], 1e-5f * n.I[c]);
     EXPECT_LE(n.lo[c], std::min(l.lo[c], r.lo[c]));
     EXPECT_GE(n.hi[c], std::max(l.hi[c], r.hi[c]));
   }
-  Check(t, vpls, n.left, seen);
+  Check(t, vpls, LightTree::Left(node), seen);
   Check(t, vpls, n.right, seen);
 }
 
@@ -86,14 +86,15 @@ TEST(LightTree, RepresentativesAreDrawnInProportionToIntensity) {
   for (uint32_t s = 0; s < 200; ++s) {
     uint32_t rep = tree.Representative(root, s);
     bool in_left = false;
-    std::vector<uint32_t> stack = {r.left};
+    std::vector<uint32_t> stack = {LightTree::Left(root)};
     while (!stack.empty()) {
-      const LightNode& n = tree.nodes()[stack.back()];
+      uint32_t id = stack.back();
+      const LightNode& n = tree.nodes()[id];
       stack.pop_back();
       if (n.leaf) in_left |= n.rep == rep;
-      else stack.insert(stack.end(), {n.left, n.right});
+      else stack.insert(stack.end(), {LightTree::Left(id), n.right});
     }
-    EXPECT_EQ(tree.Representative(in_left ? r.left : r.right, s), rep);
+    EXPECT_EQ(tree.Representative(in_left ? LightTree::Left(root) : r.right, s), rep);
   }
 }
 
@@ -105,7 +106,7 @@ TEST(LightTree, ChildRepresentativeAgreesWithTheDescent) {
       const LightNode& node = tree.nodes()[n];
       if (node.leaf) continue;
       uint32_t rep = tree.Representative(n, s);
-      for (uint32_t c : {node.left, node.right})
+      for (uint32_t c : {LightTree::Left(n), node.right})
         ASSERT_EQ(tree.ChildRepresentative(n, rep, c, s), tree.Representative(c, s));
     }
 }

@@ -60,7 +60,7 @@ std::vector<std::vector<uint32_t>> Members(const LightTree& tree) {
     if (nodes[i].leaf) {
       members[i] = {nodes[i].rep};
     } else {
-      members[i] = members[nodes[i].left];
+      members[i] = members[LightTree::Left(uint32_t(i))];
       members[i].insert(members[i].end(), members[nodes[i].right].begin(),
                         members[nodes[i].right].end());
     }

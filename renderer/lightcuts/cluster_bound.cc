@@ -29,8 +29,8 @@ float MinDistance2(const Vec3& x, const LightNode& n) {
   return d2;
 }
 
-float MaxDirectionality(const LightNode& n, const Cone& toward_x) {
-  float d = n.d_omni;
+float MaxDirectionality(const LightNode& n, const CubeMapBound* map, const Cone& toward_x) {
+  float d = n.d_omni + (map ? map->MaxOver(toward_x) : 0.f);
   if (n.oriented && (n.d_cos > 0 || n.d_hemi > 0)) {
     // The largest cos between a member's normal and a direction toward x.
     float cos_gap = MaxCosTo(n.cone.Widened(toward_x), toward_x.axis);

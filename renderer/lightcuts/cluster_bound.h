@@ -17,6 +17,7 @@ float MinDistance2(const Vec3& x, const LightNode& node);
 
 // Bound of min(D, C_D) over the directions of `toward_x` (unit directions
 // leaving the cluster toward the sensor point), from the node's terms.
-float MaxDirectionality(const LightNode& node, const Cone& toward_x);
+// `map`: the node's cube map (LightTree::MapOf), if it has one.
+float MaxDirectionality(const LightNode& node, const CubeMapBound* map, const Cone& toward_x);
 
 }  // namespace bdlc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <queue>
 
 namespace bdlc {
@@ -203,8 +204,20 @@ void CubeMapBound::Coarsen(int max_cells) {
   cells_ = std::move(kept);
 }
 
+bool CubeMapBound::FromCells(std::vector<Cell> cells, CubeMapBound* map) {
+  if (!cells.empty() && cells.size() < 6) return false;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    uint32_t c = cells[i].children;
+    if (c != 0 && (c <= i || c < 6 || size_t(c) + 4 > cells.size())) return false;
+    if (std::isnan(cells[i].value)) return false;
+  }
+  map->cells_ = std::move(cells);
+  return true;
+}
+
 float CubeMapBound::MaxOver(const Cone& c) const {
   if (cells_.empty()) return 0;
+  if (c.cos_half <= 0) return Max();  // a hemisphere or more: little to gain from the cells
   struct Item {
     uint32_t cell, id;
     int level;

@@ -42,11 +42,17 @@ class CubeMapBound {
   size_t cells() const { return cells_.size(); }
   size_t bytes() const { return cells_.size() * sizeof(Cell); }
 
- private:
+  // The stored form, for serialisation.
   struct Cell {
     float value = 0;
     uint32_t children = 0;  // index of the first of 4 consecutive children; 0: a leaf
   };
+  const std::vector<Cell>& raw_cells() const { return cells_; }
+  // Adopts serialised cells; false (and no map) unless they form a map:
+  // six faces or none, children blocks after their parent and inside.
+  static bool FromCells(std::vector<Cell> cells, CubeMapBound* map);
+
+ private:
   // Collapses the subtrees that cost least bound (value × solid angle) until
   // the map has at most `max_cells` cells.
   void Coarsen(int max_cells);

@@ -82,7 +82,13 @@ std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
     w.Put(n.cone.sin_half);
     w.Put(n.d_cos), w.Put(n.d_hemi), w.Put(n.d_omni);
     w.Put(n.right), w.Put(n.rep);
-    w.Put(uint8_t(n.leaf | n.infinite << 1 | n.oriented << 2));
+    w.Put(uint8_t(n.leaf | n.infinite << 1 | n.oriented << 2 | n.mapped << 3));
+  }
+  w.Put(uint64_t(tree.maps().size()));
+  for (size_t m = 0; m < tree.maps().size(); ++m) {
+    const auto& cells = tree.maps()[m].raw_cells();
+    w.Put(tree.mapped_nodes()[m]), w.Put(uint32_t(cells.size()));
+    for (const auto& c : cells) w.Put(c.value), w.Put(c.children);
   }
   uint32_t crc = uint32_t(crc32(0, reinterpret_cast<const Bytef*>(w.out.data()), uInt(w.out.size())));
   w.Put(crc);
@@ -128,8 +134,9 @@ void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree)
     n.d_cos = r.Get<float>(), n.d_hemi = r.Get<float>(), n.d_omni = r.Get<float>();
     n.right = r.Get<uint32_t>(), n.rep = r.Get<uint32_t>();
     uint8_t flags = r.Get<uint8_t>();
-    if (flags > 7) ThrowInputError("light data", "bad flags {} of node {}", flags, i);
+    if (flags > 15) ThrowInputError("light data", "bad flags {} of node {}", flags, i);
     n.leaf = flags & 1, n.infinite = (flags >> 1) & 1, n.oriented = (flags >> 2) & 1;
+    n.mapped = (flags >> 3) & 1;
     // Children come after their parent, the left one next (as Build lays
     // them out and descents assume): no cycles.
     bool bad = !n.leaf && (i + 1 >= nn || n.right >= nn || n.right <= i + 1);
@@ -138,8 +145,30 @@ void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree)
   if ((finite_root != LightTree::kNone && finite_root >= nn) ||
       (infinite_root != LightTree::kNone && infinite_root >= nn))
     ThrowInputError("light data", "root index outside the tree");
+  // Cube maps of the mapped nodes, in increasing node order.
+  uint64_t nm = r.Get<uint64_t>();
+  if (nm > nn) ThrowInputError("light data", "{} cube maps for {} nodes", nm, nn);
+  std::vector<uint32_t> mapped(nm);
+  std::vector<CubeMapBound> maps(nm);
+  for (uint64_t m = 0; m < nm; ++m) {
+    mapped[m] = r.Get<uint32_t>();
+    uint32_t cells = r.Get<uint32_t>();
+    if (mapped[m] >= nn || !nodes[mapped[m]].mapped || (m > 0 && mapped[m] <= mapped[m - 1]))
+      ThrowInputError("light data", "cube map {} names node {}, not a mapped node in order", m, mapped[m]);
+    if (cells > (body - r.pos()) / 8) ThrowInputError("light data", "cube map {} overruns the data", m);
+    std::vector<CubeMapBound::Cell> raw(cells);
+    for (auto& c : raw) c.value = r.Get<float>(), c.children = r.Get<uint32_t>();
+    if (!CubeMapBound::FromCells(std::move(raw), &maps[m]))
+      ThrowInputError("light data", "cube map {} (node {}) is malformed", m, mapped[m]);
+  }
+  for (uint64_t i = 0, m = 0; i < nn; ++i) {
+    if (!nodes[i].mapped) continue;
+    if (m >= nm || mapped[m] != i) ThrowInputError("light data", "mapped node {} has no cube map", i);
+    ++m;
+  }
   if (r.pos() != body) ThrowInputError("light data", "{} trailing bytes", body - r.pos());
-  *tree = LightTree::FromNodes(std::move(nodes), finite_root, infinite_root);
+  *tree = LightTree::FromNodes(std::move(nodes), finite_root, infinite_root, std::move(mapped),
+                               std::move(maps));
 }
 
 }  // namespace bdlc

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <numeric>
 
+#include <tbb/parallel_for.h>
+
 #include "renderer/core/rng.h"
 
 namespace bdlc {
@@ -27,7 +29,8 @@ bool Oriented(VplKind k) { return k == VplKind::kSurface || k == VplKind::kCosin
 }  // namespace
 
 
-LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<uint8_t>* glossy)
+LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<uint8_t>* glossy,
+                     const GlossyBound& glossy_bound, uint32_t map_members)
     : c_d_(c_d), glossy_(glossy) {
   std::vector<uint32_t> finite, infinite;
   normals_.reserve(vpls.size());
@@ -48,10 +51,86 @@ LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<
   if (!finite.empty()) finite_root_ = Build(vpls, finite.data(), uint32_t(finite.size()), false, scale);
   if (!infinite.empty())
     infinite_root_ = Build(vpls, infinite.data(), uint32_t(infinite.size()), true, 1.f);
+  if (glossy_ && glossy_bound) BuildMaps(glossy_bound, std::max(map_members, 2u));
   glossy_ = nullptr;  // the caller's flags are needed during the build only
   std::vector<Vec3>().swap(normals_);
   BuildDescentSteps();
   BuildRepresentativeTable();
+}
+
+void LightTree::BuildMaps(const GlossyBound& bound, uint32_t map_members) {
+  // Glossy members and the end of each subtree (nodes are depth first).
+  size_t n = nodes_.size();
+  std::vector<uint32_t> count(n, 0), end(n, 0);
+  for (size_t i = n; i-- > 0;) {
+    const LightNode& node = nodes_[i];
+    if (node.leaf) {
+      count[i] = (*glossy_)[node.rep];
+      end[i] = uint32_t(i + 1);
+    } else {
+      count[i] = count[i + 1] + count[node.right];
+      end[i] = end[node.right];
+    }
+  }
+  auto is_mapped = [&](uint32_t i) { return !nodes_[i].leaf && count[i] >= map_members; };
+  // The unmapped children of mapped nodes get a map from their members, in
+  // parallel (each is independent: the same maps for any thread count).
+  std::vector<uint32_t> from_members;
+  for (uint32_t i = 0; i < n; ++i) {
+    if (!is_mapped(i)) continue;
+    for (uint32_t c : {Left(i), nodes_[i].right})
+      if (!is_mapped(c) && count[c] > 0) from_members.push_back(c);
+  }
+  std::vector<CubeMapBound> member_maps(from_members.size());
+  tbb::parallel_for(size_t(0), from_members.size(), [&](size_t t) {
+    std::vector<uint32_t> members;
+    for (uint32_t k = from_members[t]; k < end[from_members[t]]; ++k)
+      if (nodes_[k].leaf && (*glossy_)[nodes_[k].rep]) members.push_back(nodes_[k].rep);
+    member_maps[t] = CubeMapBound::Build(
+        [&](const Cone& cone) {
+          float m = 0;
+          for (uint32_t v : members) m = std::max(m, bound(v, cone));
+          return m;
+        },
+        kMapCells);
+  });
+  // Bottom-up: a mapped node's map is the max of its children's.
+  std::vector<int64_t> map_of(n, -1), member_map_of(n, -1);
+  for (size_t t = 0; t < from_members.size(); ++t) member_map_of[from_members[t]] = int64_t(t);
+  std::vector<CubeMapBound> maps;
+  for (size_t i = n; i-- > 0;) {
+    if (!is_mapped(uint32_t(i))) continue;
+    CubeMapBound map;
+    for (uint32_t c : {Left(uint32_t(i)), nodes_[i].right}) {
+      if (map_of[c] >= 0) map = CubeMapBound::Max(map, maps[size_t(map_of[c])], kMapCells);
+      else if (member_map_of[c] >= 0)
+        map = CubeMapBound::Max(map, member_maps[size_t(member_map_of[c])], kMapCells);
+    }
+    map_of[i] = int64_t(maps.size());
+    maps.push_back(std::move(map));
+  }
+  mapped_.clear();
+  maps_.clear();
+  for (uint32_t i = 0; i < n; ++i) {
+    if (map_of[i] < 0) continue;
+    nodes_[i].mapped = 1;
+    nodes_[i].d_hemi = 0;  // only glossy members set it: the map covers them
+    mapped_.push_back(i);
+    maps_.push_back(std::move(maps[size_t(map_of[i])]));
+  }
+}
+
+const CubeMapBound* LightTree::MapOf(uint32_t node) const {
+  if (!nodes_[node].mapped) return nullptr;
+  auto it = std::lower_bound(mapped_.begin(), mapped_.end(), node);
+  return it != mapped_.end() && *it == node ? &maps_[size_t(it - mapped_.begin())] : nullptr;
+}
+
+size_t LightTree::bytes() const {
+  size_t b = nodes_.size() * (sizeof(LightNode) + sizeof(DescentStep)) +
+             table_.size() * sizeof(uint32_t) + mapped_.size() * sizeof(uint32_t);
+  for (const CubeMapBound& m : maps_) b += m.bytes() + sizeof(CubeMapBound);
+  return b;
 }
 
 void LightTree::BuildDescentSteps() {
@@ -186,9 +265,12 @@ void LightTree::SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const 
 }
 
 LightTree LightTree::FromNodes(std::vector<LightNode> nodes, uint32_t finite_root,
-                               uint32_t infinite_root) {
+                               uint32_t infinite_root, std::vector<uint32_t> mapped,
+                               std::vector<CubeMapBound> maps) {
   LightTree t;
   t.nodes_ = std::move(nodes);
+  t.mapped_ = std::move(mapped);
+  t.maps_ = std::move(maps);
   t.finite_root_ = finite_root;
   t.infinite_root_ = infinite_root;
   t.BuildDescentSteps();

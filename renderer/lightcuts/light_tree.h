@@ -8,9 +8,11 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "renderer/core/vec.h"
+#include "renderer/lightcuts/cube_map_bound.h"
 #include "renderer/materials/cone_bound.h"
 #include "renderer/vpl/vpl.h"
 
@@ -33,6 +35,9 @@ struct LightNode {
   uint8_t leaf : 1 = 0;
   uint8_t infinite : 1 = 0;
   uint8_t oriented : 1 = 0;
+  // Many glossy members: min(D, C_D) of all of them is bounded by a cube map
+  // (LightTree::MapOf), and d_hemi leaves them out.
+  uint8_t mapped : 1 = 0;
   // Row of the node in the representative table (upper levels only), or
   // kNoSlot. Not serialised: rebuilt from the nodes.
   uint16_t slot = 0xffff;
@@ -40,14 +45,24 @@ struct LightNode {
 
 class LightTree {
  public:
+  // Upper bound of min(D, C_D) of glossy VPL `vpl` over a cone of outward
+  // directions (MaxVplDirectionalityOverCone).
+  using GlossyBound = std::function<float(uint32_t vpl, const Cone& world)>;
+  // Clusters of at least this many glossy VPLs (by default) bound them by a
+  // cube map of at most kMapCells cells; smaller ones by C_D.
+  static constexpr uint32_t kMapMembers = 64;
+  static constexpr int kMapCells = 128;
+
   LightTree() = default;
   // O(n log n): top-down median splits on the widest of position (scaled to
   // the scene) and, for oriented VPLs, normal direction.
   // `c_d` is the diffuse-VPL constant C_D (infinity: no constraint), and
   // `glossy` tells, per VPL, that its D is not bounded by d_cos · cos
   // (from its BSDF); null when every surface VPL is diffuse.
+  // With `glossy_bound`, clusters of many glossy VPLs get cube maps.
   explicit LightTree(const std::vector<Vpl>& vpls, float c_d = 1,
-                     const std::vector<uint8_t>* glossy = nullptr);
+                     const std::vector<uint8_t>* glossy = nullptr,
+                     const GlossyBound& glossy_bound = {}, uint32_t map_members = kMapMembers);
 
   const std::vector<LightNode>& nodes() const { return nodes_; }
   // Nodes are laid out depth first: a left child follows its parent.
@@ -56,10 +71,12 @@ class LightTree {
   static constexpr uint32_t kNone = 0xffffffffu;
   uint32_t finite_root() const { return finite_root_; }
   uint32_t infinite_root() const { return infinite_root_; }
-  size_t bytes() const {
-    return nodes_.size() * (sizeof(LightNode) + sizeof(DescentStep)) +
-           table_.size() * sizeof(uint32_t);
-  }
+  size_t bytes() const;
+  // The cube map of a mapped node, else null.
+  const CubeMapBound* MapOf(uint32_t node) const;
+  // Mapped nodes in increasing order, and their maps.
+  const std::vector<uint32_t>& mapped_nodes() const { return mapped_; }
+  const std::vector<CubeMapBound>& maps() const { return maps_; }
   // Representative sets tabulated for the upper levels (where descents are
   // longest); the rest are descended on demand.
   static constexpr uint32_t kTabulatedSets = 64;
@@ -77,12 +94,14 @@ class LightTree {
 
   // For deserialisation: adopts nodes and roots as they were serialised.
   static LightTree FromNodes(std::vector<LightNode> nodes, uint32_t finite_root,
-                             uint32_t infinite_root);
+                             uint32_t infinite_root, std::vector<uint32_t> mapped = {},
+                             std::vector<CubeMapBound> maps = {});
 
  private:
   uint32_t Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t n, bool infinite,
                  float direction_scale);
   void SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const;
+  void BuildMaps(const GlossyBound& bound, uint32_t map_members);
   uint32_t Descend(uint32_t node, uint32_t set) const;
   // Tabulates the representatives of the nodes above depth log2(n)/2, so the
   // table stays a small fraction of the tree at any size.
@@ -100,6 +119,8 @@ class LightTree {
 
   std::vector<DescentStep> descent_;
   std::vector<uint32_t> table_;  // slot × kTabulatedSets
+  std::vector<uint32_t> mapped_;
+  std::vector<CubeMapBound> maps_;
   // Build inputs, valid during construction only.
   float c_d_ = 1;
   const std::vector<uint8_t>* glossy_ = nullptr;

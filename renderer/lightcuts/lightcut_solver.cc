@@ -37,12 +37,14 @@ Color PairValue(const Scene& scene, const Vps& vps, const Vpl& vpl, float c_clam
   return mtd * w;
 }
 
-float NodeErrorBound(const Vps& vps, const LightNode& n, const LightcutSettings& s) {
+float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
+                     const LightcutSettings& s) {
+  const LightNode& n = tree.nodes()[node];
   if (n.leaf) return 0;
   const SurfaceHit& x = vps.hit;
   Cone c = DirectionConeToCluster(x.p, n);
   float t_hat = n.infinite ? 1.f : 1.f / MinDistance2(x.p, n);
-  float d_hat = MaxDirectionality(n, c.Reversed());
+  float d_hat = MaxDirectionality(n, tree.MapOf(node), c.Reversed());
   if (d_hat == 0) return 0;
   float m_hat = x.bsdf->MaxEvalOverCone(vps.wo, c.WithAxis(x.frame.ToLocal(c.axis)),
                                         BsdfContext{x.uv, Transport::kRadiance}) /
@@ -57,13 +59,12 @@ Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tre
   const auto& nodes = tree.nodes();
   float s_max = vps.S.Max();
 
-  auto bound = [&](const LightNode& n) { return NodeErrorBound(vps, n, s); };
   auto make = [&](uint32_t node, uint32_t rep, const Color* known_value) {
     const LightNode& n = nodes[node];
     Color value = known_value ? *known_value
                               : PairValue(scene, vps, vpls.vpls[rep], s.c_clamp, s.c_d, stats);
     // Lightcuts' cluster estimate: the representative's terms, the cluster's intensity.
-    return Entry{node, rep, bound(n), value, value * n.I};
+    return Entry{node, rep, NodeErrorBound(vps, tree, node, s), value, value * n.I};
   };
 
   std::priority_queue<Entry> queue;

@@ -39,7 +39,8 @@ Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tre
 // Upper bound of the node's weighted contribution S Σ w M T D I over its
 // VPLs (visibility bounded by 1): S I min(C_clamp, M̂ T̂ D̂). 0 for leaves,
 // which are evaluated exactly.
-float NodeErrorBound(const Vps& vps, const LightNode& node, const LightcutSettings& settings);
+float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
+                     const LightcutSettings& settings);
 
 // The weighted, visible contribution of one pair per unit VPL intensity:
 // M T D V w (Color), with w = min(1, C_clamp / (M T D), C_D / D).

@@ -31,7 +31,8 @@ struct Entry {
 }  // namespace
 
 float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint32_t g,
-                     const LightNode& L, const MultidimSettings& s) {
+                     const LightTree& lights, uint32_t l, const MultidimSettings& s) {
+  const LightNode& L = lights.nodes()[l];
   const GatherNode& G = gather.nodes()[g];
   if (G.leaf && L.leaf) return 0;
   Cone c;
@@ -51,7 +52,7 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
     }
     t_hat = 1 / BoxBoxDistance2(G.lo, G.hi, L.lo, L.hi);
   }
-  float d_hat = MaxDirectionality(L, c.Reversed());
+  float d_hat = MaxDirectionality(L, lights.MapOf(l), c.Reversed());
   if (d_hat == 0) return 0;
   float m_hat = G.m_cos > 0 ? G.m_cos * MaxCosTo(G.normals.Widened(c), c.axis) : 0.f;
   if (G.map != GatherNode::kNoMap) {
@@ -77,7 +78,7 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
   auto set_of = [&](uint32_t gv) { return eye[gv] % uint32_t(s.representatives); };
   auto make = [&](uint32_t g, uint32_t l, uint32_t gv, uint32_t lv, const Color* known) {
     Color value = known ? *known : PairValue(scene, vps[gv], vpls.vpls[lv], s.c_clamp, s.c_d, stats);
-    return Entry{g, l, gv, lv, PairErrorBound(vps, gather, g, ln[l], s), value,
+    return Entry{g, l, gv, lv, PairErrorBound(vps, gather, g, lights, l, s), value,
                  gn[g].S * value * ln[l].I};
   };
   std::priority_queue<Entry> queue;

@@ -34,6 +34,6 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
 // with M̂ the largest material bound of the gather cluster's VPSs over the
 // cone of directions between the two boxes. 0 when both are leaves.
 float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint32_t g,
-                     const LightNode& light, const MultidimSettings& settings);
+                     const LightTree& lights, uint32_t l, const MultidimSettings& settings);
 
 }  // namespace bdlc

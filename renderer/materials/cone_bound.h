@@ -59,6 +59,14 @@ inline float MaxCosTo(const Cone& c, const Vec3& d) {
   return std::clamp(cos_t * c.cos_half + sin_t * c.sin_half, 0.f, 1.f);
 }
 
+// The range [lo, hi] of cos(ω, d) over the directions ω of the cone.
+inline void CosRangeTo(const Cone& c, const Vec3& d, float* lo, float* hi) {
+  float cos_t = Dot(c.axis, d), sin_t = Length(Cross(c.axis, d));
+  // Angles from d span [θ − h, θ + h] clipped to [0, π]; cos decreases there.
+  *hi = cos_t >= c.cos_half ? 1.f : std::min(1.f, cos_t * c.cos_half + sin_t * c.sin_half);
+  *lo = c.cos_half + cos_t <= 0 ? -1.f : std::max(-1.f, cos_t * c.cos_half - sin_t * c.sin_half);
+}
+
 // The smallest angle between direction `d` and any direction of the cone.
 inline float MinAngleTo(const Cone& c, const Vec3& d) {
   float cos_t = Dot(c.axis, d);

@@ -9,6 +9,7 @@
 #include "renderer/core/rng.h"
 #include "renderer/integrators/path_tracer.h"
 #include "renderer/vpl/vpl_pass.h"
+#include "renderer/vpl/vpl_terms.h"
 
 namespace bdlc {
 namespace {
@@ -43,12 +44,19 @@ float EstimateAdaptationLuminance(const Scene& scene, uint64_t seed, int max_dep
   return float(std::exp(sum / lum.size()));
 }
 
+LightTree BuildLightTree(const Scene& scene, const VplSet& vpls, float c_d, uint32_t map_members) {
+  std::vector<uint8_t> glossy = GlossyFlags(scene, vpls);
+  auto bound = [&](uint32_t i, const Cone& world) {
+    return MaxVplDirectionalityOverCone(scene, vpls.vpls[i], world, c_d);
+  };
+  return LightTree(vpls.vpls, c_d, &glossy, bound, map_members);
+}
+
 VplFrame PrepareVplFrame(const Scene& scene, const VplFrameSettings& s) {
   VplFrame f;
   f.vpls = TraceVpls(scene, {.target_vpls = s.vpls, .seed = s.seed, .max_depth = s.max_depth});
   auto t0 = std::chrono::steady_clock::now();
-  std::vector<uint8_t> glossy = GlossyFlags(scene, f.vpls);
-  f.tree = LightTree(f.vpls.vpls, s.c_d, &glossy);
+  f.tree = BuildLightTree(scene, f.vpls, s.c_d);
   f.tree_seconds = Since(t0);
   auto t1 = std::chrono::steady_clock::now();
   f.adaptation = s.adaptation ? *s.adaptation : EstimateAdaptationLuminance(scene, s.seed, s.max_depth);

@@ -30,6 +30,11 @@ struct VplFrame {
 
 VplFrame PrepareVplFrame(const Scene& scene, const VplFrameSettings& settings);
 
+// The light tree of a frame's VPLs: glossy ones flagged and, in clusters of
+// many, bounded by cube maps of their BSDFs.
+LightTree BuildLightTree(const Scene& scene, const VplSet& vpls, float c_d,
+                         uint32_t map_members = LightTree::kMapMembers);
+
 // L_a: the log-average luminance of a cheap path-traced pre-pass on a 32×32
 // grid of the image's pixels (16 spp): the brightness of a mid-grey surface.
 float EstimateAdaptationLuminance(const Scene& scene, uint64_t seed, int max_depth);

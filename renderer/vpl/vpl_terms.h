@@ -32,4 +32,10 @@ PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl);
 // D of a VPL toward unit direction `w` (from the VPL outward).
 Color VplDirectionality(const Scene& scene, const Vpl& vpl, const Vec3& w);
 
+// Upper bound of min(D, c_d) of a surface VPL over the directions of a
+// world-space cone (outward), from its BSDF's cone bound. c_d where the cone
+// reaches the shading horizon (the adjoint correction is unbounded there).
+float MaxVplDirectionalityOverCone(const Scene& scene, const Vpl& vpl, const Cone& world,
+                                   float c_d);
+
 }  // namespace bdlc

@@ -113,16 +113,16 @@ void BM_VplPass(benchmark::State& state) {
 }
 BENCHMARK(BM_VplPass)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Light tree build, one thread (VPLs/s); O(n log n).
+// Light tree build with its cube maps, all threads (VPLs/s); O(n log n).
 void BM_LightTreeBuild(benchmark::State& state) {
   VplSet set = TraceVpls(Builtin(), {.target_vpls = uint64_t(state.range(0)), .seed = 1});
   for (auto _ : state) {
-    LightTree tree(set.vpls);
+    LightTree tree = BuildLightTree(Builtin(), set, 1);
     benchmark::DoNotOptimize(tree.nodes().data());
   }
   state.SetItemsProcessed(int64_t(state.iterations() * set.vpls.size()));
   state.counters["bytes_per_vpl"] =
-      double(set.bytes() + LightTree(set.vpls).bytes()) / double(set.vpls.size());
+      double(set.bytes() + BuildLightTree(Builtin(), set, 1).bytes()) / double(set.vpls.size());
   state.SetLabel("VPLs/s");
 }
 BENCHMARK(BM_LightTreeBuild)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);

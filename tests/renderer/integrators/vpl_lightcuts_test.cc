@@ -105,8 +105,8 @@ TEST(VplMethod, HardPairsStayFinite) {
           Color c = PairValue(*scene, vps, vpl, clamp, 1, &st);
           EXPECT_TRUE(c.IsFinite() && c.r >= 0) << fmt::format("{}", c);
         }
-        for (const LightNode& n : tree.nodes()) {
-          float b = NodeErrorBound(vps, n, {.c_clamp = clamp});
+        for (uint32_t n = 0; n < tree.nodes().size(); ++n) {
+          float b = NodeErrorBound(vps, tree, n, {.c_clamp = clamp});
           EXPECT_FALSE(std::isnan(b));
           EXPECT_GE(b, 0);
         }

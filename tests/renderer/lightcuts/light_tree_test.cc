@@ -5,6 +5,7 @@
 #include "renderer/core/error.h"
 #include "renderer/lightcuts/light_data_blob.h"
 #include "renderer/lightcuts/light_tree.h"
+#include "renderer/vpl/vpl_frame.h"
 #include "renderer/vpl/vpl_pass.h"
 #include "renderer/scene/loader/scene_loader.h"
 #include "tests/support/chi_square.h"
@@ -12,14 +13,16 @@
 namespace bdlc {
 namespace {
 
-VplSet BuiltinVpls(uint64_t n) {
+const Scene& Builtin() {
   static std::unique_ptr<Scene> scene = [] {
     auto s = MakeBuiltinScene();
     s->Finalize();
     return s;
   }();
-  return TraceVpls(*scene, {.target_vpls = n, .seed = 7});
+  return *scene;
 }
+
+VplSet BuiltinVpls(uint64_t n) { return TraceVpls(Builtin(), {.target_vpls = n, .seed = 7}); }
 
 // Checks the subtree below `node`; returns its VPLs.
 void Check(const LightTree& t, const std::vector<Vpl>& vpls, uint32_t node, std::vector<int>* seen) {
@@ -130,8 +133,9 @@ TEST(LightTree, InfiniteVplsGetTheirOwnSubtree) {
 }
 
 TEST(LightDataBlob, RoundTripsAndRejectsCorruption) {
-  VplSet set = BuiltinVpls(3000);
-  LightTree tree(set.vpls);
+  VplSet set = BuiltinVpls(20000);
+  LightTree tree = BuildLightTree(Builtin(), set, 1);
+  ASSERT_FALSE(tree.maps().empty()) << "the glossy ball's VPL clusters have cube maps";
   std::string blob = SerializeLightData(set, tree);
   EXPECT_EQ(blob, SerializeLightData(set, tree)) << "same data, same bytes";
   VplSet back;
@@ -140,6 +144,11 @@ TEST(LightDataBlob, RoundTripsAndRejectsCorruption) {
   ASSERT_EQ(back.vpls.size(), set.vpls.size());
   EXPECT_EQ(back.paths, set.paths);
   EXPECT_EQ(SerializeLightData(back, back_tree), blob);
+  ASSERT_EQ(back_tree.maps().size(), tree.maps().size());
+  for (uint32_t n : tree.mapped_nodes()) {
+    ASSERT_NE(back_tree.MapOf(n), nullptr);
+    EXPECT_EQ(back_tree.MapOf(n)->MaxOver(Cone::Sphere()), tree.MapOf(n)->MaxOver(Cone::Sphere()));
+  }
   std::string bad = blob;
   bad[bad.size() / 2] ^= 0x10;
   EXPECT_THROW(DeserializeLightData(bad, &back, &back_tree), InputError);

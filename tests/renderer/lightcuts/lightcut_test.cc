@@ -8,6 +8,7 @@
 #include "renderer/lightcuts/cluster_bound.h"
 #include "renderer/lightcuts/multidim_solver.h"
 #include "renderer/render/render_image.h"
+#include "renderer/vpl/vpl_frame.h"
 #include "renderer/vpl/vpl_pass.h"
 #include "tests/support/test_scenes.h"
 
@@ -28,8 +29,8 @@ Fixture Builtin(int res, uint64_t n_vpls, float c_d) {
   f.scene->SetCamera(cp);
   f.scene->Finalize();
   f.vpls = TraceVpls(*f.scene, {.target_vpls = n_vpls, .seed = 11});
-  std::vector<uint8_t> glossy = GlossyFlags(*f.scene, f.vpls);
-  f.tree = LightTree(f.vpls.vpls, c_d, &glossy);
+  // Cube maps from 4 glossy VPLs up, so that small trees have mapped clusters.
+  f.tree = BuildLightTree(*f.scene, f.vpls, c_d, 4);
   return f;
 }
 
@@ -94,7 +95,7 @@ TEST(ClusterBounds, NodeBoundCoversEveryMembersWeightedContribution) {
   for (const Vps& v : vpss) {
     for (size_t i = 0; i < nodes.size(); i += 7) {
       if (nodes[i].leaf) continue;
-      float bound = NodeErrorBound(v, nodes[i], s);
+      float bound = NodeErrorBound(v, f.tree, uint32_t(i), s);
       // Per channel: the error of any one channel is what the bound covers.
       double sum = WeightedSum(*f.scene, f.vpls, v, members[i], s.c_clamp, s.c_d).Max();
       ++checked;
@@ -105,6 +106,7 @@ TEST(ClusterBounds, NodeBoundCoversEveryMembersWeightedContribution) {
   }
   EXPECT_EQ(violations, 0);
   EXPECT_GT(checked, 1000);
+  EXPECT_GT(f.tree.maps().size(), 10u);
 }
 
 TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
@@ -124,7 +126,7 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
       const GatherNode& G = gather.nodes()[g];
       mapped += G.map != GatherNode::kNoMap;
       for (size_t l = 0; l < nodes.size(); l += 37) {
-        float bound = PairErrorBound(vps, gather, g, nodes[l], s);
+        float bound = PairErrorBound(vps, gather, g, f.tree, uint32_t(l), s);
         Color total;
         for (uint32_t k = G.first; k < G.first + G.count; ++k)
           total += WeightedSum(*f.scene, f.vpls, vps[gather.order()[k]], members[l], s.c_clamp, s.c_d);

@@ -55,6 +55,18 @@ TEST(Cone, UnionContainsBothCones) {
   }
 }
 
+TEST(Cone, CosRangeMatchesTheAngleFormulas) {
+  Sampler s(6, 6, 6, 6);
+  for (int i = 0; i < 100000; ++i) {
+    Vec3 axis = SquareToUniformSphere(s.Next2D()), d = SquareToUniformSphere(s.Next2D());
+    float half = kPi * s.Next1D();
+    float theta = AngleBetween(axis, d), lo, hi;
+    CosRangeTo(Cone::FromAngle(axis, half), d, &lo, &hi);
+    ASSERT_NEAR(hi, std::cos(std::max(0.f, theta - half)), 2e-5f) << i;
+    ASSERT_NEAR(lo, std::cos(std::min(kPi, theta + half)), 2e-5f) << i;
+  }
+}
+
 TEST(Cone, FromSineIsAtMostAHemisphere) {
   EXPECT_NEAR(Cone::FromSine(Vec3(0, 0, 1), 0.5f).Half(), kPi / 6, 1e-6f);
   EXPECT_NEAR(Cone::FromSine(Vec3(0, 0, 1), 2.f).Half(), 0.5f * kPi, 1e-6f);

@@ -73,6 +73,7 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
                            uint64_t seed) {
   uint32_t id = uint32_t(nodes_.size());
   nodes_.emplace_back();
+  nodes_[id].hash = HashCombine(seed, id);
   if (count == 1) {
     GatherNode& n = nodes_[id];
     const Vps& v = vps[order_[first]];
@@ -116,20 +117,19 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
   if (l.m_cos > 0 && r.m_cos > 0) n.normals = ConeUnion(l.normals, r.normals);
   else n.normals = l.m_cos > 0 ? l.normals : r.normals;
   float a = l.S.Luminance(), c = r.S.Luminance();
-  float p_left = a + c > 0 ? a / (a + c) : 0.5f;
+  n.p_left = a + c > 0 ? a / (a + c) : 0.5f;
   float u = float(Mix64(HashCombine(seed, id)) >> 40) * 0x1p-24f;
-  n.rep = u < p_left ? l.rep : r.rep;
+  n.rep = u < n.p_left ? l.rep : r.rep;
   return id;
 }
 
 uint32_t GatherTree::Representative(uint32_t node, uint32_t salt) const {
+  uint64_t key = Mix64(salt);  // HashCombine(n.hash, salt), its salt half hoisted
   for (;;) {
     const GatherNode& n = nodes_[node];
     if (n.leaf) return n.rep;
-    float a = nodes_[n.left].S.Luminance(), c = nodes_[n.right].S.Luminance();
-    float p_left = a + c > 0 ? a / (a + c) : 0.5f;
-    float u = float(Mix64(HashCombine(HashCombine(seed_, node), salt)) >> 40) * 0x1p-24f;
-    node = u < p_left ? n.left : n.right;
+    float u = float(Mix64(Mix64(n.hash ^ key)) >> 40) * 0x1p-24f;
+    node = u < n.p_left ? n.left : n.right;
   }
 }
 

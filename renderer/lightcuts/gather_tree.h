@@ -25,6 +25,8 @@ struct GatherNode {
   uint32_t map = kNoMap;
   static constexpr uint32_t kNoMap = 0xffffffffu;
   uint32_t left = 0, right = 0;
+  float p_left = 0.5f;  // probability of descending left: the children's strength
+  uint64_t hash = 0;    // HashCombine(pixel seed, node): the descents' per-node key
   uint32_t rep = 0;   // representative VPS (∝ strength); leaves: their VPS
   uint32_t first = 0, count = 0;  // the VPSs below: order[first, first + count)
   uint8_t leaf = 0;

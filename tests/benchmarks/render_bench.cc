@@ -1,10 +1,13 @@
 // Throughput of the foundations on the built-in scene: closest-hit camera
 // rays, random shadow rays, and path-traced camera samples.
 //   build/release/tests/render_bench [--benchmark_filter=...]
+#include <atomic>
+#include <chrono>
 #include <memory>
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "renderer/core/rng.h"
@@ -149,6 +152,68 @@ void BM_LightcutSolve(benchmark::State& state) {
   state.SetLabel("pixels/s");
 }
 BENCHMARK(BM_LightcutSolve)->Arg(10000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// Shadow rays from random visible points to random VPLs of `set`, traced on
+// all threads: the any-hit rate a many-light solve is measured against.
+double ShadowRaysPerSecondToVpls(const Scene& scene, const VplSet& set) {
+  Sampler s(3, 3, 3, 3);
+  std::vector<Ray> rays;
+  while (rays.size() < (1 << 18)) {
+    Vec2 u = s.Next2D();
+    auto hit = scene.Intersect(scene.camera().GenerateRay(Vec2(u.x * 512, u.y * 512), {}));
+    if (!hit) continue;
+    const Vpl& v = set.vpls[std::min(set.vpls.size() - 1, size_t(s.Next1D() * set.vpls.size()))];
+    if (v.kind == VplKind::kInfinite) continue;
+    rays.push_back(hit->SpawnRayTo(v.p));
+  }
+  std::atomic<size_t> blocked{0};
+  auto t0 = std::chrono::steady_clock::now();
+  for (int pass = 0; pass < 4; ++pass) {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096), [&](const auto& r) {
+      size_t b = 0;
+      for (size_t i = r.begin(); i < r.end(); ++i) b += scene.Occluded(rays[i]);
+      blocked += b;
+    });
+  }
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  benchmark::DoNotOptimize(blocked.load());
+  return 4.0 * double(rays.size()) / seconds;
+}
+
+// The multidimensional cut at the paper's 64 eye paths, 64×64 pixels, all
+// threads: pixels/s, pairs/s, and the pixel pass against the shadow-ray
+// limit (random VPS→VPL shadow rays per second ÷ pairs per second, same
+// scene, same threads; 1 would be a solve that costs only its rays).
+void BM_MultidimSolve(benchmark::State& state) {
+  const Scene& scene = Builtin();
+  VplFrameSettings fs;
+  fs.vpls = uint64_t(state.range(0));
+  VplFrame frame = PrepareVplFrame(scene, fs);
+  VplLightcutSettings ls;
+  ls.render = {.eye_paths = 64, .seed = 0, .max_depth = -1, .c_clamp = frame.c_clamp, .c_d = 1};
+  ls.floor = 0.01f * frame.adaptation;
+  ls.multidimensional = true;
+  uint64_t pairs = 0, cut = 0;
+  double seconds = 0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    VplLightcuts lc(scene, frame.vpls, frame.tree, ls);
+    Image img = RenderImage(lc, 64, 64, 16, 0, nullptr);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    benchmark::DoNotOptimize(img.pixels.data());
+    pairs += lc.pairs();
+    cut = lc.cut_total() / std::max<uint64_t>(1, lc.cuts());
+  }
+  double pair_rate = double(pairs) / seconds;
+  double shadow_rate = ShadowRaysPerSecondToVpls(scene, frame.vpls);
+  state.SetItemsProcessed(state.iterations() * 64 * 64);
+  state.counters["pairs_per_second"] = pair_rate;
+  state.counters["shadow_rays_per_second"] = shadow_rate;
+  state.counters["mean_cut"] = double(cut);
+  state.counters["shadow_ray_limit_ratio"] = shadow_rate / pair_rate;
+  state.SetLabel("pixels/s");
+}
+BENCHMARK(BM_MultidimSolve)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace bdlc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <numeric>
 
 #include <tbb/parallel_for.h>
@@ -33,8 +34,6 @@ LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<
                      const GlossyBound& glossy_bound, uint32_t map_members)
     : c_d_(c_d), glossy_(glossy) {
   std::vector<uint32_t> finite, infinite;
-  normals_.reserve(vpls.size());
-  for (const Vpl& v : vpls) normals_.push_back(v.n);  // decoded once for the splits
   Bounds3 b;
   for (uint32_t i = 0; i < vpls.size(); ++i) {
     if (vpls[i].kind == VplKind::kInfinite) {
@@ -47,13 +46,34 @@ LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<
   // A unit of normal difference counts like an eighth of the scene's size:
   // clusters prefer spatial coherence, but split sharply differing normals.
   float scale = b.Empty() ? 1.f : 0.125f * Length(b.Diagonal());
+  // The split keys: position and scaled normal (oriented kinds), or the
+  // direction (at infinity), copied next to their VPL index so that the
+  // splits scan and permute contiguous memory.
+  auto items_of = [&](const std::vector<uint32_t>& ids, bool at_infinity) {
+    std::vector<BuildItem> items(ids.size());
+    for (size_t k = 0; k < ids.size(); ++k) {
+      const Vpl& v = vpls[ids[k]];
+      Vec3 n = v.n;
+      BuildItem& it = items[k];
+      it.vpl = ids[k];
+      for (int a = 0; a < 3; ++a) {
+        it.key[a] = at_infinity ? n[a] : v.p[a];
+        it.key[a + 3] = !at_infinity && Oriented(v.kind) ? n[a] * scale : 0.f;
+      }
+    }
+    return items;
+  };
   nodes_.reserve(2 * vpls.size());
-  if (!finite.empty()) finite_root_ = Build(vpls, finite.data(), uint32_t(finite.size()), false, scale);
-  if (!infinite.empty())
-    infinite_root_ = Build(vpls, infinite.data(), uint32_t(infinite.size()), true, 1.f);
+  if (!finite.empty()) {
+    std::vector<BuildItem> items = items_of(finite, false);
+    finite_root_ = Build(vpls, items.data(), uint32_t(items.size()), false);
+  }
+  if (!infinite.empty()) {
+    std::vector<BuildItem> items = items_of(infinite, true);
+    infinite_root_ = Build(vpls, items.data(), uint32_t(items.size()), true);
+  }
   if (glossy_ && glossy_bound) BuildMaps(glossy_bound, std::max(map_members, 2u));
   glossy_ = nullptr;  // the caller's flags are needed during the build only
-  std::vector<Vec3>().swap(normals_);
   BuildDescentSteps();
   BuildRepresentativeTable();
 }
@@ -146,7 +166,10 @@ void LightTree::BuildRepresentativeTable() {
   table_.clear();
   size_t leaves = (nodes_.size() + 1) / 2;
   int max_depth = 0;
-  while ((size_t(1) << (2 * (max_depth + 1))) <= leaves) ++max_depth;  // ≈ log2(n) / 2
+  // ≈ 0.7 log2(n): the table costs 2^depth · 64 · 4 bytes ≈ n^0.7 · 256 bytes,
+  // a few bytes per VPL at 10^5..10^6, and descents below it cross at most
+  // 0.3 log2(n) levels of a small, contiguous subtree.
+  while (std::pow(2.0, max_depth + 1) <= std::pow(double(leaves), 0.7)) ++max_depth;
   std::vector<std::pair<uint32_t, int>> stack;
   for (uint32_t root : {finite_root_, infinite_root_})
     if (root != kNone) stack.push_back({root, 0});
@@ -169,51 +192,41 @@ void LightTree::BuildRepresentativeTable() {
   }
 }
 
-uint32_t LightTree::Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t n, bool infinite,
-                          float direction_scale) {
+uint32_t LightTree::Build(const std::vector<Vpl>& vpls, BuildItem* items, uint32_t n,
+                          bool infinite) {
   uint32_t id = uint32_t(nodes_.size());
   nodes_.emplace_back();
   if (n == 1) {
-    const Vpl& v = vpls[idx[0]];
+    const Vpl& v = vpls[items[0].vpl];
     LightNode& node = nodes_[id];
     node.lo = node.hi = infinite ? Vec3(v.n) : v.p;
     node.I = v.I;
-    node.rep = idx[0];
+    node.rep = items[0].vpl;
     node.leaf = 1;
     node.infinite = infinite;
-    SetLeafBounds(&node, v, glossy_ && (*glossy_)[idx[0]]);
+    SetLeafBounds(&node, v, glossy_ && (*glossy_)[items[0].vpl]);
     return id;
   }
-  // The key of a VPL: position (finite) and scaled normal (oriented kinds),
-  // or its direction (infinite). Split at the median of the widest axis.
-  auto key = [&](uint32_t i, int axis) -> float {
-    const Vpl& v = vpls[i];
-    if (infinite) return axis < 3 ? normals_[i][axis] : 0.f;
-    if (axis < 3) return v.p[axis];
-    return Oriented(v.kind) ? normals_[i][axis - 3] * direction_scale : 0.f;
-  };
+  // Split at the median of the widest key axis (the first of equals).
   int dims = infinite ? 3 : 6;
-  int best = 0;
-  float best_extent = -1;
-  for (int a = 0; a < dims; ++a) {
-    float lo = kInfinity, hi = -kInfinity;
-    for (uint32_t k = 0; k < n; ++k) {
-      float x = key(idx[k], a);
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-    }
-    if (hi - lo > best_extent) {
-      best_extent = hi - lo;
-      best = a;
+  float lo[6], hi[6];
+  for (int a = 0; a < dims; ++a) lo[a] = kInfinity, hi[a] = -kInfinity;
+  for (uint32_t k = 0; k < n; ++k) {
+    for (int a = 0; a < dims; ++a) {
+      lo[a] = std::min(lo[a], items[k].key[a]);
+      hi[a] = std::max(hi[a], items[k].key[a]);
     }
   }
+  int best = 0;
+  for (int a = 1; a < dims; ++a)
+    if (hi[a] - lo[a] > hi[best] - lo[best]) best = a;
   uint32_t mid = n / 2;
-  std::nth_element(idx, idx + mid, idx + n, [&](uint32_t a, uint32_t b) {
-    float ka = key(a, best), kb = key(b, best);
-    return ka < kb || (ka == kb && a < b);  // total order: the same tree every run
+  std::nth_element(items, items + mid, items + n, [&](const BuildItem& x, const BuildItem& y) {
+    float kx = x.key[best], ky = y.key[best];
+    return kx < ky || (kx == ky && x.vpl < y.vpl);  // total order: the same tree every run
   });
-  uint32_t left = Build(vpls, idx, mid, infinite, direction_scale);
-  uint32_t right = Build(vpls, idx + mid, n - mid, infinite, direction_scale);
+  uint32_t left = Build(vpls, items, mid, infinite);
+  uint32_t right = Build(vpls, items + mid, n - mid, infinite);
   LightNode& node = nodes_[id];
   const LightNode& l = nodes_[left];
   const LightNode& r = nodes_[right];

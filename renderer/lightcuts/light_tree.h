@@ -98,12 +98,15 @@ class LightTree {
                              std::vector<CubeMapBound> maps = {});
 
  private:
-  uint32_t Build(const std::vector<Vpl>& vpls, uint32_t* idx, uint32_t n, bool infinite,
-                 float direction_scale);
+  struct BuildItem {
+    float key[6];
+    uint32_t vpl;
+  };
+  uint32_t Build(const std::vector<Vpl>& vpls, BuildItem* items, uint32_t n, bool infinite);
   void SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const;
   void BuildMaps(const GlossyBound& bound, uint32_t map_members);
   uint32_t Descend(uint32_t node, uint32_t set) const;
-  // Tabulates the representatives of the nodes above depth log2(n)/2, so the
+  // Tabulates the representatives of the nodes above depth 0.7 log2(n), so the
   // table stays a small fraction of the tree at any size.
   void BuildRepresentativeTable();
 
@@ -124,7 +127,6 @@ class LightTree {
   // Build inputs, valid during construction only.
   float c_d_ = 1;
   const std::vector<uint8_t>* glossy_ = nullptr;
-  std::vector<Vec3> normals_;  // the VPLs' n, decoded
 
   std::vector<LightNode> nodes_;
   uint32_t finite_root_ = kNone, infinite_root_ = kNone;

@@ -1,7 +1,7 @@
-// Standard VPL rendering (eye paths of length 1) with lightcuts: one cut per
-// VPS (the default), or one multidimensional cut per pixel over (gather tree
-// of its VPSs × light tree). Eye path i uses the light tree's
-// representative set i mod 64.
+// Standard VPL rendering (eye paths of length 1) with lightcuts: one
+// multidimensional cut per pixel over (gather tree of its VPSs × light tree),
+// the default, or one cut per VPS (more accurate for ~10× the pairs). Eye
+// path i uses the light tree's representative set i mod 64.
 #pragma once
 
 #include <atomic>
@@ -19,10 +19,10 @@ struct VplLightcutSettings {
   int max_cut = 20000;
   float floor = 0;          // see LightcutSettings::floor
   int representatives = 64;
-  // One cut per pixel over (gather × light) instead of one per VPS. Faster,
-  // but its error is not yet within the threshold as often (see
-  // lightcut_test); off by default until it is.
-  bool multidimensional = false;
+  // One cut per pixel over (gather × light); false: one per VPS. The
+  // per-VPS cuts are within the error threshold of the exhaustive sum far
+  // more often (lightcut_test states both fractions) for ~10× the pairs.
+  bool multidimensional = true;
 };
 
 class VplLightcuts final : public Integrator {

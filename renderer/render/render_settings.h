@@ -17,8 +17,9 @@
 //   clamp       float    auto               vpl: C_clamp; auto = L_a / (800 I_avg), off = none
 //   adaptation  float    auto               vpl: L_a, the adaptation luminance (auto: pre-pass)
 //   c_d         float    1                  vpl: diffuse-VPL constant C_D (off = none)
-//   cut         string   vps                vpl: one lightcut per VPS, or per pixel
-//                                           (multidimensional, experimental)
+//   cut         string   pixel              vpl: pixel = one multidimensional cut per pixel
+//                                           over (gather tree × light tree); vps = one
+//                                           lightcut per VPS (more accurate, ~10× the pairs)
 //
 // Sources, later ones winning: the scene file, each -c CONFIG.yaml in order,
 // each --set key=value, then dedicated flags (--spp, --seed, ...). Unknown
@@ -48,7 +49,7 @@ struct RenderSettings {
   std::optional<float> clamp;       // unset: automatic; infinity: off
   std::optional<float> adaptation;  // unset: automatic
   float c_d = 1;
-  std::string cut = "vps";
+  std::string cut = "pixel";
 
   // Sets `key` from its text form; throws InputError naming `where`.
   void Set(const std::string& key, const std::string& value, const std::string& where);

@@ -140,6 +140,7 @@ void BM_LightcutSolve(benchmark::State& state) {
   VplLightcutSettings ls;
   ls.render = {.eye_paths = 8, .seed = 0, .max_depth = -1, .c_clamp = frame.c_clamp, .c_d = 1};
   ls.floor = 0.01f * frame.adaptation;
+  ls.multidimensional = false;
   uint64_t pairs = 0;
   for (auto _ : state) {
     VplLightcuts lc(scene, frame.vpls, frame.tree, ls);

@@ -33,8 +33,10 @@ VplFrame Frame(const Scene& scene, uint64_t vpls, uint64_t seed) {
   return PrepareVplFrame(scene, fs);
 }
 
-Image RenderVpl(const Scene& scene, const VplFrame& f, int eye_paths, int threads) {
+Image RenderVpl(const Scene& scene, const VplFrame& f, int eye_paths, int threads,
+                bool multidimensional = true) {
   VplLightcutSettings s;
+  s.multidimensional = multidimensional;
   s.render = {.eye_paths = eye_paths, .seed = 1, .max_depth = -1, .c_clamp = f.c_clamp, .c_d = 1};
   s.floor = 0.01f * f.adaptation;
   VplLightcuts lc(scene, f.vpls, f.tree, s);
@@ -60,8 +62,10 @@ TEST(VplMethod, NeverExceedsThePathTracedEnergyAndLosesLittle) {
 TEST(VplMethod, SameImageForOneAndTwoThreads) {
   auto scene = Box(16);
   VplFrame f = Frame(*scene, 5000, 3);
-  Image a = RenderVpl(*scene, f, 2, 1), b = RenderVpl(*scene, f, 2, 2);
-  for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]);
+  for (bool md : {true, false}) {
+    Image a = RenderVpl(*scene, f, 4, 1, md), b = RenderVpl(*scene, f, 4, 2, md);
+    for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]) << md;
+  }
 }
 
 TEST(VplMethod, HardPairsStayFinite) {

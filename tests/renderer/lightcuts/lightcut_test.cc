@@ -173,7 +173,8 @@ TEST(Lightcuts, MatchExhaustiveSumWithinTheErrorForNearlyAllPixels) {
   Fixture f = Builtin(24, 3000, 1);
   VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .c_clamp = 50.f, .c_d = 1};
   VplExhaustive exact(*f.scene, f.vpls, r);
-  VplLightcuts cuts(*f.scene, f.vpls, f.tree, {.render = r, .error = 0.02f, .max_cut = 20000});
+  VplLightcuts cuts(*f.scene, f.vpls, f.tree,
+                    {.render = r, .error = 0.02f, .max_cut = 20000, .multidimensional = false});
   Image a = RenderImage(exact, 24, 24, 8, 0, nullptr);
   Image b = RenderImage(cuts, 24, 24, 8, 0, nullptr);
   int within = 0;

@@ -22,6 +22,7 @@ float BoxBoxDistance2(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const V
 struct Entry {
   uint32_t g, l;    // nodes
   uint32_t gv, lv;  // representative VPS and VPL
+  uint32_t salt;    // the light node whose hash chose gv (GatherTree::Representative)
   float bound;
   Color value;      // PairValue(gv, lv): per unit strength and intensity
   Color estimate;   // S_G ⊙ value ⊙ I_L
@@ -76,9 +77,10 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
   const auto& gn = gather.nodes();
   const auto& ln = lights.nodes();
   auto set_of = [&](uint32_t gv) { return eye[gv] % uint32_t(s.representatives); };
-  auto make = [&](uint32_t g, uint32_t l, uint32_t gv, uint32_t lv, const Color* known) {
+  auto make = [&](uint32_t g, uint32_t l, uint32_t gv, uint32_t lv, uint32_t salt,
+                  const Color* known) {
     Color value = known ? *known : PairValue(scene, vps[gv], vpls.vpls[lv], s.c_clamp, s.c_d, stats);
-    return Entry{g, l, gv, lv, PairErrorBound(vps, gather, g, lights, l, s), value,
+    return Entry{g, l, gv, lv, salt, PairErrorBound(vps, gather, g, lights, l, s), value,
                  gn[g].S * value * ln[l].I};
   };
   std::priority_queue<Entry> queue;
@@ -87,7 +89,7 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
   for (uint32_t root : {lights.finite_root(), lights.infinite_root()}) {
     if (root == LightTree::kNone) continue;
     uint32_t gv0 = gather.Representative(g0, root);
-    Entry e = make(g0, root, gv0, lights.Representative(root, set_of(gv0)), nullptr);
+    Entry e = make(g0, root, gv0, lights.Representative(root, set_of(gv0)), root, nullptr);
     total += e.estimate;
     queue.push(e);
   }
@@ -108,21 +110,31 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
     else if (L.infinite) split_light = true;
     else split_light = LengthSquared(L.hi - L.lo) >= LengthSquared(G.hi - G.lo);
     if (split_light) {
+      // The child holding the representative VPL keeps the pair (and its
+      // evaluation); the other draws a VPS of its own, salted by itself, so
+      // that sibling clusters do not share one VPS's error.
       for (uint32_t child : {LightTree::Left(e.l), L.right}) {
+        uint32_t lv = lights.ChildRepresentative(e.l, e.lv, child, set_of(e.gv));
+        if (lv == e.lv) {
+          Entry c = make(e.g, child, e.gv, lv, e.salt, &e.value);
+          total += c.estimate;
+          queue.push(c);
+          continue;
+        }
         uint32_t gv = gather.Representative(e.g, child);
-        uint32_t lv = gv == e.gv ? lights.ChildRepresentative(e.l, e.lv, child, set_of(gv))
-                                 : lights.Representative(child, set_of(gv));
-        bool same = gv == e.gv && lv == e.lv;
-        Entry c = make(e.g, child, gv, lv, same ? &e.value : nullptr);
+        lv = gv == e.gv ? lv : lights.Representative(child, set_of(gv));
+        Entry c = make(e.g, child, gv, lv, child, nullptr);
         total += c.estimate;
         queue.push(c);
       }
     } else {
+      // The child holding the representative VPS keeps the pair: its descent
+      // with the same salt passes through it.
       for (uint32_t child : {G.left, G.right}) {
-        uint32_t gv = gather.Representative(child, e.l);
-        uint32_t lv = lights.Representative(e.l, set_of(gv));
+        uint32_t gv = gather.Representative(child, e.salt);
+        uint32_t lv = gv == e.gv ? e.lv : lights.Representative(e.l, set_of(gv));
         bool same = gv == e.gv && lv == e.lv;
-        Entry c = make(child, e.l, gv, lv, same ? &e.value : nullptr);
+        Entry c = make(child, e.l, gv, lv, e.salt, same ? &e.value : nullptr);
         total += c.estimate;
         queue.push(c);
       }

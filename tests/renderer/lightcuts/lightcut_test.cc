@@ -145,10 +145,12 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
 
 TEST(Lightcuts, MultidimensionalCutsMatchExhaustiveSumAsMeasured) {
   // One cut per pixel over (gather × light). Measured at 24², 3000 VPLs,
-  // 4 eye paths: 72 % of pixels within 2 %, 99 % within 7.7 %; at 16² and 64
-  // eye paths: 66 % within 2 %, median 1.3 %, 99 % within 8.3 %, with 12×
-  // fewer pairs than per-VPS cuts (99.6 % within 2 %). Short of the per-VPS
-  // cuts: kept as a regression guard until it matches them.
+  // 4 eye paths: 70 % of pixels within 2 %, median 1.2 %, 99 % within 6.9 %
+  // (per-VPS cuts: 92 %, 0.7 %, 3.2 %, with 2.6× the pairs); at 16² and 64
+  // eye paths: 65 % within 2 %, median 1.4 %, 99 % within 7.7 %, with 18×
+  // fewer pairs than per-VPS cuts (99.6 % within 2 %). Each pair's bound is
+  // below 2 % of the pixel, but one cut sums ~10^3 pair errors where per-VPS
+  // cuts average 64 independent cuts.
   Fixture f = Builtin(24, 3000, 1);
   VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .c_clamp = 50.f, .c_d = 1};
   VplExhaustive exact(*f.scene, f.vpls, r);

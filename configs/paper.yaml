@@ -8,3 +8,4 @@ error: 0.02
 max_cut: 20000
 clamp: auto
 c_d: 1
+cut: pixel   # one multidimensional cut per pixel over (gather tree x light tree), §5

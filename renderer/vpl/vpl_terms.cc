@@ -60,11 +60,11 @@ float MaxVplDirectionalityOverCone(const Scene& scene, const Vpl& v, const Cone&
 PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl) {
   PairTerms t;
   const SurfaceHit& x = vps.hit;
+  bool infinite = vpl.kind == VplKind::kInfinite;
   Vec3 psi;
-  if (vpl.kind == VplKind::kInfinite) {
+  if (infinite) {
     psi = vpl.n;
     t.T = 1;
-    t.shadow = x.SpawnRay(psi);
   } else {
     Vec3 d = vpl.p - x.p;
     float d2 = LengthSquared(d);
@@ -72,6 +72,17 @@ PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl) {
     psi = d / std::sqrt(d2);
     t.T = 1 / d2;
     if (!std::isfinite(t.T)) return t;
+  }
+  // The factors first: the shadow segment only for pairs that carry light.
+  Vec3 psi_local = x.frame.ToLocal(psi);
+  if (Dot(psi, x.ng) * psi_local.z <= 0) return t;
+  t.M = x.bsdf->Eval(vps.wo, psi_local, BsdfContext{x.uv, Transport::kRadiance}) / vps.alpha_m;
+  if (t.M.IsBlack()) return t;
+  t.D = VplDirectionality(scene, vpl, -psi);
+  if (t.D.IsBlack()) return t;
+  if (infinite) {
+    t.shadow = x.SpawnRay(psi);
+  } else {
     // Push the VPL end off its surface toward x so the segment stops short of it.
     float e = 64 * 0x1p-24f * std::max(std::abs(vpl.p.x), std::max(std::abs(vpl.p.y), std::abs(vpl.p.z)));
     Vec3 end = vpl.kind == VplKind::kSurface || vpl.kind == VplKind::kCosine
@@ -79,12 +90,6 @@ PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl) {
                    : vpl.p;
     t.shadow = x.SpawnRayTo(end);
   }
-  Vec3 psi_local = x.frame.ToLocal(psi);
-  if (Dot(psi, x.ng) * psi_local.z <= 0) return t;
-  t.M = x.bsdf->Eval(vps.wo, psi_local, BsdfContext{x.uv, Transport::kRadiance}) / vps.alpha_m;
-  if (t.M.IsBlack()) return t;
-  t.D = VplDirectionality(scene, vpl, -psi);
-  if (t.D.IsBlack()) return t;
   t.valid = true;
   return t;
 }

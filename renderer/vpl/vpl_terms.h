@@ -20,7 +20,7 @@ struct PairTerms {
   Color M;        // f_x(wo, ψ) |cos| / α_M
   float T = 0;    // 1/d² (1 for VPLs at infinity), visibility not included
   Color D;        // the VPL's directionality toward x
-  Ray shadow;     // segment to test for visibility
+  Ray shadow;     // segment to test for visibility (set for valid pairs only)
   bool valid = false;  // false: the pair contributes nothing (back-facing, ...)
 };
 

@@ -170,7 +170,7 @@ int RunRender(const RenderCommandOptions& o) {
         {"vpls", frame ? frame->vpls.vpls.size() : 0},
         {"light_paths", frame ? frame->vpls.paths : 0},
         {"eye_paths_per_pixel", frame ? settings.eye_paths : pt.spp},
-        {"vps_per_pixel", cuts / pixels},
+        {"vps_per_pixel", lightcuts ? double(lightcuts->sensor_points()) / pixels : 0.0},
         {"cut_size",
          {{"mean", cuts > 0 ? double(lightcuts->cut_total()) / cuts : 0.0},
           {"max", lightcuts ? lightcuts->cut_max() : 0}}},

@@ -19,6 +19,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
   LightcutStats st;
   std::vector<Vps> vps;
   std::vector<uint32_t> eye;
+  uint64_t made = 0;
   Color L;
   for (int e = 0; e < r.eye_paths; ++e) {
     Sampler sampler(r.seed, kCameraDomain, pixel, uint64_t(e));
@@ -27,6 +28,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
     lc.representative_set = uint32_t(e % s_.representatives);
     Color Le = TraceEyePath(scene_, ray, Color(inv_e), r.max_depth, sampler, counters,
                             [&](const Vps& v) {
+                              ++made;
                               if (s_.multidimensional) {
                                 vps.push_back(v);
                                 eye.push_back(uint32_t(e));
@@ -51,6 +53,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
   }
   counters->shadow_rays += st.shadow_rays;
   pairs_.fetch_add(st.pairs, std::memory_order_relaxed);
+  vps_.fetch_add(made, std::memory_order_relaxed);
   return L;
 }
 

@@ -37,6 +37,7 @@ class VplLightcuts final : public Integrator {
   uint64_t cut_max() const { return cut_max_.load(); }
   uint64_t cuts() const { return cuts_.load(); }
   uint64_t pairs() const { return pairs_.load(); }
+  uint64_t sensor_points() const { return vps_.load(); }  // VPSs made
 
  private:
   void RecordCut(uint64_t size) const;
@@ -45,7 +46,7 @@ class VplLightcuts final : public Integrator {
   const VplSet& vpls_;
   const LightTree& tree_;
   VplLightcutSettings s_;
-  mutable std::atomic<uint64_t> cut_total_{0}, cut_max_{0}, cuts_{0}, pairs_{0};
+  mutable std::atomic<uint64_t> cut_total_{0}, cut_max_{0}, cuts_{0}, pairs_{0}, vps_{0};
 };
 
 }  // namespace bdlc

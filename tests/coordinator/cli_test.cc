@@ -81,6 +81,10 @@ TEST(Cli, VplMethodWithThePaperConfigRendersAndReportsItsCuts) {
   EXPECT_EQ(j["settings"]["max_cut"], 20000);
   EXPECT_EQ(j["nonfinite_pixels"], 0);
   EXPECT_GT(j["shared_bytes"].get<uint64_t>(), 0u);
+  EXPECT_EQ(j["settings"]["cut"], "pixel");
+  // Two eye paths per pixel, nearly all of which hit the box: up to 2 VPSs.
+  EXPECT_GT(j["vps_per_pixel"].get<double>(), 1.5);
+  EXPECT_LE(j["vps_per_pixel"].get<double>(), 2.0);
   fs::remove_all(d);
 }
 

@@ -32,6 +32,20 @@ const Scene& Builtin() {
   return *scene;
 }
 
+// The built-in scene with its camera at 64×64: what the solve benchmarks
+// render (the whole view, not a corner of the 512×512 one).
+const Scene& Builtin64() {
+  static std::unique_ptr<Scene> scene = [] {
+    auto s = MakeBuiltinScene();
+    CameraParams cp = s->camera().params();
+    cp.width = cp.height = 64;
+    s->SetCamera(cp);
+    s->Finalize();
+    return s;
+  }();
+  return *scene;
+}
+
 // Camera rays through random pixel positions: Embree closest-hit rate.
 void BM_PrimaryRays(benchmark::State& state) {
   const Scene& scene = Builtin();
@@ -133,7 +147,7 @@ BENCHMARK(BM_LightTreeBuild)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchm
 // The lightcut solve of the vpl method (per-VPS cuts), 64×64 pixels of the
 // built-in scene at 8 eye paths, all threads: pixels/s and pairs/s.
 void BM_LightcutSolve(benchmark::State& state) {
-  const Scene& scene = Builtin();
+  const Scene& scene = Builtin64();
   VplFrameSettings fs;
   fs.vpls = uint64_t(state.range(0));
   VplFrame frame = PrepareVplFrame(scene, fs);
@@ -161,7 +175,7 @@ double ShadowRaysPerSecondToVpls(const Scene& scene, const VplSet& set) {
   std::vector<Ray> rays;
   while (rays.size() < (1 << 18)) {
     Vec2 u = s.Next2D();
-    auto hit = scene.Intersect(scene.camera().GenerateRay(Vec2(u.x * 512, u.y * 512), {}));
+    auto hit = scene.Intersect(scene.camera().GenerateRay(Vec2(u.x * scene.camera().width(), u.y * scene.camera().height()), {}));
     if (!hit) continue;
     const Vpl& v = set.vpls[std::min(set.vpls.size() - 1, size_t(s.Next1D() * set.vpls.size()))];
     if (v.kind == VplKind::kInfinite) continue;
@@ -186,7 +200,7 @@ double ShadowRaysPerSecondToVpls(const Scene& scene, const VplSet& set) {
 // limit (random VPS→VPL shadow rays per second ÷ pairs per second, same
 // scene, same threads; 1 would be a solve that costs only its rays).
 void BM_MultidimSolve(benchmark::State& state) {
-  const Scene& scene = Builtin();
+  const Scene& scene = Builtin64();
   VplFrameSettings fs;
   fs.vpls = uint64_t(state.range(0));
   VplFrame frame = PrepareVplFrame(scene, fs);

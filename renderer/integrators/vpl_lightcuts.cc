@@ -60,6 +60,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
 void VplLightcuts::RecordCut(uint64_t size) const {
   cut_total_.fetch_add(size, std::memory_order_relaxed);
   cuts_.fetch_add(1, std::memory_order_relaxed);
+  if (size >= uint64_t(s_.max_cut)) at_max_.fetch_add(1, std::memory_order_relaxed);
   uint64_t prev = cut_max_.load(std::memory_order_relaxed);
   while (size > prev && !cut_max_.compare_exchange_weak(prev, size)) {
   }

@@ -36,6 +36,7 @@ class VplLightcuts final : public Integrator {
   uint64_t cut_total() const { return cut_total_.load(); }
   uint64_t cut_max() const { return cut_max_.load(); }
   uint64_t cuts() const { return cuts_.load(); }
+  uint64_t cuts_at_max() const { return at_max_.load(); }  // stopped by max_cut
   uint64_t pairs() const { return pairs_.load(); }
   uint64_t sensor_points() const { return vps_.load(); }  // VPSs made
 
@@ -46,7 +47,7 @@ class VplLightcuts final : public Integrator {
   const VplSet& vpls_;
   const LightTree& tree_;
   VplLightcutSettings s_;
-  mutable std::atomic<uint64_t> cut_total_{0}, cut_max_{0}, cuts_{0}, pairs_{0}, vps_{0};
+  mutable std::atomic<uint64_t> cut_total_{0}, cut_max_{0}, cuts_{0}, pairs_{0}, vps_{0}, at_max_{0};
 };
 
 }  // namespace bdlc

@@ -109,32 +109,48 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
     else if (L.leaf) split_light = false;
     else if (L.infinite) split_light = true;
     else split_light = LengthSquared(L.hi - L.lo) >= LengthSquared(G.hi - G.lo);
+    // The two children as (gather, light, VPS, VPL, salt); `keep`: the pair
+    // and its evaluation are the parent's.
+    struct Child {
+      uint32_t g, l, gv, lv, salt;
+      bool keep;
+    } kids[2];
     if (split_light) {
-      // The child holding the representative VPL keeps the pair (and its
-      // evaluation); the other draws a VPS of its own, salted by itself, so
-      // that sibling clusters do not share one VPS's error.
-      for (uint32_t child : {LightTree::Left(e.l), L.right}) {
-        uint32_t lv = lights.ChildRepresentative(e.l, e.lv, child, set_of(e.gv));
+      // The child holding the representative VPL keeps the pair; the other
+      // draws a VPS of its own, salted by itself, so that sibling clusters
+      // do not share one VPS's error.
+      uint32_t ids[2] = {LightTree::Left(e.l), L.right};
+      for (int k = 0; k < 2; ++k) {
+        uint32_t lv = lights.ChildRepresentative(e.l, e.lv, ids[k], set_of(e.gv));
         if (lv == e.lv) {
-          Entry c = make(e.g, child, e.gv, lv, e.salt, &e.value);
-          total += c.estimate;
-          queue.push(c);
+          kids[k] = {e.g, ids[k], e.gv, lv, e.salt, true};
           continue;
         }
-        uint32_t gv = gather.Representative(e.g, child);
-        lv = gv == e.gv ? lv : lights.Representative(child, set_of(gv));
-        Entry c = make(e.g, child, gv, lv, child, nullptr);
-        total += c.estimate;
-        queue.push(c);
+        uint32_t gv = gather.Representative(e.g, ids[k]);
+        lv = gv == e.gv ? lv : lights.Representative(ids[k], set_of(gv));
+        kids[k] = {e.g, ids[k], gv, lv, ids[k], false};
       }
     } else {
       // The child holding the representative VPS keeps the pair: its descent
       // with the same salt passes through it.
-      for (uint32_t child : {G.left, G.right}) {
-        uint32_t gv = gather.Representative(child, e.salt);
+      uint32_t ids[2] = {G.left, G.right};
+      for (int k = 0; k < 2; ++k) {
+        uint32_t gv = gather.Representative(ids[k], e.salt);
         uint32_t lv = gv == e.gv ? e.lv : lights.Representative(e.l, set_of(gv));
-        bool same = gv == e.gv && lv == e.lv;
-        Entry c = make(child, e.l, gv, lv, e.salt, same ? &e.value : nullptr);
+        kids[k] = {ids[k], e.l, gv, lv, e.salt, gv == e.gv && lv == e.lv};
+      }
+    }
+    // Start the memory reads of the new pairs, then bound the kept child
+    // while they arrive: at 10^6 VPLs a VPL record is a cache miss.
+    for (const Child& k : kids) {
+      if (k.keep) continue;
+      __builtin_prefetch(&vpls.vpls[k.lv]);
+      __builtin_prefetch(&ln[k.l]);
+    }
+    for (bool kept : {true, false}) {
+      for (const Child& k : kids) {
+        if (k.keep != kept) continue;
+        Entry c = make(k.g, k.l, k.gv, k.lv, k.salt, k.keep ? &e.value : nullptr);
         total += c.estimate;
         queue.push(c);
       }

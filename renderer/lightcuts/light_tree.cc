@@ -140,6 +140,22 @@ void LightTree::BuildMaps(const GlossyBound& bound, uint32_t map_members) {
   }
 }
 
+void LightTree::ReorderVpls(std::vector<Vpl>* vpls) {
+  std::vector<uint32_t> new_index(vpls->size(), 0);
+  std::vector<Vpl> ordered;
+  ordered.reserve(vpls->size());
+  for (const LightNode& n : nodes_) {
+    if (!n.leaf) continue;
+    new_index[n.rep] = uint32_t(ordered.size());
+    ordered.push_back((*vpls)[n.rep]);
+  }
+  for (LightNode& n : nodes_) n.rep = new_index[n.rep];
+  for (size_t i = 0; i < nodes_.size(); ++i)
+    if (nodes_[i].leaf) descent_[i].right = nodes_[i].rep;
+  for (uint32_t& v : table_) v = new_index[v];
+  *vpls = std::move(ordered);
+}
+
 const CubeMapBound* LightTree::MapOf(uint32_t node) const {
   if (!nodes_[node].mapped) return nullptr;
   auto it = std::lower_bound(mapped_.begin(), mapped_.end(), node);

@@ -92,6 +92,11 @@ class LightTree {
   uint32_t ChildRepresentative(uint32_t parent, uint32_t parent_rep, uint32_t child,
                                uint32_t set) const;
 
+  // Reorders `vpls` (the ones the tree was built from) into leaf order and
+  // renumbers the tree to match: every subtree's VPLs become contiguous,
+  // so the representatives a cut evaluates share cache lines.
+  void ReorderVpls(std::vector<Vpl>* vpls);
+
   // For deserialisation: adopts nodes and roots as they were serialised.
   static LightTree FromNodes(std::vector<LightNode> nodes, uint32_t finite_root,
                              uint32_t infinite_root, std::vector<uint32_t> mapped = {},

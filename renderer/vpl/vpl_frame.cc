@@ -57,6 +57,7 @@ VplFrame PrepareVplFrame(const Scene& scene, const VplFrameSettings& s) {
   f.vpls = TraceVpls(scene, {.target_vpls = s.vpls, .seed = s.seed, .max_depth = s.max_depth});
   auto t0 = std::chrono::steady_clock::now();
   f.tree = BuildLightTree(scene, f.vpls, s.c_d);
+  f.tree.ReorderVpls(&f.vpls.vpls);
   f.tree_seconds = Since(t0);
   auto t1 = std::chrono::steady_clock::now();
   f.adaptation = s.adaptation ? *s.adaptation : EstimateAdaptationLuminance(scene, s.seed, s.max_depth);

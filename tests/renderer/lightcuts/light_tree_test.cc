@@ -132,6 +132,26 @@ TEST(LightTree, InfiniteVplsGetTheirOwnSubtree) {
   EXPECT_TRUE(tree.nodes()[tree.finite_root()].leaf);
 }
 
+TEST(LightTree, ReorderingPutsSubtreesContiguousAndKeepsRepresentatives) {
+  VplSet set = BuiltinVpls(3000);
+  LightTree tree(set.vpls);
+  std::vector<Vec3> before;
+  for (uint32_t n = 0; n < tree.nodes().size(); n += 5)
+    for (uint32_t s : {0u, 7u, 63u, 200u}) before.push_back(set.vpls[tree.Representative(n, s)].p);
+  tree.ReorderVpls(&set.vpls);
+  size_t k = 0;
+  for (uint32_t n = 0; n < tree.nodes().size(); n += 5)
+    for (uint32_t s : {0u, 7u, 63u, 200u}) ASSERT_EQ(set.vpls[tree.Representative(n, s)].p, before[k++]);
+  // Leaves in depth-first order hold VPLs 0, 1, 2, ...
+  uint32_t next = 0;
+  for (const LightNode& n : tree.nodes())
+    if (n.leaf) ASSERT_EQ(n.rep, next++);
+  EXPECT_EQ(next, set.vpls.size());
+  std::vector<int> seen(set.vpls.size(), 0);
+  Check(tree, set.vpls, tree.finite_root(), &seen);
+  for (int c : seen) ASSERT_EQ(c, 1);
+}
+
 TEST(LightDataBlob, RoundTripsAndRejectsCorruption) {
   VplSet set = BuiltinVpls(20000);
   LightTree tree = BuildLightTree(Builtin(), set, 1);

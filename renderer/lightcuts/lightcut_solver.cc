@@ -44,11 +44,16 @@ float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
   const SurfaceHit& x = vps.hit;
   Cone c = DirectionConeToCluster(x.p, n);
   float t_hat = n.infinite ? 1.f : 1.f / MinDistance2(x.p, n);
-  float d_hat = MaxDirectionality(n, tree.MapOf(node), c.Reversed());
-  if (d_hat == 0) return 0;
+  Cone toward = c.Reversed();
+  float d_hat = MaxDirectionality(n, nullptr, toward);
   float m_hat = x.bsdf->MaxEvalOverCone(vps.wo, c.WithAxis(x.frame.ToLocal(c.axis)),
                                         BsdfContext{x.uv, Transport::kRadiance}) /
                 vps.alpha_m;
+  // The cube map only when the clamp does not bind already.
+  if (!(m_hat > 0 && d_hat > 0 && m_hat * t_hat * d_hat >= s.c_clamp)) {
+    if (const CubeMapBound* map = tree.MapOf(node)) d_hat += map->MaxOver(toward);
+  }
+  if (d_hat == 0) return 0;
   float mtd = m_hat * t_hat * d_hat;
   if (std::isnan(mtd)) mtd = kInfinity;  // 0 · ∞: no bound
   return vps.S.Max() * n.I.Max() * std::min(s.c_clamp, mtd);

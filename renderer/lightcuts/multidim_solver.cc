@@ -53,9 +53,17 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
     }
     t_hat = 1 / BoxBoxDistance2(G.lo, G.hi, L.lo, L.hi);
   }
-  float d_hat = MaxDirectionality(L, lights.MapOf(l), c.Reversed());
-  if (d_hat == 0) return 0;
+  // The clamp often binds (near or overlapping boxes): the costly terms —
+  // cube maps and glossy members — only when they can change the bound.
+  float clamped = G.S.Max() * L.I.Max() * s.c_clamp;
+  auto binds = [&](float m, float d) { return m > 0 && d > 0 && m * t_hat * d >= s.c_clamp; };
+  Cone toward = c.Reversed();
+  float d_hat = MaxDirectionality(L, nullptr, toward);
   float m_hat = G.m_cos > 0 ? G.m_cos * MaxCosTo(G.normals.Widened(c), c.axis) : 0.f;
+  if (binds(m_hat, d_hat)) return clamped;
+  if (const CubeMapBound* map = lights.MapOf(l)) d_hat += map->MaxOver(toward);
+  if (d_hat == 0) return 0;
+  if (binds(m_hat, d_hat)) return clamped;
   if (G.map != GatherNode::kNoMap) {
     m_hat = std::max(m_hat, gather.maps()[G.map].MaxOver(c));
   } else {

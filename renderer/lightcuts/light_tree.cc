@@ -20,9 +20,6 @@ float LeftProbability(const LightNode& l, const LightNode& r) {
   return a / (a + b);
 }
 
-float HashToUnit(uint32_t node, uint32_t set) {
-  return float(Mix64((uint64_t(node) << 32) | set) >> 40) * 0x1p-24f;
-}
 
 bool Oriented(VplKind k) { return k == VplKind::kSurface || k == VplKind::kCosine; }
 
@@ -167,6 +164,10 @@ size_t LightTree::bytes() const {
              table_.size() * sizeof(uint32_t) + mapped_.size() * sizeof(uint32_t);
   for (const CubeMapBound& m : maps_) b += m.bytes() + sizeof(CubeMapBound);
   return b;
+}
+
+float LightTree::HashToUnit(uint32_t node, uint32_t set) {
+  return float(Mix64((uint64_t(node) << 32) | set) >> 40) * 0x1p-24f;
 }
 
 void LightTree::BuildDescentSteps() {

@@ -91,6 +91,12 @@ class LightTree {
   // the other child needs a descent.
   uint32_t ChildRepresentative(uint32_t parent, uint32_t parent_rep, uint32_t child,
                                uint32_t set) const;
+  // The child of an inner node that its descent for `set` passes through:
+  // the one whose representative `set` is the parent's.
+  uint32_t ChosenChild(uint32_t parent, uint32_t set) const {
+    const DescentStep& d = descent_[parent];
+    return HashToUnit(parent, set) < d.p_left ? Left(parent) : d.right;
+  }
 
   // Reorders `vpls` (the ones the tree was built from) into leaf order and
   // renumbers the tree to match: every subtree's VPLs become contiguous,
@@ -124,6 +130,7 @@ class LightTree {
     float p_left;
   };
   void BuildDescentSteps();
+  static float HashToUnit(uint32_t node, uint32_t set);
 
   std::vector<DescentStep> descent_;
   std::vector<uint32_t> table_;  // slot × kTabulatedSets

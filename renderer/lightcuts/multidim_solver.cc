@@ -128,14 +128,14 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
       // draws a VPS of its own, salted by itself, so that sibling clusters
       // do not share one VPS's error.
       uint32_t ids[2] = {LightTree::Left(e.l), L.right};
+      uint32_t chosen = lights.ChosenChild(e.l, set_of(e.gv));
       for (int k = 0; k < 2; ++k) {
-        uint32_t lv = lights.ChildRepresentative(e.l, e.lv, ids[k], set_of(e.gv));
-        if (lv == e.lv) {
-          kids[k] = {e.g, ids[k], e.gv, lv, e.salt, true};
+        if (ids[k] == chosen) {
+          kids[k] = {e.g, ids[k], e.gv, e.lv, e.salt, true};
           continue;
         }
         uint32_t gv = gather.Representative(e.g, ids[k]);
-        lv = gv == e.gv ? lv : lights.Representative(ids[k], set_of(gv));
+        uint32_t lv = lights.Representative(ids[k], set_of(gv));
         kids[k] = {e.g, ids[k], gv, lv, ids[k], false};
       }
     } else {

@@ -103,7 +103,8 @@ float Ward::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
   float ks = ks_->Eval(ctx.uv).Max();
   Cone h;
   if (ks == 0) return diffuse;
-  if (!HalfVectorCone(wo, c, &h)) return kInfinity;
+  float cos_d;  // cos of the largest θd over the cone
+  if (!HalfVectorCone(wo, c, &h, &cos_d)) return kInfinity;
   // exp(-(hx²/αu² + hy²/αv²)/hz²) ≤ exp(-tan²θh / α_max²); θh is capped at
   // 1.5 rad before tan, which only loosens the bound.
   float theta_h = MinAngleTo(h, Vec3(0, 0, 1));
@@ -121,8 +122,6 @@ float Ward::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
     default: {
       // ⟨h,h⟩ / (π αu αv hz⁴) · cosθi with |h| = 2 cos θd:
       // = cosθi exp(..) / (4π αu αv cos²θd cos⁴θh).
-      float theta_d_max = 0.5f * (AngleBetween(wo, c.axis) + c.Half());
-      float cos_d = std::cos(theta_d_max);
       spec = cos_i * MaxGaussianLobeOverCos4(theta_h, a_max) / (4 * kPi * au_ * av_ * cos_d * cos_d);
       break;
     }

@@ -7,6 +7,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "renderer/core/huge_pages.h"
 #include "renderer/core/rng.h"
 
 namespace bdlc {
@@ -73,6 +74,8 @@ LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<
   glossy_ = nullptr;  // the caller's flags are needed during the build only
   BuildDescentSteps();
   BuildRepresentativeTable();
+  MoveToHugePages(&nodes_);
+  MoveToHugePages(&descent_);
 }
 
 void LightTree::BuildMaps(const GlossyBound& bound, uint32_t map_members) {
@@ -151,6 +154,7 @@ void LightTree::ReorderVpls(std::vector<Vpl>* vpls) {
     if (nodes_[i].leaf) descent_[i].right = nodes_[i].rep;
   for (uint32_t& v : table_) v = new_index[v];
   *vpls = std::move(ordered);
+  MoveToHugePages(vpls);
 }
 
 const CubeMapBound* LightTree::MapOf(uint32_t node) const {
@@ -305,6 +309,8 @@ LightTree LightTree::FromNodes(std::vector<LightNode> nodes, uint32_t finite_roo
   t.infinite_root_ = infinite_root;
   t.BuildDescentSteps();
   t.BuildRepresentativeTable();
+  MoveToHugePages(&t.nodes_);
+  MoveToHugePages(&t.descent_);
   return t;
 }
 

@@ -144,29 +144,6 @@ void BM_LightTreeBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_LightTreeBuild)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
-// The lightcut solve of the vpl method (per-VPS cuts), 64×64 pixels of the
-// built-in scene at 8 eye paths, all threads: pixels/s and pairs/s.
-void BM_LightcutSolve(benchmark::State& state) {
-  const Scene& scene = Builtin64();
-  VplFrameSettings fs;
-  fs.vpls = uint64_t(state.range(0));
-  VplFrame frame = PrepareVplFrame(scene, fs);
-  VplLightcutSettings ls;
-  ls.render = {.eye_paths = 8, .seed = 0, .max_depth = -1, .c_clamp = frame.c_clamp, .c_d = 1};
-  ls.floor = 0.01f * frame.adaptation;
-  ls.multidimensional = false;
-  uint64_t pairs = 0;
-  for (auto _ : state) {
-    VplLightcuts lc(scene, frame.vpls, frame.tree, ls);
-    Image img = RenderImage(lc, 64, 64, 8, 0, nullptr);
-    benchmark::DoNotOptimize(img.pixels.data());
-    pairs += lc.pairs();
-  }
-  state.SetItemsProcessed(state.iterations() * 64 * 64);
-  state.counters["pairs_per_second"] = benchmark::Counter(double(pairs), benchmark::Counter::kIsRate);
-  state.SetLabel("pixels/s");
-}
-BENCHMARK(BM_LightcutSolve)->Arg(10000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // Shadow rays from random visible points to random VPLs of `set`, traced on
 // all threads: the any-hit rate a many-light solve is measured against.
@@ -195,19 +172,20 @@ double ShadowRaysPerSecondToVpls(const Scene& scene, const VplSet& set) {
   return 4.0 * double(rays.size()) / seconds;
 }
 
-// The multidimensional cut at the paper's 64 eye paths, 64×64 pixels, all
-// threads: pixels/s, pairs/s, and the pixel pass against the shadow-ray
-// limit (random VPS→VPL shadow rays per second ÷ pairs per second, same
-// scene, same threads; 1 would be a solve that costs only its rays).
-void BM_MultidimSolve(benchmark::State& state) {
+// The vpl method's pixel pass over the whole 64×64 view of the built-in
+// scene, all threads: pixels/s, pairs/s, mean cut, and the pass against the
+// shadow-ray limit (random VPS→VPL shadow rays per second ÷ pairs per
+// second, same scene, same threads; 1 would be a solve that costs only its
+// rays). One run covers 10^4, 10^5 and 10^6 VPLs.
+void RunSolve(benchmark::State& state, int eye_paths, bool multidimensional) {
   const Scene& scene = Builtin64();
   VplFrameSettings fs;
   fs.vpls = uint64_t(state.range(0));
   VplFrame frame = PrepareVplFrame(scene, fs);
   VplLightcutSettings ls;
-  ls.render = {.eye_paths = 64, .seed = 0, .max_depth = -1, .c_clamp = frame.c_clamp, .c_d = 1};
+  ls.render = {.eye_paths = eye_paths, .seed = 0, .max_depth = -1, .c_clamp = frame.c_clamp, .c_d = 1};
   ls.floor = 0.01f * frame.adaptation;
-  ls.multidimensional = true;
+  ls.multidimensional = multidimensional;
   uint64_t pairs = 0, cut = 0;
   double seconds = 0;
   for (auto _ : state) {
@@ -228,7 +206,14 @@ void BM_MultidimSolve(benchmark::State& state) {
   state.counters["shadow_ray_limit_ratio"] = shadow_rate / pair_rate;
   state.SetLabel("pixels/s");
 }
+
+// One multidimensional cut per pixel at the paper's 64 eye paths (default).
+void BM_MultidimSolve(benchmark::State& state) { RunSolve(state, 64, true); }
 BENCHMARK(BM_MultidimSolve)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// One lightcut per VPS (cut: vps), at 8 eye paths.
+void BM_LightcutSolve(benchmark::State& state) { RunSolve(state, 8, false); }
+BENCHMARK(BM_LightcutSolve)->Arg(10000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace bdlc

@@ -80,6 +80,14 @@ inline float MinAngleTo(const Cone& c, const Vec3& d) {
 // A cone containing both (near the smallest one).
 inline Cone ConeUnion(const Cone& c1, const Cone& c2) {
   if (c1.IsSphere() || c2.IsSphere()) return Cone::Sphere();
+  // One inside the other (the common case: a flat surface's normals), without
+  // trigonometry: θ + h_inner ≤ h_outer.
+  float cos_t = Dot(c1.axis, c2.axis), sin_t = Length(Cross(c1.axis, c2.axis));
+  Cone offset{c1.axis, cos_t, sin_t};
+  Cone reach2 = offset.Widened(c2);  // θ + h2, as seen from axis 1
+  if (!reach2.IsSphere() && reach2.cos_half >= c1.cos_half) return c1;
+  Cone reach1 = offset.Widened(c1);  // θ + h1, as seen from axis 2
+  if (!reach1.IsSphere() && reach1.cos_half >= c2.cos_half) return c2;
   float h1 = c1.Half(), h2 = c2.Half();
   float theta = AngleBetween(c1.axis, c2.axis);
   if (theta + h2 <= h1) return c1;

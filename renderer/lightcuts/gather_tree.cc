@@ -124,11 +124,11 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
 }
 
 uint32_t GatherTree::Representative(uint32_t node, uint32_t salt) const {
-  uint64_t key = Mix64(salt);  // HashCombine(n.hash, salt), its salt half hoisted
+  uint64_t key = Mix64(salt);  // per level: Mix64(node key ^ salt key)
   for (;;) {
     const GatherNode& n = nodes_[node];
     if (n.leaf) return n.rep;
-    float u = float(Mix64(Mix64(n.hash ^ key)) >> 40) * 0x1p-24f;
+    float u = float(Mix64(n.hash ^ key) >> 40) * 0x1p-24f;
     node = u < n.p_left ? n.left : n.right;
   }
 }

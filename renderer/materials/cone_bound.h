@@ -110,24 +110,43 @@ inline Cone ConeUnion(const Cone& c1, const Cone& c2) {
 // exists (wi can be nearly opposite to wo).
 // `cos_d_min`, when given, receives the smallest cos θd over the cone.
 inline bool HalfVectorCone(const Vec3& wo, const Cone& c, Cone* h, float* cos_d_min = nullptr) {
-  float theta_d_max = 0.5f * (AngleBetween(wo, c.axis) + c.Half());
-  if (theta_d_max >= 0.49f * kPi) return false;
-  if (cos_d_min) *cos_d_min = std::cos(theta_d_max);
+  // θd ≤ (θ + h)/2, θ the angle from wo to the axis: cos θd from the
+  // half-angle formula on cos(θ + h), no trigonometry.
+  if (c.cos_half + Dot(wo, c.axis) <= 0) return false;  // θ + h ≥ π
+  Cone reach = Cone{c.axis, Dot(wo, c.axis), Length(Cross(wo, c.axis))}.Widened(c);
+  if (reach.IsSphere() || reach.cos_half <= std::cos(0.98f * kPi)) return false;  // θd ≥ 0.49 π
+  float cos_d = std::sqrt(0.5f * (1 + reach.cos_half));
+  if (cos_d_min) *cos_d_min = cos_d;
   Vec3 sum = wo + c.axis;
   float len = Length(sum);
   if (!(len > 0)) return false;
   // Slightly widened: float rounding in axis and angles.
-  *h = Cone::FromAngle(sum / len, c.Half() / (2 * std::cos(theta_d_max)) * 1.0001f + 1e-6f);
+  *h = Cone::FromAngle(sum / len, c.Half() / (2 * cos_d) * 1.0001f + 1e-6f);
   return true;
+}
+
+// tan² of the smallest angle between `d` and the cone; infinity from π/2 on.
+inline float MinAngleTan2(const Cone& c, const Vec3& d) {
+  float cos_t = Dot(c.axis, d);
+  if (cos_t >= c.cos_half) return 0;
+  float sin_t = Length(Cross(c.axis, d));
+  float cos_m = cos_t * c.cos_half + sin_t * c.sin_half;  // cos and sin of θ − h
+  float sin_m = sin_t * c.cos_half - cos_t * c.sin_half;
+  if (!(cos_m > 0)) return kInfinity;
+  return std::max(0.f, sin_m) * std::max(0.f, sin_m) / (cos_m * cos_m);
 }
 
 // Upper bound over θ ≥ θmin of exp(-tan²θ / α²) / cos⁴θ, the shape shared by
 // Beckmann and the balanced Ward lobe. Increasing in tan²θ up to 2α² − 1.
+// From tan²θmin (infinity: nothing beyond).
+inline float MaxGaussianLobeOverCos4FromTan2(float tan2_min, float alpha) {
+  if (!(tan2_min < kInfinity)) return 0;
+  float t = std::max(tan2_min, 2 * alpha * alpha - 1);
+  return std::exp(-t / (alpha * alpha)) * Sqr(1 + t);
+}
 inline float MaxGaussianLobeOverCos4(float theta_min, float alpha) {
   if (theta_min >= 0.5f * kPi) return 0;
-  float t_min = Sqr(std::tan(theta_min));
-  float t = std::max(t_min, 2 * alpha * alpha - 1);
-  return std::exp(-t / (alpha * alpha)) * Sqr(1 + t);
+  return MaxGaussianLobeOverCos4FromTan2(Sqr(std::tan(theta_min)), alpha);
 }
 
 }  // namespace bdlc

@@ -105,24 +105,26 @@ float Ward::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
   if (ks == 0) return diffuse;
   float cos_d;  // cos of the largest θd over the cone
   if (!HalfVectorCone(wo, c, &h, &cos_d)) return kInfinity;
-  // exp(-(hx²/αu² + hy²/αv²)/hz²) ≤ exp(-tan²θh / α_max²); θh is capped at
-  // 1.5 rad before tan, which only loosens the bound.
-  float theta_h = MinAngleTo(h, Vec3(0, 0, 1));
+  // exp(-(hx²/αu² + hy²/αv²)/hz²) ≤ exp(-tan²θh / α_max²); tan²θh is capped
+  // at tan²(1.5 rad), which only loosens the bound.
+  float tan2_h = MinAngleTan2(h, Vec3(0, 0, 1));
+  float tan2_capped = std::min(tan2_h, Sqr(std::tan(1.5f)));
   float a_max = std::max(au_, av_);
   float spec;
   switch (variant_) {
     case WardVariant::kWard:  // √cosθi / (4π αu αv √cosθo) · exp
       spec = std::sqrt(cos_i) / (4 * kPi * au_ * av_ * std::sqrt(wo.z)) *
-             std::exp(-Sqr(std::tan(std::min(theta_h, 1.5f))) / (a_max * a_max));
+             std::exp(-tan2_capped / (a_max * a_max));
       break;
     case WardVariant::kWardDuer:  // 1 / (4π αu αv cosθo) · exp
       spec = 1 / (4 * kPi * au_ * av_ * wo.z) *
-             std::exp(-Sqr(std::tan(std::min(theta_h, 1.5f))) / (a_max * a_max));
+             std::exp(-tan2_capped / (a_max * a_max));
       break;
     default: {
       // ⟨h,h⟩ / (π αu αv hz⁴) · cosθi with |h| = 2 cos θd:
       // = cosθi exp(..) / (4π αu αv cos²θd cos⁴θh).
-      spec = cos_i * MaxGaussianLobeOverCos4(theta_h, a_max) / (4 * kPi * au_ * av_ * cos_d * cos_d);
+      spec = cos_i * MaxGaussianLobeOverCos4FromTan2(tan2_h, a_max) /
+             (4 * kPi * au_ * av_ * cos_d * cos_d);
       break;
     }
   }

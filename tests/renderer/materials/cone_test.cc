@@ -67,6 +67,32 @@ TEST(Cone, CosRangeMatchesTheAngleFormulas) {
   }
 }
 
+TEST(Cone, MinAngleTan2AndHalfVectorCosineMatchTheAngleFormulas) {
+  Sampler s(8, 8, 8, 8);
+  for (int i = 0; i < 100000; ++i) {
+    Vec3 axis = SquareToUniformSphere(s.Next2D()), d = SquareToUniformSphere(s.Next2D());
+    float half = kPi * s.Next1D();
+    Cone c = Cone::FromAngle(axis, half);
+    float gap = std::max(0.f, AngleBetween(axis, d) - half);
+    float t2 = MinAngleTan2(c, d);
+    if (gap < 0.5f * kPi - 1e-3f) {
+      float expect = Sqr(std::tan(gap));
+      ASSERT_NEAR(t2, expect, 1e-3f * (1 + expect)) << i;
+    } else if (gap > 0.5f * kPi + 1e-3f) {
+      ASSERT_EQ(t2, kInfinity) << i;
+    }
+    Cone h;
+    float cos_d;
+    float theta_d = 0.5f * (AngleBetween(d, axis) + half);
+    if (HalfVectorCone(d, c, &h, &cos_d)) {
+      ASSERT_LT(theta_d, 0.49f * kPi + 1e-4f);
+      ASSERT_NEAR(cos_d, std::cos(theta_d), 1e-4f) << i;
+    } else {
+      ASSERT_GT(theta_d, 0.49f * kPi - 1e-4f) << i;
+    }
+  }
+}
+
 TEST(Cone, FromSineIsAtMostAHemisphere) {
   EXPECT_NEAR(Cone::FromSine(Vec3(0, 0, 1), 0.5f).Half(), kPi / 6, 1e-6f);
   EXPECT_NEAR(Cone::FromSine(Vec3(0, 0, 1), 2.f).Half(), 0.5f * kPi, 1e-6f);

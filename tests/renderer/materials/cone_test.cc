@@ -9,13 +9,24 @@
 namespace bdlc {
 namespace {
 
+// A random cone (any width), a random direction, and the angle between the
+// direction and the cone computed on angles.
+struct Case {
+  Vec3 axis, d;
+  float half;
+  Cone cone;
+  float gap;
+};
+Case RandomCase(Sampler& s) {
+  Vec3 axis = SquareToUniformSphere(s.Next2D()), d = SquareToUniformSphere(s.Next2D());
+  float half = kPi * s.Next1D();
+  return {axis, d, half, Cone::FromAngle(axis, half), std::max(0.f, AngleBetween(axis, d) - half)};
+}
+
 TEST(Cone, MaxCosAndMinAngleMatchTheAngleFormulas) {
   Sampler s(1, 2, 3, 4);
   for (int i = 0; i < 100000; ++i) {
-    Vec3 axis = SquareToUniformSphere(s.Next2D()), d = SquareToUniformSphere(s.Next2D());
-    float half = kPi * s.Next1D();
-    Cone c = Cone::FromAngle(axis, half);
-    float gap = std::max(0.f, AngleBetween(axis, d) - half);
+    auto [axis, d, half, c, gap] = RandomCase(s);
     ASSERT_NEAR(MinAngleTo(c, d), gap, 2e-5f) << i;
     ASSERT_NEAR(MaxCosTo(c, d), gap >= 0.5f * kPi ? 0.f : std::cos(gap), 2e-5f) << i;
     ASSERT_NEAR(c.Half(), half, 2e-5f);
@@ -70,10 +81,7 @@ TEST(Cone, CosRangeMatchesTheAngleFormulas) {
 TEST(Cone, MinAngleTan2AndHalfVectorCosineMatchTheAngleFormulas) {
   Sampler s(8, 8, 8, 8);
   for (int i = 0; i < 100000; ++i) {
-    Vec3 axis = SquareToUniformSphere(s.Next2D()), d = SquareToUniformSphere(s.Next2D());
-    float half = kPi * s.Next1D();
-    Cone c = Cone::FromAngle(axis, half);
-    float gap = std::max(0.f, AngleBetween(axis, d) - half);
+    auto [axis, d, half, c, gap] = RandomCase(s);
     float t2 = MinAngleTan2(c, d);
     if (gap < 0.5f * kPi - 1e-3f) {
       float expect = Sqr(std::tan(gap));

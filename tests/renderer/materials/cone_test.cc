@@ -57,7 +57,9 @@ TEST(Cone, UnionContainsBothCones) {
     Cone a = Cone::FromAngle(SquareToUniformSphere(s.Next2D()), 0.5f * kPi * s.Next1D());
     Cone b = Cone::FromAngle(SquareToUniformSphere(s.Next2D()), i % 10 ? 0.f : kPi * s.Next1D());
     Cone u = ConeUnion(a, b);
-    if (AngleBetween(a.axis, b.axis) + a.Half() + b.Half() < 1.9f * kPi) ASSERT_FALSE(u.IsSphere());
+    if (AngleBetween(a.axis, b.axis) + a.Half() + b.Half() < 1.9f * kPi) {
+      ASSERT_FALSE(u.IsSphere());
+    }
     if (u.IsSphere()) continue;
     for (const Cone& c : {a, b}) {
       // Every direction of c: its axis and its boundary toward and away from u's axis.

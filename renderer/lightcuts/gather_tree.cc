@@ -1,6 +1,7 @@
 #include "renderer/lightcuts/gather_tree.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "renderer/core/rng.h"
 #include "renderer/materials/bsdf.h"
@@ -10,12 +11,17 @@ namespace bdlc {
 GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) : seed_(seed) {
   order_.resize(vps.size());
   for (uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
-  m_cos_.resize(vps.size());
+  lobe_.resize(vps.size());
   for (size_t i = 0; i < vps.size(); ++i) {
     const Vps& v = vps[i];
-    m_cos_[i] = v.hit.bsdf->CosineLobeBound(v.wo, BsdfContext{v.hit.uv, Transport::kRadiance}) /
-                v.alpha_m;
-    if (!(m_cos_[i] < kInfinity)) m_cos_[i] = kInfinity;  // NaN too: bound member by member
+    std::optional<LobeBound> b =
+        v.hit.bsdf->BoundingLobe(v.wo, BsdfContext{v.hit.uv, Transport::kRadiance});
+    if (!b) continue;
+    b->cosine /= v.alpha_m;
+    b->peak /= v.alpha_m;
+    b->axis = v.hit.frame.ToWorld(b->axis);
+    // NaN or infinite: bound member by member.
+    if (std::isfinite(b->cosine) && std::isfinite(b->peak) && b->rate >= 0) lobe_[i] = b;
   }
   nodes_.reserve(2 * vps.size());
   if (vps.empty()) return;
@@ -24,7 +30,7 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) : seed_(seed)
   // the count of glossy members before each position.
   std::vector<uint32_t> before(order_.size() + 1, 0);
   for (size_t k = 0; k < order_.size(); ++k) {
-    bool glossy = m_cos_[order_[k]] == kInfinity;
+    bool glossy = !lobe_[order_[k]];
     before[k + 1] = before[k] + glossy;
     if (glossy) glossy_.push_back(order_[k]);
   }
@@ -32,7 +38,7 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) : seed_(seed)
     n.glossy_first = before[n.first];
     n.glossy_count = before[n.first + n.count] - before[n.first];
   }
-  std::vector<float>().swap(m_cos_);
+  std::vector<std::optional<LobeBound>>().swap(lobe_);
   BuildMaps(vps);
 }
 
@@ -83,11 +89,16 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
     n.first = first;
     n.count = 1;
     n.leaf = 1;
-    if (m_cos_[n.rep] < kInfinity) {
-      // The lobe is on wo's side of the shading normal (CosineLobeBound).
+    if (const std::optional<LobeBound>& b = lobe_[n.rep]) {
+      // The cosine lobe is on wo's side of the shading normal (LobeBound).
       Vec3 normal = v.hit.frame.n * (v.wo.z >= 0 ? 1.f : -1.f);
       n.normals = Cone{normal, 1, 0};
-      n.m_cos = m_cos_[n.rep];
+      n.m_cos = b->cosine;
+      if (b->peak > 0) {
+        n.lobes = Cone{b->axis, 1, 0};
+        n.lobe_peak = b->peak;
+        n.lobe_rate = b->rate;
+      }
     }
     return id;
   }
@@ -116,6 +127,14 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
   n.m_cos = std::max(l.m_cos, r.m_cos);
   if (l.m_cos > 0 && r.m_cos > 0) n.normals = ConeUnion(l.normals, r.normals);
   else n.normals = l.m_cos > 0 ? l.normals : r.normals;
+  n.lobe_peak = std::max(l.lobe_peak, r.lobe_peak);
+  if (l.lobe_peak > 0 && r.lobe_peak > 0) {
+    n.lobes = ConeUnion(l.lobes, r.lobes);
+    n.lobe_rate = std::min(l.lobe_rate, r.lobe_rate);
+  } else {
+    n.lobes = l.lobe_peak > 0 ? l.lobes : r.lobes;
+    n.lobe_rate = l.lobe_peak > 0 ? l.lobe_rate : r.lobe_rate;
+  }
   float a = l.S.Luminance(), c = r.S.Luminance();
   n.p_left = a + c > 0 ? a / (a + c) : 0.5f;
   float u = float(Mix64(HashCombine(seed, id)) >> 40) * 0x1p-24f;

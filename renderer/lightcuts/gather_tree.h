@@ -3,7 +3,9 @@
 // sensor points as one cluster.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "renderer/lightcuts/cube_map_bound.h"
@@ -14,13 +16,17 @@ namespace bdlc {
 struct GatherNode {
   Vec3 lo, hi;        // bounding box of the VPS positions
   Color S;            // summed strength
-  // Material bound M̂(ψ) of the members. Those whose BSDF has a cosine-lobe
-  // bound contribute m_cos · max(0, cos(ψ, n)) for a normal n in `normals`
-  // (O(1) per bound, exact for Lambertian); the others — glossy — are bounded
-  // one by one: GatherTree::glossy()[glossy_first, glossy_first + glossy_count),
+  // Material bound M̂(ψ) of the members. Those whose BSDF has a lobe bound
+  // (Bsdf::BoundingLobe) contribute m_cos · max(0, cos(ψ, n)) for a normal n
+  // in `normals` plus lobe_peak · exp(−lobe_rate · tan²(δ/2)), δ the angle
+  // from ψ to an axis in `lobes` (O(1) per bound, exact for Lambertian); the
+  // others are bounded one by one:
+  // GatherTree::glossy()[glossy_first, glossy_first + glossy_count),
   // or, for clusters of many, by a cube map: GatherTree::maps()[map].
   Cone normals;
-  float m_cos = 0;    // 0: no cosine-bounded member
+  float m_cos = 0;    // 0: no cosine lobe
+  Cone lobes;
+  float lobe_peak = 0, lobe_rate = 0;  // peak 0: no glossy lobe
   uint32_t glossy_first = 0, glossy_count = 0;
   uint32_t map = kNoMap;
   static constexpr uint32_t kNoMap = 0xffffffffu;
@@ -34,6 +40,16 @@ struct GatherNode {
 
 // Upper bound of a VPS's M over the directions of a world-space cone.
 float MaxMaterialOverCone(const Vps& v, const Cone& world);
+
+// Upper bound of M over a world-space cone for the members with a lobe
+// bound: the smallest angles from the cone to the normals and to the lobe
+// axes, each in O(1).
+inline float MaxLobeMaterialOverCone(const GatherNode& g, const Cone& c) {
+  float m = g.m_cos > 0 ? g.m_cos * MaxCosTo(g.normals.Widened(c), c.axis) : 0.f;
+  if (g.lobe_peak > 0)
+    m += g.lobe_peak * std::exp(-g.lobe_rate * MinAngleHalfTan2(g.lobes.Widened(c), c.axis));
+  return m;
+}
 
 class GatherTree {
  public:
@@ -49,7 +65,7 @@ class GatherTree {
   const std::vector<GatherNode>& nodes() const { return nodes_; }
   // VPS indices in tree order: node n covers order()[first, first + count).
   const std::vector<uint32_t>& order() const { return order_; }
-  // The VPSs without a cosine-lobe bound, in tree order.
+  // The VPSs without a lobe bound, in tree order.
   const std::vector<uint32_t>& glossy() const { return glossy_; }
   const std::vector<CubeMapBound>& maps() const { return maps_; }
   uint32_t root() const { return 0; }
@@ -71,7 +87,8 @@ class GatherTree {
   std::vector<uint32_t> order_;
   std::vector<uint32_t> glossy_;
   std::vector<CubeMapBound> maps_;
-  std::vector<float> m_cos_;  // per VPS, during the build: its cosine-lobe bound or ∞
+  // Per VPS, during the build: its lobe bound in M units (world axis), if any.
+  std::vector<std::optional<LobeBound>> lobe_;
   uint64_t seed_ = 0;
 };
 

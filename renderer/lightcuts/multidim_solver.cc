@@ -59,7 +59,7 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   auto binds = [&](float m, float d) { return m > 0 && d > 0 && m * t_hat * d >= s.c_clamp; };
   Cone toward = c.Reversed();
   float d_hat = MaxDirectionality(L, nullptr, toward);
-  float m_hat = G.m_cos > 0 ? G.m_cos * MaxCosTo(G.normals.Widened(c), c.axis) : 0.f;
+  float m_hat = MaxLobeMaterialOverCone(G, c);
   if (binds(m_hat, d_hat)) return clamped;
   if (const CubeMapBound* map = lights.MapOf(l)) d_hat += map->MaxOver(toward);
   if (d_hat == 0) return 0;

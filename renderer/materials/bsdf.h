@@ -53,6 +53,16 @@ struct BsdfSample {
   float eta = 1;
 };
 
+// Eval(wo, wi) ≤ cosine · max(0, wi.z · sign(wo.z)) + peak · exp(−rate · tan²(δ/2))
+// for every wi, δ the angle between wi and `axis` (local frame, unit).
+// Decreasing in δ: a bound at a smaller angle than the true one still holds.
+struct LobeBound {
+  float cosine = 0;
+  Vec3 axis{0, 0, 1};
+  float peak = 0;  // 0: no glossy lobe
+  float rate = 0;
+};
+
 class Bsdf {
  public:
   explicit Bsdf(uint32_t lobes) : lobes_(lobes) {}
@@ -79,11 +89,13 @@ class Bsdf {
                                 const BsdfContext& ctx) const {
     return kInfinity;
   }
-  // A constant c with Eval(wo, wi) ≤ c · max(0, wi.z · sign(wo.z)) for every
-  // wi, or infinity. With it a cluster of sensor points bounds its materials
-  // by one cone of normals, in O(1) and exactly for Lambertian surfaces.
-  virtual float CosineLobeBound(const Vec3& wo, const BsdfContext& ctx) const {
-    return kInfinity;
+  // A bound by a cosine lobe about the normal plus a glossy lobe about an
+  // axis (the mirror direction), for every wi (see LobeBound); nullopt when
+  // the BSDF has none (heavy-tailed or transmitting lobes). With it a
+  // cluster of sensor points bounds its materials in O(1) by two cones —
+  // its normals and its lobe axes — exactly for Lambertian surfaces.
+  virtual std::optional<LobeBound> BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const {
+    return std::nullopt;
   }
 
  protected:
@@ -111,7 +123,9 @@ class DeltaBsdf : public Bsdf {
   float MaxEvalOverCone(const Vec3&, const Cone&, const BsdfContext&) const final {
     return 0;
   }
-  float CosineLobeBound(const Vec3&, const BsdfContext&) const final { return 0; }
+  std::optional<LobeBound> BoundingLobe(const Vec3&, const BsdfContext&) const final {
+    return LobeBound{};
+  }
 };
 
 }  // namespace bdlc

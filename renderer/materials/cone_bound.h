@@ -136,6 +136,32 @@ inline float MinAngleTan2(const Cone& c, const Vec3& d) {
   return std::max(0.f, sin_m) * std::max(0.f, sin_m) / (cos_m * cos_m);
 }
 
+// tan²(δ/2) of the smallest angle δ between `d` and the cone, from the
+// sine and cosine of δ (precise for the tiny angles of sharp lobes); δ is
+// capped at π/2 (the value 1), which only loosens a decreasing bound.
+inline float MinAngleHalfTan2(const Cone& c, const Vec3& d) {
+  float cos_t = Dot(c.axis, d);
+  if (cos_t >= c.cos_half) return 0;
+  float sin_t = Length(Cross(c.axis, d));
+  float cos_m = cos_t * c.cos_half + sin_t * c.sin_half;  // cos and sin of θ − h
+  float sin_m = std::max(0.f, sin_t * c.cos_half - cos_t * c.sin_half);
+  if (!(cos_m > 0)) return 1;
+  return std::min(1.f, Sqr(sin_m / (1 + cos_m)));
+}
+
+// exp(-t/α²) (1 + t)² ≤ scale · exp(-rate · t) for every t ≥ 0: the
+// Gaussian-over-cos⁴ shape of Beckmann and balanced Ward (t = tan²θ) as a
+// pure Gaussian. (1 + t)² ≤ e^{2t} gives rate 1/α² − 2 up to α² = 1/4;
+// beyond, rate 1/(2α²) and the largest (1 + t)² e^{−t/(2α²)}, at 1 + t = 4α².
+struct GaussianLobe {
+  float scale, rate;
+};
+inline GaussianLobe GaussianOverCos4AsGaussian(float alpha) {
+  float a2 = alpha * alpha;
+  if (a2 <= 0.25f) return {1.f, 1 / a2 - 2};
+  return {Sqr(4 * a2) * std::exp(-(4 * a2 - 1) / (2 * a2)) * 1.0001f, 1 / (2 * a2)};
+}
+
 // Upper bound over θ ≥ θmin of exp(-tan²θ / α²) / cos⁴θ, the shape shared by
 // Beckmann and the balanced Ward lobe. Increasing in tan²θ up to 2α² − 1.
 // From tan²θmin (infinity: nothing beyond).

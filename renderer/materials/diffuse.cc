@@ -30,8 +30,8 @@ Color Diffuse::Albedo(const Vec3&, const BsdfContext& ctx) const {
   return reflectance_->Eval(ctx.uv);
 }
 
-float Diffuse::CosineLobeBound(const Vec3& wo, const BsdfContext& ctx) const {
-  return wo.z > 0 ? reflectance_->Eval(ctx.uv).Max() * kInvPi : 0.f;
+std::optional<LobeBound> Diffuse::BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const {
+  return LobeBound{.cosine = wo.z > 0 ? reflectance_->Eval(ctx.uv).Max() * kInvPi : 0.f};
 }
 
 }  // namespace bdlc

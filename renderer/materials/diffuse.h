@@ -16,7 +16,7 @@ class Diffuse final : public Bsdf {
   Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;
   float MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                         const BsdfContext& ctx) const override;
-  float CosineLobeBound(const Vec3& wo, const BsdfContext& ctx) const override;
+  std::optional<LobeBound> BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const override;
 
  private:
   TextureRef reflectance_;

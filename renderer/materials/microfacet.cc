@@ -103,4 +103,11 @@ float MaxDBeyond(const Microfacet& mf, float theta_min) {
   return norm / (c2 * c2 * Sqr(1 + t2 / (a_max * a_max)));
 }
 
+std::optional<GaussianLobe> GaussianBoundOfD(const Microfacet& mf) {
+  if (mf.type() != MicrofacetType::kBeckmann) return std::nullopt;
+  // exp(−(x²/αu² + y²/αv²)/cos²θ) / (π αu αv cos⁴θ) with the exponent ≥ tan²θ/α_max².
+  GaussianLobe g = GaussianOverCos4AsGaussian(std::max(mf.alpha_u(), mf.alpha_v()));
+  return GaussianLobe{g.scale / (kPi * mf.alpha_u() * mf.alpha_v()), g.rate};
+}
+
 }  // namespace bdlc

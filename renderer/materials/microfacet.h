@@ -9,6 +9,9 @@
 #include "renderer/core/frame.h"
 #include "renderer/core/math.h"
 #include "renderer/core/vec.h"
+#include "renderer/materials/cone_bound.h"
+
+#include <optional>
 
 namespace bdlc {
 
@@ -49,5 +52,9 @@ namespace bdlc {
 // normal: D decreases with θ for GGX (any α) and for Beckmann with α ≤ 1/√2;
 // beyond, the Beckmann bound uses the maximum of its θ profile.
 float MaxDBeyond(const Microfacet& mf, float theta_min);
+
+// D(m) ≤ scale · exp(−rate · tan²θm) for every m, for Beckmann; nullopt for
+// GGX, whose tail is polynomial.
+std::optional<GaussianLobe> GaussianBoundOfD(const Microfacet& mf);
 
 }  // namespace bdlc

@@ -75,3 +75,15 @@ float Phong::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
 }
 
 }  // namespace bdlc
+
+namespace bdlc {
+
+std::optional<LobeBound> Phong::BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const {
+  if (wo.z <= 0) return LobeBound{};
+  // cos^n δ = ((1 − t)/(1 + t))^n ≤ e^{−2nt}, t = tan²(δ/2), since
+  // ln((1 − t)/(1 + t)) = −2 artanh t ≤ −2t; cos θi ≤ 1.
+  return LobeBound{kd_->Eval(ctx.uv).Max() * kInvPi, Reflect(wo, Vec3(0, 0, 1)),
+                   ks_->Eval(ctx.uv).Max() * (n_ + 2) * kInv2Pi, 2 * n_};
+}
+
+}  // namespace bdlc

@@ -19,6 +19,7 @@ class Phong final : public Bsdf {
   Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;
   float MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                         const BsdfContext& ctx) const override;
+  std::optional<LobeBound> BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const override;
 
  private:
   float SpecularProbability(const BsdfContext& ctx) const;

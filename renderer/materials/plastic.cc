@@ -20,9 +20,13 @@ float Plastic::SpecularProbability(float cos_o, const BsdfContext& ctx) const {
   return den > 0 ? num / den : 0.f;
 }
 
-Color Plastic::DiffusePart(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+Color Plastic::Base(const BsdfContext& ctx) const {
   Color rho = p_.diffuse->Eval(ctx.uv);
-  Color base = p_.nonlinear ? rho / (Color(1.f) - rho * fdr_int_) : rho / (1 - fdr_int_);
+  return p_.nonlinear ? rho / (Color(1.f) - rho * fdr_int_) : rho / (1 - fdr_int_);
+}
+
+Color Plastic::DiffusePart(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  Color base = Base(ctx);
   float fi = FresnelDielectric(wi.z, p_.eta), fo = FresnelDielectric(wo.z, p_.eta);
   return base * ((1 - fi) * (1 - fo) * kInvPi / (p_.eta * p_.eta) * wi.z);
 }
@@ -82,8 +86,7 @@ float Plastic::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
   float cos_i = MaxCosTo(c, Vec3(0, 0, 1));
   if (cos_i == 0) return 0;
   // Diffuse layer: 1 - F(θi) is largest where θi is smallest.
-  Color rho = p_.diffuse->Eval(ctx.uv);
-  Color base = p_.nonlinear ? rho / (Color(1.f) - rho * fdr_int_) : rho / (1 - fdr_int_);
+  Color base = Base(ctx);
   float t_i = 1 - FresnelDielectric(cos_i, p_.eta), t_o = 1 - FresnelDielectric(wo.z, p_.eta);
   float bound = base.Max() * kInvPi / (p_.eta * p_.eta) * t_i * t_o * cos_i;
   if (mf_) {
@@ -96,6 +99,25 @@ float Plastic::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
              MaxDBeyond(*mf_, MinAngleTo(h, Vec3(0, 0, 1))) / (4 * wo.z);
   }
   return bound;
+}
+
+}  // namespace bdlc
+
+namespace bdlc {
+
+std::optional<LobeBound> Plastic::BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const {
+  if (wo.z <= 0) return LobeBound{};
+  // Diffuse layer with 1 − F(θi) ≤ 1; the coat as a rough conductor with F ≤ 1.
+  Color base = Base(ctx);
+  float t_o = 1 - FresnelDielectric(wo.z, p_.eta);
+  LobeBound b{base.Max() * kInvPi / (p_.eta * p_.eta) * t_o};
+  if (!mf_) return b;  // a smooth coat is a delta lobe
+  std::optional<GaussianLobe> d = GaussianBoundOfD(*mf_);
+  if (!d) return std::nullopt;
+  b.axis = Vec3(-wo.x, -wo.y, wo.z);
+  b.peak = p_.specular->Eval(ctx.uv).Max() * d->scale / (4 * wo.z);
+  b.rate = d->rate;
+  return b;
 }
 
 }  // namespace bdlc

@@ -33,9 +33,12 @@ class Plastic final : public Bsdf {
   Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;
   float MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                         const BsdfContext& ctx) const override;
+  std::optional<LobeBound> BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const override;
 
  private:
   float SpecularProbability(float cos_o, const BsdfContext& ctx) const;
+  // The base reflectance with the layer's internal reflections summed: ρ'.
+  Color Base(const BsdfContext& ctx) const;
   Color DiffusePart(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const;
 
   PlasticParams p_;

@@ -39,10 +39,12 @@ float TwoSided::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
   return back_->MaxEvalOverCone(Vec3(wo.x, wo.y, -wo.z), mirrored, ctx);
 }
 
-float TwoSided::CosineLobeBound(const Vec3& wo, const BsdfContext& ctx) const {
-  // Mirroring keeps the lobe on wo's side, as the contract's sign(wo.z) says.
-  if (wo.z >= 0) return front_->CosineLobeBound(wo, ctx);
-  return back_->CosineLobeBound(Vec3(wo.x, wo.y, -wo.z), ctx);
+std::optional<LobeBound> TwoSided::BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const {
+  // Mirroring keeps the cosine lobe on wo's side, as the contract's sign(wo.z) says.
+  if (wo.z >= 0) return front_->BoundingLobe(wo, ctx);
+  std::optional<LobeBound> b = back_->BoundingLobe(Vec3(wo.x, wo.y, -wo.z), ctx);
+  if (b) b->axis.z = -b->axis.z;
+  return b;
 }
 
 }  // namespace bdlc

@@ -18,7 +18,7 @@ class TwoSided final : public Bsdf {
   Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;
   float MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                         const BsdfContext& ctx) const override;
-  float CosineLobeBound(const Vec3& wo, const BsdfContext& ctx) const override;
+  std::optional<LobeBound> BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const override;
 
  private:
   std::shared_ptr<const Bsdf> front_, back_;

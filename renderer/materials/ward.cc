@@ -132,3 +132,35 @@ float Ward::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
 }
 
 }  // namespace bdlc
+
+namespace bdlc {
+
+std::optional<LobeBound> Ward::BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const {
+  if (wo.z <= 0) return LobeBound{};
+  // wi is wo turned by π about h, the mirror direction wo turned by π about
+  // the normal: the two half-turns compose to a rotation by 2θh, so the
+  // angle δ from wi to the mirror direction is at most 2θh, and the exponent
+  // (hx²/αu² + hy²/αv²)/hz² ≥ tan²θh/α_max² ≥ tan²(δ/2)/α_max².
+  float a_max = std::max(au_, av_);
+  float norm = ks_->Eval(ctx.uv).Max() / (4 * kPi * au_ * av_);
+  float peak, rate = 1 / (a_max * a_max);
+  switch (variant_) {
+    case WardVariant::kWard:  // √(cosθi / cosθo)
+      peak = norm / std::sqrt(wo.z);
+      break;
+    case WardVariant::kWardDuer:  // 1 / cosθo
+      peak = norm / wo.z;
+      break;
+    default: {
+      // cosθi ⟨h,h⟩ / hz⁴ = cosθi / (|h|² cos⁴θh) with |h|² ≥ (cosθo + cosθi)²,
+      // and cosθi / (cosθo + cosθi)² ≤ 1 / (4 cosθo): ≤ exp(..)/(cosθo cos⁴θh) · norm.
+      GaussianLobe g = GaussianOverCos4AsGaussian(a_max);
+      peak = norm * g.scale / wo.z;
+      rate = g.rate;
+      break;
+    }
+  }
+  return LobeBound{kd_->Eval(ctx.uv).Max() * kInvPi, Vec3(-wo.x, -wo.y, wo.z), peak, rate};
+}
+
+}  // namespace bdlc

@@ -24,6 +24,7 @@ class Ward final : public Bsdf {
   Color Albedo(const Vec3& wo, const BsdfContext& ctx) const override;
   float MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                         const BsdfContext& ctx) const override;
+  std::optional<LobeBound> BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const override;
 
   float alpha_u() const { return au_; }
   float alpha_v() const { return av_; }

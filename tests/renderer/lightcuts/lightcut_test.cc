@@ -7,6 +7,8 @@
 #include "renderer/integrators/vpl_lightcuts.h"
 #include "renderer/lightcuts/cluster_bound.h"
 #include "renderer/lightcuts/multidim_solver.h"
+#include "renderer/materials/conductor.h"
+#include "renderer/textures/texture.h"
 #include "renderer/render/render_image.h"
 #include "renderer/vpl/vpl_frame.h"
 #include "renderer/vpl/vpl_pass.h"
@@ -35,8 +37,10 @@ Fixture Builtin(int res, uint64_t n_vpls, float c_d) {
 }
 
 // Random VPSs: first hits of random camera rays (on glossy surfaces only:
-// those without a cosine-lobe bound).
-std::vector<Vps> RandomVps(const Scene& scene, int n, bool glossy_only = false) {
+// those whose lobe bound has a glossy lobe), with `material` instead of the
+// surface's when given.
+std::vector<Vps> RandomVps(const Scene& scene, int n, bool glossy_only = false,
+                           const Bsdf* material = nullptr) {
   std::vector<Vps> out;
   Sampler s(5, 6, 7, 8);
   while (int(out.size()) < n) {
@@ -47,7 +51,11 @@ std::vector<Vps> RandomVps(const Scene& scene, int n, bool glossy_only = false) 
     Vec3 wo = hit->frame.ToLocal(-r.d);
     float alpha = hit->bsdf->Albedo(wo, {hit->uv}).Max();
     if (wo.z <= 0 || alpha <= 0) continue;
-    if (glossy_only && hit->bsdf->CosineLobeBound(wo, {hit->uv}) < kInfinity) continue;
+    if (glossy_only) {
+      std::optional<LobeBound> b = hit->bsdf->BoundingLobe(wo, {hit->uv});
+      if (b && b->peak == 0) continue;
+    }
+    if (material) hit->bsdf = material;
     out.push_back(Vps{*hit, wo, Color(1.f) * alpha, alpha});
   }
   return out;
@@ -116,15 +124,21 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
   std::vector<std::vector<uint32_t>> members = Members(f.tree);
   int checked = 0, violations = 0;
   int mapped = 0;
-  for (int trial = 0; trial < 8; ++trial) {
-    // The last trials: glossy clusters large enough for cube-map bounds.
-    std::vector<Vps> vps = trial < 6 ? RandomVps(*f.scene, 16 + trial * 8)
-                                     : RandomVps(*f.scene, 32 << (trial - 6), true);
+  // GGX has no lobe bound (its tail is polynomial): its clusters take cube maps.
+  RoughConductor ggx(Microfacet(MicrofacetType::kGGX, 0.02f, 0.02f), ConductorIor{}, MakeConstant(Color(0.9f)));
+  int lobed = 0;
+  for (int trial = 0; trial < 9; ++trial) {
+    // The last trials: glossy clusters, by their lobe bounds (Ward), then
+    // large enough for cube-map bounds (GGX).
+    std::vector<Vps> vps = trial < 6    ? RandomVps(*f.scene, 16 + trial * 8)
+                           : trial == 6 ? RandomVps(*f.scene, 48, true)
+                                        : RandomVps(*f.scene, 32 << (trial - 7), true, &ggx);
     for (Vps& v : vps) v.S = Color(1.f / 16) * v.alpha_m;
     GatherTree gather(vps, uint64_t(trial));
     for (uint32_t g = 0; g < gather.nodes().size(); ++g) {
       const GatherNode& G = gather.nodes()[g];
       mapped += G.map != GatherNode::kNoMap;
+      lobed += G.lobe_peak > 0 && G.count >= 16;
       for (size_t l = 0; l < nodes.size(); l += 37) {
         float bound = PairErrorBound(vps, gather, g, f.tree, uint32_t(l), s);
         Color total;
@@ -141,6 +155,7 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
   EXPECT_EQ(violations, 0);
   EXPECT_GT(checked, 1000);
   EXPECT_GE(mapped, 8);
+  EXPECT_GE(lobed, 3);
 }
 
 TEST(Lightcuts, MultidimensionalCutsMatchExhaustiveSumAsMeasured) {

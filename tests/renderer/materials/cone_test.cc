@@ -103,6 +103,37 @@ TEST(Cone, MinAngleTan2AndHalfVectorCosineMatchTheAngleFormulas) {
   }
 }
 
+TEST(Cone, MinAngleHalfTan2MatchesTheAngleFormula) {
+  Sampler s(9, 9, 9, 9);
+  for (int i = 0; i < 100000; ++i) {
+    auto [axis, d, half, c, gap] = RandomCase(s);
+    float expect = gap < 0.5f * kPi ? Sqr(std::tan(0.5f * gap)) : 1.f;
+    ASSERT_NEAR(MinAngleHalfTan2(c, d), expect, 1e-4f * (1 + expect)) << i;
+  }
+  // Tiny angles keep their precision (sharp lobes multiply them by 10^4).
+  Cone tiny = Cone::FromAngle(Vec3(0, 0, 1), 1e-4f);
+  Vec3 d(std::sin(3e-4f), 0, std::cos(3e-4f));
+  EXPECT_NEAR(MinAngleHalfTan2(tiny, d), Sqr(std::tan(1e-4f)), 1e-3f * Sqr(1e-4f));
+}
+
+TEST(Cone, GaussianOverCos4IsBoundedByAGaussian) {
+  // exp(−t/α²)(1 + t)² ≤ scale · exp(−rate t) for all t ≥ 0, and reaches it
+  // (to 1 %) somewhere: the bound is the tightest of its form at its rate.
+  for (float alpha : {0.005f, 0.05f, 0.3f, 0.5f, 0.6f, 1.f, 3.f}) {
+    GaussianLobe g = GaussianOverCos4AsGaussian(alpha);
+    ASSERT_GE(g.rate, 0);
+    double best = 0;
+    for (int k = 0; k <= 200000; ++k) {
+      double t = 1e-4 * k * (1 + 100 * alpha * alpha);
+      double v = std::exp(-t / (alpha * alpha)) * Sqr(1 + t);
+      double b = g.scale * std::exp(-double(g.rate) * t);
+      ASSERT_LE(v, b * (1 + 1e-6)) << "alpha " << alpha << " t " << t;
+      best = std::max(best, v / b);
+    }
+    EXPECT_GE(best, 0.99) << "alpha " << alpha;
+  }
+}
+
 TEST(Cone, FromSineIsAtMostAHemisphere) {
   EXPECT_NEAR(Cone::FromSine(Vec3(0, 0, 1), 0.5f).Half(), kPi / 6, 1e-6f);
   EXPECT_NEAR(Cone::FromSine(Vec3(0, 0, 1), 2.f).Half(), 0.5f * kPi, 1e-6f);

@@ -144,8 +144,11 @@ TEST(LightTree, ReorderingPutsSubtreesContiguousAndKeepsRepresentatives) {
     for (uint32_t s : {0u, 7u, 63u, 200u}) ASSERT_EQ(set.vpls[tree.Representative(n, s)].p, before[k++]);
   // Leaves in depth-first order hold VPLs 0, 1, 2, ...
   uint32_t next = 0;
-  for (const LightNode& n : tree.nodes())
-    if (n.leaf) ASSERT_EQ(n.rep, next++);
+  for (const LightNode& n : tree.nodes()) {
+    if (n.leaf) {
+      ASSERT_EQ(n.rep, next++);
+    }
+  }
   EXPECT_EQ(next, set.vpls.size());
   std::vector<int> seen(set.vpls.size(), 0);
   Check(tree, set.vpls, tree.finite_root(), &seen);

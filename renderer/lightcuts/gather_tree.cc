@@ -24,6 +24,7 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) : seed_(seed)
     if (std::isfinite(b->cosine) && std::isfinite(b->peak) && b->rate >= 0) lobe_[i] = b;
   }
   nodes_.reserve(2 * vps.size());
+  descent_.resize(vps.empty() ? 0 : 2 * vps.size() - 1);
   if (vps.empty()) return;
   Build(vps, 0, uint32_t(vps.size()), seed);
   // A node's glossy members are contiguous in the tree order: index them by
@@ -79,7 +80,6 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
                            uint64_t seed) {
   uint32_t id = uint32_t(nodes_.size());
   nodes_.emplace_back();
-  nodes_[id].hash = HashCombine(seed, id);
   if (count == 1) {
     GatherNode& n = nodes_[id];
     const Vps& v = vps[order_[first]];
@@ -89,6 +89,7 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
     n.first = first;
     n.count = 1;
     n.leaf = 1;
+    descent_[id] = {0, -1.f, {n.rep, n.rep}};
     if (const std::optional<LobeBound>& b = lobe_[n.rep]) {
       // The cosine lobe is on wo's side of the shading normal (LobeBound).
       Vec3 normal = v.hit.frame.n * (v.wo.z >= 0 ? 1.f : -1.f);
@@ -136,19 +137,23 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
     n.lobe_rate = l.lobe_peak > 0 ? l.lobe_rate : r.lobe_rate;
   }
   float a = l.S.Luminance(), c = r.S.Luminance();
-  n.p_left = a + c > 0 ? a / (a + c) : 0.5f;
+  float p_left = a + c > 0 ? a / (a + c) : 0.5f;
   float u = float(Mix64(HashCombine(seed, id)) >> 40) * 0x1p-24f;
-  n.rep = u < n.p_left ? l.rep : r.rep;
+  n.rep = u < p_left ? l.rep : r.rep;
+  descent_[id] = {HashCombine(seed, id), p_left, {left, right}};
   return id;
 }
 
 uint32_t GatherTree::Representative(uint32_t node, uint32_t salt) const {
-  uint64_t key = Mix64(salt);  // per level: Mix64(node key ^ salt key)
+  // Per level, the high bits of (node key ⊕ salt key) times an odd constant:
+  // both keys are already mixed, and the product's high bits depend on all
+  // of theirs.
+  uint64_t key = Mix64(salt);
   for (;;) {
-    const GatherNode& n = nodes_[node];
-    if (n.leaf) return n.rep;
-    float u = float(Mix64(n.hash ^ key) >> 40) * 0x1p-24f;
-    node = u < n.p_left ? n.left : n.right;
+    const DescentStep& d = descent_[node];
+    if (d.p_left < 0) return d.child[0];
+    float u = float(((d.key ^ key) * 0xbf58476d1ce4e5b9ull) >> 40) * 0x1p-24f;
+    node = d.child[u >= d.p_left];
   }
 }
 

@@ -31,8 +31,6 @@ struct GatherNode {
   uint32_t map = kNoMap;
   static constexpr uint32_t kNoMap = 0xffffffffu;
   uint32_t left = 0, right = 0;
-  float p_left = 0.5f;  // probability of descending left: the children's strength
-  uint64_t hash = 0;    // HashCombine(pixel seed, node): the descents' per-node key
   uint32_t rep = 0;   // representative VPS (∝ strength); leaves: their VPS
   uint32_t first = 0, count = 0;  // the VPSs below: order[first, first + count)
   uint8_t leaf = 0;
@@ -83,7 +81,18 @@ class GatherTree {
   uint32_t Build(const std::vector<Vps>& vps, uint32_t first, uint32_t count, uint64_t seed);
   void BuildMaps(const std::vector<Vps>& vps);
 
+  // What a representative descent reads, 24 bytes per node: the node's key
+  // (a hash of pixel seed and node), the probability of descending left
+  // (the children's strength; < 0 at a leaf) and the children (a leaf: its
+  // VPS twice), so that a level is a load, a multiply and a conditional move.
+  struct DescentStep {
+    uint64_t key;
+    float p_left;
+    uint32_t child[2];
+  };
+
   std::vector<GatherNode> nodes_;
+  std::vector<DescentStep> descent_;
   std::vector<uint32_t> order_;
   std::vector<uint32_t> glossy_;
   std::vector<CubeMapBound> maps_;

@@ -170,10 +170,6 @@ size_t LightTree::bytes() const {
   return b;
 }
 
-float LightTree::HashToUnit(uint32_t node, uint32_t set) {
-  return float(Mix64((uint64_t(node) << 32) | set) >> 40) * 0x1p-24f;
-}
-
 void LightTree::BuildDescentSteps() {
   descent_.resize(nodes_.size());
   for (size_t i = 0; i < nodes_.size(); ++i) {
@@ -318,7 +314,7 @@ uint32_t LightTree::ChildRepresentative(uint32_t parent, uint32_t parent_rep, ui
                                         uint32_t set) const {
   if (set == 0) return nodes_[child].rep;
   const DescentStep& d = descent_[parent];
-  uint32_t chosen = HashToUnit(parent, set) < d.p_left ? parent + 1 : d.right;
+  uint32_t chosen = Step(parent, d, set);
   return chosen == child ? parent_rep : Representative(child, set);
 }
 
@@ -334,7 +330,7 @@ uint32_t LightTree::Descend(uint32_t node, uint32_t set) const {
   for (;;) {
     const DescentStep& d = descent_[node];
     if (d.p_left < 0) return d.right;
-    node = HashToUnit(node, set) < d.p_left ? node + 1 : d.right;
+    node = Step(node, d, set);
   }
 }
 

@@ -11,6 +11,7 @@
 #include <functional>
 #include <vector>
 
+#include "renderer/core/rng.h"
 #include "renderer/core/vec.h"
 #include "renderer/lightcuts/cube_map_bound.h"
 #include "renderer/materials/cone_bound.h"
@@ -95,7 +96,7 @@ class LightTree {
   // the one whose representative `set` is the parent's.
   uint32_t ChosenChild(uint32_t parent, uint32_t set) const {
     const DescentStep& d = descent_[parent];
-    return HashToUnit(parent, set) < d.p_left ? Left(parent) : d.right;
+    return Step(parent, d, set);
   }
 
   // Reorders `vpls` (the ones the tree was built from) into leaf order and
@@ -130,7 +131,18 @@ class LightTree {
     float p_left;
   };
   void BuildDescentSteps();
-  static float HashToUnit(uint32_t node, uint32_t set);
+  // The uniform number of (node, set) that a descent compares with p_left.
+  // A full mix: the left child is node + 1, and a multiplicative hash of
+  // consecutive ids correlates a parent's and a child's choices, which
+  // skews the representatives away from ∝ intensity.
+  static float HashToUnit(uint32_t node, uint32_t set) {
+    return float(Mix64((uint64_t(node) << 32) | set) >> 40) * 0x1p-24f;
+  }
+  // The child a descent takes, without a branch to mispredict.
+  static uint32_t Step(uint32_t node, const DescentStep& d, uint32_t set) {
+    uint32_t left = 0u - uint32_t(HashToUnit(node, set) < d.p_left);  // all ones: left
+    return (Left(node) & left) | (d.right & ~left);
+  }
 
   std::vector<DescentStep> descent_;
   std::vector<uint32_t> table_;  // slot × kTabulatedSets

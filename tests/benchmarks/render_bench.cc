@@ -19,6 +19,7 @@
 #include "renderer/integrators/vpl_lightcuts.h"
 #include "renderer/vpl/vpl_frame.h"
 #include "renderer/vpl/vpl_pass.h"
+#include "tests/support/test_scenes.h"
 
 namespace bdlc {
 namespace {
@@ -177,8 +178,7 @@ double ShadowRaysPerSecondToVpls(const Scene& scene, const VplSet& set) {
 // shadow-ray limit (random VPS→VPL shadow rays per second ÷ pairs per
 // second, same scene, same threads; 1 would be a solve that costs only its
 // rays). One run covers 10^4, 10^5 and 10^6 VPLs.
-void RunSolve(benchmark::State& state, int eye_paths, bool multidimensional) {
-  const Scene& scene = Builtin64();
+void RunSolve(benchmark::State& state, const Scene& scene, int eye_paths, bool multidimensional) {
   VplFrameSettings fs;
   fs.vpls = uint64_t(state.range(0));
   VplFrame frame = PrepareVplFrame(scene, fs);
@@ -191,7 +191,7 @@ void RunSolve(benchmark::State& state, int eye_paths, bool multidimensional) {
   for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
     VplLightcuts lc(scene, frame.vpls, frame.tree, ls);
-    Image img = RenderImage(lc, 64, 64, 16, 0, nullptr);
+    Image img = RenderImage(lc, scene.camera().width(), scene.camera().height(), 16, 0, nullptr);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     benchmark::DoNotOptimize(img.pixels.data());
     pairs += lc.pairs();
@@ -199,7 +199,7 @@ void RunSolve(benchmark::State& state, int eye_paths, bool multidimensional) {
   }
   double pair_rate = double(pairs) / seconds;
   double shadow_rate = ShadowRaysPerSecondToVpls(scene, frame.vpls);
-  state.SetItemsProcessed(state.iterations() * 64 * 64);
+  state.SetItemsProcessed(state.iterations() * scene.camera().width() * scene.camera().height());
   state.counters["pairs_per_second"] = pair_rate;
   state.counters["shadow_rays_per_second"] = shadow_rate;
   state.counters["mean_cut"] = double(cut);
@@ -208,12 +208,34 @@ void RunSolve(benchmark::State& state, int eye_paths, bool multidimensional) {
 }
 
 // One multidimensional cut per pixel at the paper's 64 eye paths (default).
-void BM_MultidimSolve(benchmark::State& state) { RunSolve(state, 64, true); }
+void BM_MultidimSolve(benchmark::State& state) { RunSolve(state, Builtin64(), 64, true); }
 BENCHMARK(BM_MultidimSolve)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // One lightcut per VPS (cut: vps), at 8 eye paths.
-void BM_LightcutSolve(benchmark::State& state) { RunSolve(state, 8, false); }
+void BM_LightcutSolve(benchmark::State& state) { RunSolve(state, Builtin64(), 8, false); }
 BENCHMARK(BM_LightcutSolve)->Arg(10000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// The multidimensional solve on a heavier public scene (~250 k triangles,
+// GGX and Beckmann metals, 5 area lights) at 64×64: shadow rays cost more
+// there, so the same solve is nearer its shadow-ray limit.
+void BM_MultidimSolveSpaceship(benchmark::State& state) {
+  static std::unique_ptr<Scene> scene = []() -> std::unique_ptr<Scene> {
+    std::string dir = test::SharedScenes();
+    if (dir.empty()) return nullptr;
+    auto s = LoadScene(dir + "/spaceship/spaceship.xml", {.defines = {}, .lenient = true});
+    CameraParams cp = s->camera().params();
+    cp.width = cp.height = 64;
+    s->SetCamera(cp);
+    s->Finalize();
+    return s;
+  }();
+  if (!scene) {
+    state.SkipWithError("../shared/scenes is absent: no spaceship scene");
+    return;
+  }
+  RunSolve(state, *scene, 64, true);
+}
+BENCHMARK(BM_MultidimSolveSpaceship)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace bdlc

@@ -160,9 +160,9 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
 
 TEST(Lightcuts, MultidimensionalCutsMatchExhaustiveSumAsMeasured) {
   // One cut per pixel over (gather × light). Measured at 24², 3000 VPLs,
-  // 4 eye paths: 70 % of pixels within 2 %, median 1.2 %, 99 % within 6.9 %
-  // (per-VPS cuts: 92 %, 0.7 %, 3.2 %, with 2.6× the pairs); at 16² and 64
-  // eye paths: 65 % within 2 %, median 1.4 %, 99 % within 7.7 %, with 18×
+  // 4 eye paths: 67 % of pixels within 2 %, median 1.3 %, 99 % within 7.0 %
+  // (per-VPS cuts: 94 %, 0.7 %, 3.2 %, with 2.6× the pairs); at 16² and 64
+  // eye paths: 68 % within 2 %, median 1.3 %, 99 % within 8.6 %, with 18×
   // fewer pairs than per-VPS cuts (99.6 % within 2 %). Each pair's bound is
   // below 2 % of the pixel, but one cut sums ~10^3 pair errors where per-VPS
   // cuts average 64 independent cuts.
@@ -179,6 +179,10 @@ TEST(Lightcuts, MultidimensionalCutsMatchExhaustiveSumAsMeasured) {
     rel.push_back(std::abs(a.pixels[i].Max() - b.pixels[i].Max()) / std::max(a.pixels[i].Max(), 1e-6f));
   std::sort(rel.begin(), rel.end());
   double within = double(std::count_if(rel.begin(), rel.end(), [](float x) { return x <= 0.02f; })) / rel.size();
+  RecordProperty("fraction_within_error", std::to_string(within));
+  RecordProperty("relative_error_median", std::to_string(rel[rel.size() / 2]));
+  RecordProperty("relative_error_p99", std::to_string(rel[rel.size() * 99 / 100]));
+  RecordProperty("pairs", std::to_string(cuts.pairs()));
   EXPECT_GE(within, 0.65);
   EXPECT_LE(rel[rel.size() * 99 / 100], 0.10);
   EXPECT_NEAR(CompareImages(b, a).energy_ratio, 1.0, 0.02);

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
+#include <vector>
 
 #include "renderer/lightcuts/cluster_bound.h"
 #include "renderer/materials/bsdf.h"
@@ -27,6 +27,41 @@ struct Entry {
   Color value;      // PairValue(gv, lv): per unit strength and intensity
   Color estimate;   // S_G ⊙ value ⊙ I_L
   bool operator<(const Entry& o) const { return bound < o.bound; }
+};
+
+// The cut: a max-heap on the bound whose top can be replaced by one
+// sift-down — a refined pair gives way to one child, and only the other is
+// pushed (a pop and two pushes cost a third more). One buffer per thread,
+// so at most one CutHeap per thread at a time: no allocation per pixel.
+class CutHeap {
+ public:
+  CutHeap() : h_(Buffer()) { h_.clear(); }
+  bool empty() const { return h_.empty(); }
+  size_t size() const { return h_.size(); }
+  const Entry& top() const { return h_.front(); }
+  void Push(const Entry& e) {
+    h_.push_back(e);
+    std::push_heap(h_.begin(), h_.end());
+  }
+  void ReplaceTop(const Entry& e) {
+    size_t i = 0, n = h_.size();
+    for (;;) {
+      size_t c = 2 * i + 1;
+      if (c >= n) break;
+      if (c + 1 < n && h_[c] < h_[c + 1]) ++c;
+      if (!(e < h_[c])) break;
+      h_[i] = h_[c];
+      i = c;
+    }
+    h_[i] = e;
+  }
+
+ private:
+  static std::vector<Entry>& Buffer() {
+    thread_local std::vector<Entry> buffer;
+    return buffer;
+  }
+  std::vector<Entry>& h_;
 };
 
 }  // namespace
@@ -91,7 +126,7 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
     return Entry{g, l, gv, lv, salt, PairErrorBound(vps, gather, g, lights, l, s), value,
                  gn[g].S * value * ln[l].I};
   };
-  std::priority_queue<Entry> queue;
+  CutHeap queue;
   Color total;
   uint32_t g0 = gather.root();
   for (uint32_t root : {lights.finite_root(), lights.infinite_root()}) {
@@ -99,15 +134,14 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
     uint32_t gv0 = gather.Representative(g0, root);
     Entry e = make(g0, root, gv0, lights.Representative(root, set_of(gv0)), root, nullptr);
     total += e.estimate;
-    queue.push(e);
+    queue.Push(e);
   }
   float floor = s.floor * gn[g0].S.Max();
   uint64_t cut = queue.size();
   while (!queue.empty()) {
     const Entry& top = queue.top();
     if (top.bound <= s.error * std::max(total.Max(), floor) || int(cut) >= s.max_cut) break;
-    Entry e = top;
-    queue.pop();
+    Entry e = top;  // replaced by its first child below
     total -= e.estimate;
     const GatherNode& G = gn[e.g];
     const LightNode& L = ln[e.l];
@@ -155,12 +189,15 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
       __builtin_prefetch(&vpls.vpls[k.lv]);
       __builtin_prefetch(&ln[k.l]);
     }
+    bool replaced = false;
     for (bool kept : {true, false}) {
       for (const Child& k : kids) {
         if (k.keep != kept) continue;
         Entry c = make(k.g, k.l, k.gv, k.lv, k.salt, k.keep ? &e.value : nullptr);
         total += c.estimate;
-        queue.push(c);
+        if (replaced) queue.Push(c);
+        else queue.ReplaceTop(c);
+        replaced = true;
       }
     }
     ++cut;

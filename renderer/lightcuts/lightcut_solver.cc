@@ -1,10 +1,10 @@
 #include "renderer/lightcuts/lightcut_solver.h"
 
 #include <algorithm>
-#include <queue>
 #include <vector>
 
 #include "renderer/lightcuts/cluster_bound.h"
+#include "renderer/lightcuts/cut_heap.h"
 #include "renderer/materials/bsdf.h"
 
 namespace bdlc {
@@ -72,13 +72,13 @@ Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tre
     return Entry{node, rep, NodeErrorBound(vps, tree, node, s), value, value * n.I};
   };
 
-  std::priority_queue<Entry> queue;
+  CutHeap<Entry> queue;
   Color total;
   for (uint32_t root : {tree.finite_root(), tree.infinite_root()}) {
     if (root == LightTree::kNone) continue;
     Entry e = make(root, tree.Representative(root, s.representative_set), nullptr);
     total += e.estimate;
-    queue.push(e);
+    queue.Push(e);
   }
   uint64_t cut = queue.size();
   float floor = s.floor * s_max;
@@ -86,8 +86,7 @@ Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tre
     const Entry& top = queue.top();
     // Refine the cluster with the largest error bound until all are small.
     if (top.bound <= s.error * std::max(total.Max() * s_max, floor) || int(cut) >= s.max_cut) break;
-    Entry e = top;
-    queue.pop();
+    Entry e = top;  // replaced by its left child below
     total -= e.estimate;
     const LightNode& n = nodes[e.node];
     for (uint32_t child : {LightTree::Left(e.node), n.right}) {
@@ -95,7 +94,8 @@ Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tre
       // The child holding the parent's representative reuses its evaluation.
       Entry c = make(child, rep, rep == e.rep ? &e.value : nullptr);
       total += c.estimate;
-      queue.push(c);
+      if (child == LightTree::Left(e.node)) queue.ReplaceTop(c);
+      else queue.Push(c);
     }
     ++cut;
   }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "renderer/lightcuts/cluster_bound.h"
+#include "renderer/lightcuts/cut_heap.h"
 #include "renderer/materials/bsdf.h"
 
 namespace bdlc {
@@ -27,41 +28,6 @@ struct Entry {
   Color value;      // PairValue(gv, lv): per unit strength and intensity
   Color estimate;   // S_G ⊙ value ⊙ I_L
   bool operator<(const Entry& o) const { return bound < o.bound; }
-};
-
-// The cut: a max-heap on the bound whose top can be replaced by one
-// sift-down — a refined pair gives way to one child, and only the other is
-// pushed (a pop and two pushes cost a third more). One buffer per thread,
-// so at most one CutHeap per thread at a time: no allocation per pixel.
-class CutHeap {
- public:
-  CutHeap() : h_(Buffer()) { h_.clear(); }
-  bool empty() const { return h_.empty(); }
-  size_t size() const { return h_.size(); }
-  const Entry& top() const { return h_.front(); }
-  void Push(const Entry& e) {
-    h_.push_back(e);
-    std::push_heap(h_.begin(), h_.end());
-  }
-  void ReplaceTop(const Entry& e) {
-    size_t i = 0, n = h_.size();
-    for (;;) {
-      size_t c = 2 * i + 1;
-      if (c >= n) break;
-      if (c + 1 < n && h_[c] < h_[c + 1]) ++c;
-      if (!(e < h_[c])) break;
-      h_[i] = h_[c];
-      i = c;
-    }
-    h_[i] = e;
-  }
-
- private:
-  static std::vector<Entry>& Buffer() {
-    thread_local std::vector<Entry> buffer;
-    return buffer;
-  }
-  std::vector<Entry>& h_;
 };
 
 }  // namespace
@@ -126,7 +92,7 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
     return Entry{g, l, gv, lv, salt, PairErrorBound(vps, gather, g, lights, l, s), value,
                  gn[g].S * value * ln[l].I};
   };
-  CutHeap queue;
+  CutHeap<Entry> queue;
   Color total;
   uint32_t g0 = gather.root();
   for (uint32_t root : {lights.finite_root(), lights.infinite_root()}) {

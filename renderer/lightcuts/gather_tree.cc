@@ -29,6 +29,8 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) : seed_(seed)
   Build(vps, 0, uint32_t(vps.size()), seed);
   // A node's glossy members are contiguous in the tree order: index them by
   // the count of glossy members before each position.
+  position_.resize(order_.size());
+  for (uint32_t k = 0; k < order_.size(); ++k) position_[order_[k]] = k;
   std::vector<uint32_t> before(order_.size() + 1, 0);
   for (size_t k = 0; k < order_.size(); ++k) {
     bool glossy = !lobe_[order_[k]];

@@ -63,6 +63,11 @@ class GatherTree {
   const std::vector<GatherNode>& nodes() const { return nodes_; }
   // VPS indices in tree order: node n covers order()[first, first + count).
   const std::vector<uint32_t>& order() const { return order_; }
+  // The child of inner node `node` that holds VPS `vps` (one of its members).
+  uint32_t ChildHolding(uint32_t node, uint32_t vps) const {
+    const GatherNode& left = nodes_[nodes_[node].left];
+    return position_[vps] < left.first + left.count ? nodes_[node].left : nodes_[node].right;
+  }
   // The VPSs without a lobe bound, in tree order.
   const std::vector<uint32_t>& glossy() const { return glossy_; }
   const std::vector<CubeMapBound>& maps() const { return maps_; }
@@ -94,6 +99,7 @@ class GatherTree {
   std::vector<GatherNode> nodes_;
   std::vector<DescentStep> descent_;
   std::vector<uint32_t> order_;
+  std::vector<uint32_t> position_;  // inverse of order_
   std::vector<uint32_t> glossy_;
   std::vector<CubeMapBound> maps_;
   // Per VPS, during the build: its lobe bound in M units (world axis), if any.

@@ -139,13 +139,18 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
         kids[k] = {e.g, ids[k], gv, lv, ids[k], false};
       }
     } else {
-      // The child holding the representative VPS keeps the pair: its descent
-      // with the same salt passes through it.
+      // The child holding the representative VPS keeps the pair: the
+      // descent with the same salt that chose it passes through that child.
+      // The other descends for its own.
       uint32_t ids[2] = {G.left, G.right};
+      uint32_t holder = gather.ChildHolding(e.g, e.gv);
       for (int k = 0; k < 2; ++k) {
+        if (ids[k] == holder) {
+          kids[k] = {ids[k], e.l, e.gv, e.lv, e.salt, true};
+          continue;
+        }
         uint32_t gv = gather.Representative(ids[k], e.salt);
-        uint32_t lv = gv == e.gv ? e.lv : lights.Representative(e.l, set_of(gv));
-        kids[k] = {ids[k], e.l, gv, lv, e.salt, gv == e.gv && lv == e.lv};
+        kids[k] = {ids[k], e.l, gv, lights.Representative(e.l, set_of(gv)), e.salt, false};
       }
     }
     // Start the memory reads of the new pairs, then bound the kept child

@@ -97,11 +97,7 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
       Vec3 normal = v.hit.frame.n * (v.wo.z >= 0 ? 1.f : -1.f);
       n.normals = Cone{normal, 1, 0};
       n.m_cos = b->cosine;
-      if (b->peak > 0) {
-        n.lobes = Cone{b->axis, 1, 0};
-        n.lobe_peak = b->peak;
-        n.lobe_rate = b->rate;
-      }
+      if (b->peak > 0) n.lobes[int(b->shape)] = {Cone{b->axis, 1, 0}, b->peak, b->rate};
     }
     return id;
   }
@@ -130,13 +126,13 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
   n.m_cos = std::max(l.m_cos, r.m_cos);
   if (l.m_cos > 0 && r.m_cos > 0) n.normals = ConeUnion(l.normals, r.normals);
   else n.normals = l.m_cos > 0 ? l.normals : r.normals;
-  n.lobe_peak = std::max(l.lobe_peak, r.lobe_peak);
-  if (l.lobe_peak > 0 && r.lobe_peak > 0) {
-    n.lobes = ConeUnion(l.lobes, r.lobes);
-    n.lobe_rate = std::min(l.lobe_rate, r.lobe_rate);
-  } else {
-    n.lobes = l.lobe_peak > 0 ? l.lobes : r.lobes;
-    n.lobe_rate = l.lobe_peak > 0 ? l.lobe_rate : r.lobe_rate;
+  // Per shape: the widest axes, the highest peak, the slowest fall-off.
+  for (int s = 0; s < kLobeShapes; ++s) {
+    const GatherNode::Lobes &a = l.lobes[s], &b = r.lobes[s];
+    if (a.peak > 0 && b.peak > 0)
+      n.lobes[s] = {ConeUnion(a.axes, b.axes), std::max(a.peak, b.peak), std::min(a.rate, b.rate)};
+    else
+      n.lobes[s] = a.peak > 0 ? a : b;
   }
   float a = l.S.Luminance(), c = r.S.Luminance();
   float p_left = a + c > 0 ? a / (a + c) : 0.5f;

@@ -18,15 +18,17 @@ struct GatherNode {
   Color S;            // summed strength
   // Material bound M̂(ψ) of the members. Those whose BSDF has a lobe bound
   // (Bsdf::BoundingLobe) contribute m_cos · max(0, cos(ψ, n)) for a normal n
-  // in `normals` plus lobe_peak · exp(−lobe_rate · tan²(δ/2)), δ the angle
-  // from ψ to an axis in `lobes` (O(1) per bound, exact for Lambertian); the
-  // others are bounded one by one:
+  // in `normals` plus, per lobe shape, peak · LobeFalloff(shape, rate,
+  // tan²(δ/2)), δ the angle from ψ to an axis in that shape's cone (O(1) per
+  // bound, exact for Lambertian); the others are bounded one by one:
   // GatherTree::glossy()[glossy_first, glossy_first + glossy_count),
   // or, for clusters of many, by a cube map: GatherTree::maps()[map].
   Cone normals;
   float m_cos = 0;    // 0: no cosine lobe
-  Cone lobes;
-  float lobe_peak = 0, lobe_rate = 0;  // peak 0: no glossy lobe
+  struct Lobes {
+    Cone axes;
+    float peak = 0, rate = 0;  // peak 0: no member has a lobe of this shape
+  } lobes[kLobeShapes];
   uint32_t glossy_first = 0, glossy_count = 0;
   uint32_t map = kNoMap;
   static constexpr uint32_t kNoMap = 0xffffffffu;
@@ -44,8 +46,11 @@ float MaxMaterialOverCone(const Vps& v, const Cone& world);
 // axes, each in O(1).
 inline float MaxLobeMaterialOverCone(const GatherNode& g, const Cone& c) {
   float m = g.m_cos > 0 ? g.m_cos * MaxCosTo(g.normals.Widened(c), c.axis) : 0.f;
-  if (g.lobe_peak > 0)
-    m += g.lobe_peak * std::exp(-g.lobe_rate * MinAngleHalfTan2(g.lobes.Widened(c), c.axis));
+  for (int s = 0; s < kLobeShapes; ++s) {
+    const GatherNode::Lobes& l = g.lobes[s];
+    if (l.peak > 0)
+      m += l.peak * LobeFalloff(LobeShape(s), l.rate, MinAngleHalfTan2(l.axes.Widened(c), c.axis));
+  }
   return m;
 }
 

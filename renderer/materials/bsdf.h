@@ -53,7 +53,7 @@ struct BsdfSample {
   float eta = 1;
 };
 
-// Eval(wo, wi) ≤ cosine · max(0, wi.z · sign(wo.z)) + peak · exp(−rate · tan²(δ/2))
+// Eval(wo, wi) ≤ cosine · max(0, wi.z · sign(wo.z)) + peak · LobeFalloff(shape, rate, tan²(δ/2))
 // for every wi, δ the angle between wi and `axis` (local frame, unit).
 // Decreasing in δ: a bound at a smaller angle than the true one still holds.
 struct LobeBound {
@@ -61,6 +61,7 @@ struct LobeBound {
   Vec3 axis{0, 0, 1};
   float peak = 0;  // 0: no glossy lobe
   float rate = 0;
+  LobeShape shape = LobeShape::kGaussian;
 };
 
 class Bsdf {
@@ -91,7 +92,7 @@ class Bsdf {
   }
   // A bound by a cosine lobe about the normal plus a glossy lobe about an
   // axis (the mirror direction), for every wi (see LobeBound); nullopt when
-  // the BSDF has none (heavy-tailed or transmitting lobes). With it a
+  // the BSDF has none (transmitting lobes). With it a
   // cluster of sensor points bounds its materials in O(1) by two cones —
   // its normals and its lobe axes — exactly for Lambertian surfaces.
   virtual std::optional<LobeBound> BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const {

@@ -80,11 +80,10 @@ namespace bdlc {
 
 std::optional<LobeBound> RoughConductor::BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const {
   if (wo.z <= 0) return LobeBound{};
-  std::optional<GaussianLobe> d = GaussianBoundOfD(mf_);
-  if (!d) return std::nullopt;
+  DistributionBound d = BoundOfD(mf_);
   // F G ≤ 1: Eval ≤ ks D(h) / (4 cosθo), and θh ≥ δ/2 (see Ward::BoundingLobe).
-  return LobeBound{0, Vec3(-wo.x, -wo.y, wo.z), ks_->Eval(ctx.uv).Max() * d->scale / (4 * wo.z),
-                   d->rate};
+  return LobeBound{0, Vec3(-wo.x, -wo.y, wo.z), ks_->Eval(ctx.uv).Max() * d.scale / (4 * wo.z),
+                   d.rate, d.shape};
 }
 
 }  // namespace bdlc

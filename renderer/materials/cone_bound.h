@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "renderer/core/math.h"
 #include "renderer/core/vec.h"
@@ -147,6 +148,17 @@ inline float MinAngleHalfTan2(const Cone& c, const Vec3& d) {
   float sin_m = std::max(0.f, sin_t * c.cos_half - cos_t * c.sin_half);
   if (!(cos_m > 0)) return 1;
   return std::min(1.f, Sqr(sin_m / (1 + cos_m)));
+}
+
+// How a glossy lobe's bound falls off with t = tan²(δ/2), δ the angle from
+// the lobe's axis: like a Gaussian, exp(−rate t) (Phong, Ward, Beckmann), or
+// rationally, ((1 + t)/(1 + rate t))² (GGX's polynomial tail). Both
+// decrease in t for rate ≥ 1 (Gaussian: rate ≥ 0).
+enum class LobeShape : uint8_t { kGaussian, kRational };
+inline constexpr int kLobeShapes = 2;
+inline float LobeFalloff(LobeShape shape, float rate, float t) {
+  if (shape == LobeShape::kGaussian) return std::exp(-rate * t);
+  return Sqr((1 + t) / (1 + rate * t));
 }
 
 // exp(-t/α²) (1 + t)² ≤ scale · exp(-rate · t) for every t ≥ 0: the

@@ -103,11 +103,18 @@ float MaxDBeyond(const Microfacet& mf, float theta_min) {
   return norm / (c2 * c2 * Sqr(1 + t2 / (a_max * a_max)));
 }
 
-std::optional<GaussianLobe> GaussianBoundOfD(const Microfacet& mf) {
-  if (mf.type() != MicrofacetType::kBeckmann) return std::nullopt;
-  // exp(−(x²/αu² + y²/αv²)/cos²θ) / (π αu αv cos⁴θ) with the exponent ≥ tan²θ/α_max².
-  GaussianLobe g = GaussianOverCos4AsGaussian(std::max(mf.alpha_u(), mf.alpha_v()));
-  return GaussianLobe{g.scale / (kPi * mf.alpha_u() * mf.alpha_v()), g.rate};
+DistributionBound BoundOfD(const Microfacet& mf) {
+  float a_max = std::max(mf.alpha_u(), mf.alpha_v());
+  float norm = 1 / (kPi * mf.alpha_u() * mf.alpha_v());
+  if (mf.type() == MicrofacetType::kBeckmann) {
+    // exp(−(x²/αu² + y²/αv²)/cos²θ) / cos⁴θ with the exponent ≥ tan²θ/α_max².
+    GaussianLobe g = GaussianOverCos4AsGaussian(a_max);
+    return {norm * g.scale, g.rate, LobeShape::kGaussian};
+  }
+  // GGX: 1 / (cos⁴θ (1 + A tan²θ)²) with A ≥ 1/α_max² and 1/cos⁴θ = (1 + t)²:
+  // ≤ ((1 + t)/(1 + t/α_max²))², decreasing for α_max < 1; beyond, at most α_max⁴.
+  if (a_max < 1) return {norm, 1 / (a_max * a_max), LobeShape::kRational};
+  return {norm * Sqr(Sqr(a_max)), 1, LobeShape::kRational};
 }
 
 }  // namespace bdlc

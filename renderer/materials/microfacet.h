@@ -11,8 +11,6 @@
 #include "renderer/core/vec.h"
 #include "renderer/materials/cone_bound.h"
 
-#include <optional>
-
 namespace bdlc {
 
 enum class MicrofacetType { kBeckmann, kGGX };
@@ -53,8 +51,12 @@ namespace bdlc {
 // beyond, the Beckmann bound uses the maximum of its θ profile.
 float MaxDBeyond(const Microfacet& mf, float theta_min);
 
-// D(m) ≤ scale · exp(−rate · tan²θm) for every m, for Beckmann; nullopt for
-// GGX, whose tail is polynomial.
-std::optional<GaussianLobe> GaussianBoundOfD(const Microfacet& mf);
+// D(m) ≤ scale · LobeFalloff(shape, rate, tan²θm) for every m: Gaussian for
+// Beckmann, rational for GGX.
+struct DistributionBound {
+  float scale, rate;
+  LobeShape shape;
+};
+DistributionBound BoundOfD(const Microfacet& mf);
 
 }  // namespace bdlc

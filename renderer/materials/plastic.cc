@@ -112,11 +112,11 @@ std::optional<LobeBound> Plastic::BoundingLobe(const Vec3& wo, const BsdfContext
   float t_o = 1 - FresnelDielectric(wo.z, p_.eta);
   LobeBound b{base.Max() * kInvPi / (p_.eta * p_.eta) * t_o};
   if (!mf_) return b;  // a smooth coat is a delta lobe
-  std::optional<GaussianLobe> d = GaussianBoundOfD(*mf_);
-  if (!d) return std::nullopt;
+  DistributionBound d = BoundOfD(*mf_);
   b.axis = Vec3(-wo.x, -wo.y, wo.z);
-  b.peak = p_.specular->Eval(ctx.uv).Max() * d->scale / (4 * wo.z);
-  b.rate = d->rate;
+  b.peak = p_.specular->Eval(ctx.uv).Max() * d.scale / (4 * wo.z);
+  b.rate = d.rate;
+  b.shape = d.shape;
   return b;
 }
 

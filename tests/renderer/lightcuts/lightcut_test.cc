@@ -8,6 +8,7 @@
 #include "renderer/lightcuts/cluster_bound.h"
 #include "renderer/lightcuts/multidim_solver.h"
 #include "renderer/materials/conductor.h"
+#include "renderer/materials/dielectric.h"
 #include "renderer/textures/texture.h"
 #include "renderer/render/render_image.h"
 #include "renderer/vpl/vpl_frame.h"
@@ -124,21 +125,26 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
   std::vector<std::vector<uint32_t>> members = Members(f.tree);
   int checked = 0, violations = 0;
   int mapped = 0;
-  // GGX has no lobe bound (its tail is polynomial): its clusters take cube maps.
+  // GGX's lobe bound is rational (its tail is polynomial), Ward's Gaussian;
+  // a rough dielectric has none: its clusters take cube maps.
   RoughConductor ggx(Microfacet(MicrofacetType::kGGX, 0.02f, 0.02f), ConductorIor{}, MakeConstant(Color(0.9f)));
-  int lobed = 0;
-  for (int trial = 0; trial < 9; ++trial) {
-    // The last trials: glossy clusters, by their lobe bounds (Ward), then
-    // large enough for cube-map bounds (GGX).
+  DielectricParams glass{.eta = 1.5f, .specular_reflectance = MakeConstant(Color(1.f)),
+                         .specular_transmittance = MakeConstant(Color(1.f))};
+  RoughDielectric rough_glass(glass, Microfacet(MicrofacetType::kBeckmann, 0.05f, 0.05f));
+  int lobed[kLobeShapes] = {0, 0};
+  for (int trial = 0; trial < 10; ++trial) {
+    // The last trials: glossy clusters, by their lobe bounds (Ward, GGX), then
+    // large enough for cube-map bounds (rough glass).
     std::vector<Vps> vps = trial < 6    ? RandomVps(*f.scene, 16 + trial * 8)
                            : trial == 6 ? RandomVps(*f.scene, 48, true)
-                                        : RandomVps(*f.scene, 32 << (trial - 7), true, &ggx);
+                           : trial == 7 ? RandomVps(*f.scene, 48, true, &ggx)
+                                        : RandomVps(*f.scene, 32 << (trial - 8), true, &rough_glass);
     for (Vps& v : vps) v.S = Color(1.f / 16) * v.alpha_m;
     GatherTree gather(vps, uint64_t(trial));
     for (uint32_t g = 0; g < gather.nodes().size(); ++g) {
       const GatherNode& G = gather.nodes()[g];
       mapped += G.map != GatherNode::kNoMap;
-      lobed += G.lobe_peak > 0 && G.count >= 16;
+      for (int k = 0; k < kLobeShapes; ++k) lobed[k] += G.lobes[k].peak > 0 && G.count >= 16;
       for (size_t l = 0; l < nodes.size(); l += 37) {
         float bound = PairErrorBound(vps, gather, g, f.tree, uint32_t(l), s);
         Color total;
@@ -155,7 +161,8 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
   EXPECT_EQ(violations, 0);
   EXPECT_GT(checked, 1000);
   EXPECT_GE(mapped, 8);
-  EXPECT_GE(lobed, 3);
+  EXPECT_GE(lobed[int(LobeShape::kGaussian)], 3);
+  EXPECT_GE(lobed[int(LobeShape::kRational)], 3);
 }
 
 TEST(Lightcuts, MultidimensionalCutsMatchExhaustiveSumAsMeasured) {

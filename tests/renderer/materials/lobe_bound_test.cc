@@ -1,14 +1,15 @@
 // Bsdf::BoundingLobe is conservative: for random outgoing directions, no
 // incident direction — uniform over the sphere, sampled by the BSDF, or
 // within a few lobe widths of the mirror direction — exceeds
-//   cosine · max(0, wi.z · sign(wo.z)) + peak · exp(−rate · tan²(δ/2)),
+//   cosine · max(0, wi.z · sign(wo.z)) + peak · LobeFalloff(shape, rate, tan²(δ/2)),
 // extreme gloss included; the bound is tight at the lobe's peak; and every
-// material whose lobes fall off like a Gaussian has one (GGX's polynomial
-// tail and transmission have none: their clusters use cube maps).
+// reflecting material has one (Gaussian fall-off, or rational for GGX's
+// polynomial tail; transmission has none: its clusters use cube maps).
 #include <gtest/gtest.h>
 
 #include "renderer/core/frame.h"
 #include "renderer/core/rng.h"
+#include "renderer/materials/microfacet.h"
 #include "renderer/sampling/warp.h"
 #include "tests/support/bsdf_cases.h"
 
@@ -19,14 +20,12 @@ float LobeValue(const LobeBound& b, const Vec3& wo, const Vec3& wi) {
   float cos_side = std::max(0.f, wo.z >= 0 ? wi.z : -wi.z);
   float c = std::clamp(Dot(wi, b.axis), -1.f, 1.f);
   float s = Length(Cross(wi, b.axis));
-  float half_tan2 = c > -1 ? Sqr(s / (1 + c)) : kInfinity;
-  float lobe = b.peak > 0 ? b.peak * std::exp(-b.rate * half_tan2) : 0.f;
+  float half_tan2 = c > -1 ? std::min(Sqr(s / (1 + c)), 1e30f) : 1e30f;  // finite: no ∞/∞
+  float lobe = b.peak > 0 ? b.peak * LobeFalloff(b.shape, b.rate, half_tan2) : 0.f;
   return b.cosine * cos_side + lobe;
 }
 
-bool ExpectsLobeBound(const std::string& name) {
-  return name.find("GGX") == std::string::npos && name.find("Dielectric") == std::string::npos;
-}
+bool ExpectsLobeBound(const std::string& name) { return name.find("Dielectric") == std::string::npos; }
 
 class LobeBoundTest : public ::testing::TestWithParam<test::BsdfCase> {};
 
@@ -92,6 +91,27 @@ TEST_P(LobeBoundTest, TightAtThePeakAwayFromGrazing) {
     float v = bsdf->Eval(wo, mirror, ctx).Max();
     float bound = LobeValue(*bsdf->BoundingLobe(wo, ctx), wo, mirror);
     EXPECT_LE(bound, 3 * v + 1e-4f) << fmt::format("wo {}", wo);
+  }
+}
+
+TEST(LobeBound, MicrofacetDistributionsBelowTheirFalloff) {
+  // D(m) ≤ scale · LobeFalloff(shape, rate, tan²θm) over random normals,
+  // isotropic and anisotropic, both sides of α = 1 (GGX) and α² = 1/4 (Beckmann).
+  Sampler s(3, 1, 4, 1);
+  for (MicrofacetType type : {MicrofacetType::kBeckmann, MicrofacetType::kGGX}) {
+    for (auto [au, av] : {std::pair{0.01f, 0.01f}, {0.3f, 0.1f}, {0.6f, 0.6f}, {0.99f, 0.5f},
+                          {1.f, 1.f}, {1.5f, 0.8f}}) {
+      Microfacet mf(type, au, av);
+      DistributionBound b = BoundOfD(mf);
+      for (int i = 0; i < 20000; ++i) {
+        Vec3 m = i % 2 ? SquareToUniformHemisphere(s.Next2D()) : mf.Sample(Vec3(0, 0, 1), s.Next2D());
+        if (m.z <= 0) continue;
+        float t = (m.x * m.x + m.y * m.y) / (m.z * m.z);
+        float bound = b.scale * LobeFalloff(b.shape, b.rate, t);
+        ASSERT_LE(mf.D(m), bound * 1.0001f + 1e-6f)
+            << fmt::format("type {} alpha {} {} m {}", int(type), au, av, m);
+      }
+    }
   }
 }
 

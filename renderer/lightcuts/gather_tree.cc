@@ -24,11 +24,15 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) : seed_(seed)
     if (std::isfinite(b->cosine) && std::isfinite(b->peak) && b->rate >= 0) lobe_[i] = b;
   }
   nodes_.reserve(2 * vps.size());
-  descent_.resize(vps.empty() ? 0 : 2 * vps.size() - 1);
+
   if (vps.empty()) return;
   Build(vps, 0, uint32_t(vps.size()), seed);
   // A node's glossy members are contiguous in the tree order: index them by
   // the count of glossy members before each position.
+  key_.resize(nodes_.size());
+  for (uint32_t i = 0; i < nodes_.size(); ++i) key_[i] = HashCombine(seed, i);
+  cdf_.assign(order_.size() + 1, 0.f);
+  for (size_t k = 0; k < order_.size(); ++k) cdf_[k + 1] = cdf_[k] + vps[order_[k]].S.Luminance();
   position_.resize(order_.size());
   for (uint32_t k = 0; k < order_.size(); ++k) position_[order_[k]] = k;
   std::vector<uint32_t> before(order_.size() + 1, 0);
@@ -91,7 +95,6 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
     n.first = first;
     n.count = 1;
     n.leaf = 1;
-    descent_[id] = {0, -1.f, {n.rep, n.rep}};
     if (const std::optional<LobeBound>& b = lobe_[n.rep]) {
       // The cosine lobe is on wo's side of the shading normal (LobeBound).
       Vec3 normal = v.hit.frame.n * (v.wo.z >= 0 ? 1.f : -1.f);
@@ -138,21 +141,26 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
   float p_left = a + c > 0 ? a / (a + c) : 0.5f;
   float u = float(Mix64(HashCombine(seed, id)) >> 40) * 0x1p-24f;
   n.rep = u < p_left ? l.rep : r.rep;
-  descent_[id] = {HashCombine(seed, id), p_left, {left, right}};
   return id;
 }
 
 uint32_t GatherTree::Representative(uint32_t node, uint32_t salt) const {
-  // Per level, the high bits of (node key ⊕ salt key) times an odd constant:
-  // both keys are already mixed, and the product's high bits depend on all
-  // of theirs.
-  uint64_t key = Mix64(salt);
-  for (;;) {
-    const DescentStep& d = descent_[node];
-    if (d.p_left < 0) return d.child[0];
-    float u = float(((d.key ^ key) * 0xbf58476d1ce4e5b9ull) >> 40) * 0x1p-24f;
-    node = d.child[u >= d.p_left];
+  const GatherNode& n = nodes_[node];
+  // The high bits of (node key ⊕ salt key) times an odd constant: both keys
+  // are already mixed, and the product's high bits depend on all of theirs.
+  float u = float(((key_[node] ^ Mix64(salt)) * 0xbf58476d1ce4e5b9ull) >> 40) * 0x1p-24f;
+  float lo = cdf_[n.first], hi = cdf_[n.first + n.count];
+  if (!(hi > lo)) return order_[n.first + std::min(n.count - 1, uint32_t(u * float(n.count)))];
+  // The last position whose running sum is ≤ the target: its own interval
+  // holds the target, and has width (strength) > 0.
+  float target = lo + u * (hi - lo);
+  uint32_t at = n.first, len = n.count;
+  while (len > 1) {
+    uint32_t half = len / 2;
+    at = cdf_[at + half] <= target ? at + half : at;
+    len -= half;
   }
+  return order_[at];
 }
 
 }  // namespace bdlc

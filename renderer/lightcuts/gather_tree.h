@@ -79,30 +79,21 @@ class GatherTree {
   uint32_t root() const { return 0; }
 
   // A representative VPS of `node` for pairing with the light cluster
-  // `salt`: a descent choosing children in proportion to their strength with
-  // a hash of (pixel seed, node, salt). One fixed representative per gather
-  // cluster would make its error the same for every light cluster it meets,
-  // and many small errors of one sign add up; per-pair representatives make
-  // them independent. For one salt, a child's representative equals its
-  // parent's whenever the parent's descent passes through it.
+  // `salt`: drawn in proportion to strength with a hash of (pixel seed,
+  // node, salt). One fixed representative per gather cluster would make its
+  // error the same for every light cluster it meets, and many small errors
+  // of one sign add up; per-pair representatives make them independent.
   uint32_t Representative(uint32_t node, uint32_t salt) const;
 
  private:
   uint32_t Build(const std::vector<Vps>& vps, uint32_t first, uint32_t count, uint64_t seed);
   void BuildMaps(const std::vector<Vps>& vps);
 
-  // What a representative descent reads, 24 bytes per node: the node's key
-  // (a hash of pixel seed and node), the probability of descending left
-  // (the children's strength; < 0 at a leaf) and the children (a leaf: its
-  // VPS twice), so that a level is a load, a multiply and a conditional move.
-  struct DescentStep {
-    uint64_t key;
-    float p_left;
-    uint32_t child[2];
-  };
-
   std::vector<GatherNode> nodes_;
-  std::vector<DescentStep> descent_;
+  std::vector<uint64_t> key_;  // per node: HashCombine(pixel seed, node)
+  // Luminance of strength summed in tree order: a node's VPSs are a range,
+  // so a draw ∝ strength is one hash and a binary search of ≤ log2(n) steps.
+  std::vector<float> cdf_;
   std::vector<uint32_t> order_;
   std::vector<uint32_t> position_;  // inverse of order_
   std::vector<uint32_t> glossy_;

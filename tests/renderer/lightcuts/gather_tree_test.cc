@@ -1,6 +1,6 @@
 // The gather tree: every VPS in one leaf, boxes and strengths consistent,
-// representatives drawn in proportion to strength, and a child's
-// representative equal to its parent's when the descent passes through it.
+// representatives drawn among a node's members in proportion to strength,
+// and the child holding a given member found.
 #include <gtest/gtest.h>
 
 #include "renderer/lightcuts/gather_tree.h"
@@ -64,14 +64,41 @@ TEST(GatherTree, RepresentativesAreDrawnInProportionToStrength) {
     chi2 += (count[i] - e) * (count[i] - e) / e;
   }
   EXPECT_GT(test::ChiSquarePValue(chi2, int(vps.size()) - 1), 1e-3) << "chi2 " << chi2;
-  // The descent from the root passes through one child, whose
-  // representative for the same salt is the root's.
-  const GatherNode& root = tree.nodes()[tree.root()];
-  for (uint32_t salt = 0; salt < 500; ++salt) {
-    uint32_t rep = tree.Representative(tree.root(), salt);
-    int holding = 0;
-    for (uint32_t child : {root.left, root.right}) holding += tree.Representative(child, salt) == rep;
-    EXPECT_EQ(holding, 1) << salt;
+  // Every node draws among its own members only, and in proportion there too.
+  for (uint32_t g = 0; g < tree.nodes().size(); ++g) {
+    const GatherNode& n = tree.nodes()[g];
+    std::vector<double> node_count(vps.size(), 0);
+    for (uint32_t salt = 0; salt < 6000; ++salt) {
+      uint32_t rep = tree.Representative(g, salt);
+      uint32_t k = 0;
+      while (k < n.count && tree.order()[n.first + k] != rep) ++k;
+      ASSERT_LT(k, n.count) << "node " << g << " drew VPS " << rep << ", not a member";
+      node_count[rep]++;
+    }
+    if (n.count < 2) continue;
+    double node_total = 0, node_chi2 = 0;
+    for (uint32_t k = 0; k < n.count; ++k) node_total += vps[tree.order()[n.first + k]].S.Luminance();
+    for (uint32_t k = 0; k < n.count; ++k) {
+      uint32_t v = tree.order()[n.first + k];
+      double e = 6000 * vps[v].S.Luminance() / node_total;
+      node_chi2 += (node_count[v] - e) * (node_count[v] - e) / e;
+    }
+    EXPECT_GT(test::ChiSquarePValue(node_chi2, int(n.count) - 1), 1e-4) << "node " << g;
+  }
+}
+
+TEST(GatherTree, ChildHoldingFindsTheChildWithTheVps) {
+  Diffuse diffuse(MakeConstant(Color(0.5f)));
+  std::vector<Vps> vps = LineOfVps(&diffuse, 23);
+  GatherTree tree(vps, 4);
+  const auto& nodes = tree.nodes();
+  for (uint32_t g = 0; g < nodes.size(); ++g) {
+    if (nodes[g].leaf) continue;
+    for (uint32_t k = nodes[g].first; k < nodes[g].first + nodes[g].count; ++k) {
+      uint32_t v = tree.order()[k];
+      const GatherNode& c = nodes[tree.ChildHolding(g, v)];
+      EXPECT_TRUE(k >= c.first && k < c.first + c.count) << "node " << g << " VPS " << v;
+    }
   }
 }
 

@@ -8,7 +8,7 @@
 
 namespace bdlc {
 
-GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) : seed_(seed) {
+GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) {
   order_.resize(vps.size());
   for (uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
   lobe_.resize(vps.size());
@@ -24,17 +24,16 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) : seed_(seed)
     if (std::isfinite(b->cosine) && std::isfinite(b->peak) && b->rate >= 0) lobe_[i] = b;
   }
   nodes_.reserve(2 * vps.size());
-
   if (vps.empty()) return;
-  Build(vps, 0, uint32_t(vps.size()), seed);
-  // A node's glossy members are contiguous in the tree order: index them by
-  // the count of glossy members before each position.
+  Build(vps, 0, uint32_t(vps.size()));
   key_.resize(nodes_.size());
   for (uint32_t i = 0; i < nodes_.size(); ++i) key_[i] = HashCombine(seed, i);
   cdf_.assign(order_.size() + 1, 0.f);
   for (size_t k = 0; k < order_.size(); ++k) cdf_[k + 1] = cdf_[k] + vps[order_[k]].S.Luminance();
   position_.resize(order_.size());
   for (uint32_t k = 0; k < order_.size(); ++k) position_[order_[k]] = k;
+  // A node's glossy members are contiguous in the tree order: index them by
+  // the count of glossy members before each position.
   std::vector<uint32_t> before(order_.size() + 1, 0);
   for (size_t k = 0; k < order_.size(); ++k) {
     bool glossy = !lobe_[order_[k]];
@@ -82,8 +81,7 @@ void GatherTree::BuildMaps(const std::vector<Vps>& vps) {
   }
 }
 
-uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t count,
-                           uint64_t seed) {
+uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t count) {
   uint32_t id = uint32_t(nodes_.size());
   nodes_.emplace_back();
   if (count == 1) {
@@ -114,8 +112,8 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
                      float ka = vps[a].hit.p[axis], kc = vps[c].hit.p[axis];
                      return ka < kc || (ka == kc && a < c);
                    });
-  uint32_t left = Build(vps, first, mid, seed);
-  uint32_t right = Build(vps, first + mid, count - mid, seed);
+  uint32_t left = Build(vps, first, mid);
+  uint32_t right = Build(vps, first + mid, count - mid);
   GatherNode& n = nodes_[id];
   const GatherNode& l = nodes_[left];
   const GatherNode& r = nodes_[right];
@@ -137,10 +135,6 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
     else
       n.lobes[s] = a.peak > 0 ? a : b;
   }
-  float a = l.S.Luminance(), c = r.S.Luminance();
-  float p_left = a + c > 0 ? a / (a + c) : 0.5f;
-  float u = float(Mix64(HashCombine(seed, id)) >> 40) * 0x1p-24f;
-  n.rep = u < p_left ? l.rep : r.rep;
   return id;
 }
 

@@ -33,7 +33,7 @@ struct GatherNode {
   uint32_t map = kNoMap;
   static constexpr uint32_t kNoMap = 0xffffffffu;
   uint32_t left = 0, right = 0;
-  uint32_t rep = 0;   // representative VPS (∝ strength); leaves: their VPS
+  uint32_t rep = 0;   // leaves: their VPS
   uint32_t first = 0, count = 0;  // the VPSs below: order[first, first + count)
   uint8_t leaf = 0;
 };
@@ -86,7 +86,7 @@ class GatherTree {
   uint32_t Representative(uint32_t node, uint32_t salt) const;
 
  private:
-  uint32_t Build(const std::vector<Vps>& vps, uint32_t first, uint32_t count, uint64_t seed);
+  uint32_t Build(const std::vector<Vps>& vps, uint32_t first, uint32_t count);
   void BuildMaps(const std::vector<Vps>& vps);
 
   std::vector<GatherNode> nodes_;
@@ -100,7 +100,6 @@ class GatherTree {
   std::vector<CubeMapBound> maps_;
   // Per VPS, during the build: its lobe bound in M units (world axis), if any.
   std::vector<std::optional<LobeBound>> lobe_;
-  uint64_t seed_ = 0;
 };
 
 }  // namespace bdlc

@@ -24,28 +24,11 @@
 namespace bdlc {
 namespace {
 
-const Scene& Builtin() {
-  static std::unique_ptr<Scene> scene = [] {
-    auto s = MakeBuiltinScene();
-    s->Finalize();
-    return s;
-  }();
-  return *scene;
-}
+const Scene& Builtin() { return test::BuiltinScene(); }
 
 // The built-in scene with its camera at 64×64: what the solve benchmarks
 // render (the whole view, not a corner of the 512×512 one).
-const Scene& Builtin64() {
-  static std::unique_ptr<Scene> scene = [] {
-    auto s = MakeBuiltinScene();
-    CameraParams cp = s->camera().params();
-    cp.width = cp.height = 64;
-    s->SetCamera(cp);
-    s->Finalize();
-    return s;
-  }();
-  return *scene;
-}
+const Scene& Builtin64() { return test::BuiltinScene(64); }
 
 // Camera rays through random pixel positions: Embree closest-hit rate.
 void BM_PrimaryRays(benchmark::State& state) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <mutex>
 
 #include <fmt/format.h>
 
@@ -37,6 +39,23 @@ Image RenderPt(const Scene& scene, const PathTracerSettings& settings, int threa
   PathTracer pt(scene, settings);
   return RenderImage(pt, scene.camera().width(), scene.camera().height(), tile_size, threads,
                      nullptr);
+}
+
+const Scene& BuiltinScene(int size) {
+  static std::mutex mutex;
+  static std::map<int, std::unique_ptr<Scene>> scenes;
+  std::lock_guard<std::mutex> lock(mutex);
+  std::unique_ptr<Scene>& scene = scenes[size];
+  if (!scene) {
+    scene = MakeBuiltinScene();
+    if (size > 0) {
+      CameraParams cp = scene->camera().params();
+      cp.width = cp.height = size;
+      scene->SetCamera(cp);
+    }
+    scene->Finalize();
+  }
+  return *scene;
 }
 
 std::string SharedScenes() {

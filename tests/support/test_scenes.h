@@ -21,6 +21,10 @@ std::unique_ptr<Scene> LoadXml(const std::string& xml, const SceneLoadOptions& o
 Image RenderPt(const Scene& scene, const PathTracerSettings& settings, int threads = 0,
                int tile_size = 16);
 
+// The built-in scene, finalised once per process and size: `size` > 0 sets
+// its camera to size × size pixels (0: as built).
+const Scene& BuiltinScene(int size = 0);
+
 // Directory of the public scenes, or "" when ../shared/scenes is missing.
 std::string SharedScenes();
 

@@ -9,18 +9,12 @@
 #include "renderer/vpl/vpl_pass.h"
 #include "renderer/scene/loader/scene_loader.h"
 #include "tests/support/chi_square.h"
+#include "tests/support/test_scenes.h"
 
 namespace bdlc {
 namespace {
 
-const Scene& Builtin() {
-  static std::unique_ptr<Scene> scene = [] {
-    auto s = MakeBuiltinScene();
-    s->Finalize();
-    return s;
-  }();
-  return *scene;
-}
+const Scene& Builtin() { return test::BuiltinScene(); }
 
 VplSet BuiltinVpls(uint64_t n) { return TraceVpls(Builtin(), {.target_vpls = n, .seed = 7}); }
 

@@ -165,18 +165,18 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
   EXPECT_GE(lobed[int(LobeShape::kRational)], 3);
 }
 
-TEST(Lightcuts, MultidimensionalCutsMatchExhaustiveSumAsMeasured) {
-  // One cut per pixel over (gather × light). Measured at 24², 3000 VPLs,
-  // 4 eye paths: 67 % of pixels within 2 %, median 1.3 %, 99 % within 7.0 %
-  // (per-VPS cuts: 94 %, 0.7 %, 3.2 %, with 2.6× the pairs); at 16² and 64
-  // eye paths: 68 % within 2 %, median 1.3 %, 99 % within 8.6 %, with 18×
-  // fewer pairs than per-VPS cuts (99.6 % within 2 %). Each pair's bound is
-  // below 2 % of the pixel, but one cut sums ~10^3 pair errors where per-VPS
-  // cuts average 64 independent cuts.
+// One multidimensional cut per pixel against the exhaustive sum, at 24²,
+// 3000 VPLs, 4 eye paths: the fraction of pixels within 2 %, the median and
+// 99th-percentile relative errors (recorded as test properties).
+struct CutAccuracy {
+  double within = 0, median = 0, p99 = 0, energy = 0;
+  uint64_t pairs = 0, cuts = 0;
+};
+CutAccuracy MultidimensionalAgainstExhaustive(float error) {
   Fixture f = Builtin(24, 3000, 1);
   VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .c_clamp = 50.f, .c_d = 1};
   VplExhaustive exact(*f.scene, f.vpls, r);
-  VplLightcutSettings ls{.render = r, .error = 0.02f, .max_cut = 20000};
+  VplLightcutSettings ls{.render = r, .error = error, .max_cut = 20000};
   ls.multidimensional = true;
   VplLightcuts cuts(*f.scene, f.vpls, f.tree, ls);
   Image a = RenderImage(exact, 24, 24, 8, 0, nullptr);
@@ -185,16 +185,46 @@ TEST(Lightcuts, MultidimensionalCutsMatchExhaustiveSumAsMeasured) {
   for (size_t i = 0; i < a.pixels.size(); ++i)
     rel.push_back(std::abs(a.pixels[i].Max() - b.pixels[i].Max()) / std::max(a.pixels[i].Max(), 1e-6f));
   std::sort(rel.begin(), rel.end());
-  double within = double(std::count_if(rel.begin(), rel.end(), [](float x) { return x <= 0.02f; })) / rel.size();
-  RecordProperty("fraction_within_error", std::to_string(within));
-  RecordProperty("relative_error_median", std::to_string(rel[rel.size() / 2]));
-  RecordProperty("relative_error_p99", std::to_string(rel[rel.size() * 99 / 100]));
-  RecordProperty("pairs", std::to_string(cuts.pairs()));
-  EXPECT_GE(within, 0.65);
-  EXPECT_LE(rel[rel.size() * 99 / 100], 0.10);
-  EXPECT_NEAR(CompareImages(b, a).energy_ratio, 1.0, 0.02);
-  EXPECT_LE(cuts.cuts(), 24u * 24u) << "at most one cut per pixel";
-  EXPECT_GT(cuts.cuts(), 24u * 20u);
+  CutAccuracy c;
+  c.within = double(std::count_if(rel.begin(), rel.end(), [](float x) { return x <= 0.02f; })) / rel.size();
+  c.median = rel[rel.size() / 2];
+  c.p99 = rel[rel.size() * 99 / 100];
+  c.energy = CompareImages(b, a).energy_ratio;
+  c.pairs = cuts.pairs();
+  c.cuts = cuts.cuts();
+  ::testing::Test::RecordProperty("fraction_within_error", std::to_string(c.within));
+  ::testing::Test::RecordProperty("relative_error_median", std::to_string(c.median));
+  ::testing::Test::RecordProperty("relative_error_p99", std::to_string(c.p99));
+  ::testing::Test::RecordProperty("pairs", std::to_string(c.pairs));
+  return c;
+}
+
+TEST(Lightcuts, MultidimensionalCutsMatchExhaustiveSumAsMeasured) {
+  // Measured: 70 % of pixels within 2 %, median 1.3 %, 99 % within 7.4 %
+  // (per-VPS cuts: 94 %, 0.7 %, 3.2 %, with 2.6× the pairs); at 16² and 64
+  // eye paths: 72 % within 2 %, median 1.1 %, 99 % within 7.9 %, with 18×
+  // fewer pairs than per-VPS cuts (99.6 % within 2 %). Each pair's bound is
+  // below 2 % of the pixel, but one cut sums ~10^3 pair errors where per-VPS
+  // cuts average 64 independent cuts.
+  CutAccuracy c = MultidimensionalAgainstExhaustive(0.02f);
+  EXPECT_GE(c.within, 0.65);
+  EXPECT_LE(c.p99, 0.10);
+  EXPECT_NEAR(c.energy, 1.0, 0.02);
+  EXPECT_LE(c.cuts, 24u * 24u) << "at most one cut per pixel";
+  EXPECT_GT(c.cuts, 24u * 20u);
+}
+
+TEST(Lightcuts, MultidimensionalCutsAtAQuarterOfTheErrorMatchForNearlyAllPixels) {
+  // A pixel's error is a sum of pair errors: a pair threshold of 0.5 %
+  // keeps nearly all pixels within 2 %. Measured: 95.7 % within 2 %, median
+  // 0.5 %, 99 % within 2.8 %, with 2.3× the pairs at 2 % (per-VPS cuts at
+  // 2 %: 93.6 % with 2.6×); at 1 %: 85.8 %, 1.5×. At 16² and 64 eye paths:
+  // 91.8 % within 2 %, 99 % within 3.1 %, with 2.0× the pairs at 2 % (per-VPS
+  // cuts: 99.6 % with 18×).
+  CutAccuracy c = MultidimensionalAgainstExhaustive(0.005f);
+  EXPECT_GE(c.within, 0.93);
+  EXPECT_LE(c.p99, 0.04);
+  EXPECT_NEAR(c.energy, 1.0, 0.01);
 }
 
 TEST(Lightcuts, MatchExhaustiveSumWithinTheErrorForNearlyAllPixels) {

@@ -32,17 +32,17 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) {
   for (size_t k = 0; k < order_.size(); ++k) cdf_[k + 1] = cdf_[k] + vps[order_[k]].S.Luminance();
   position_.resize(order_.size());
   for (uint32_t k = 0; k < order_.size(); ++k) position_[order_[k]] = k;
-  // A node's glossy members are contiguous in the tree order: index them by
-  // the count of glossy members before each position.
+  // A node's lobeless members are contiguous in the tree order: index them
+  // by the count of lobeless members before each position.
   std::vector<uint32_t> before(order_.size() + 1, 0);
   for (size_t k = 0; k < order_.size(); ++k) {
-    bool glossy = !lobe_[order_[k]];
-    before[k + 1] = before[k] + glossy;
-    if (glossy) glossy_.push_back(order_[k]);
+    bool lobeless = !lobe_[order_[k]];
+    before[k + 1] = before[k] + lobeless;
+    if (lobeless) lobeless_.push_back(order_[k]);
   }
   for (GatherNode& n : nodes_) {
-    n.glossy_first = before[n.first];
-    n.glossy_count = before[n.first + n.count] - before[n.first];
+    n.lobeless_first = before[n.first];
+    n.lobeless_count = before[n.first + n.count] - before[n.first];
   }
   std::vector<std::optional<LobeBound>>().swap(lobe_);
   BuildMaps(vps);
@@ -61,20 +61,20 @@ void GatherTree::BuildMaps(const std::vector<Vps>& vps) {
     return CubeMapBound::Build(
         [&](const Cone& c) {
           float m = 0;
-          for (uint32_t k = n.glossy_first; k < n.glossy_first + n.glossy_count; ++k)
-            m = std::max(m, MaxMaterialOverCone(vps[glossy_[k]], c));
+          for (uint32_t k = n.lobeless_first; k < n.lobeless_first + n.lobeless_count; ++k)
+            m = std::max(m, MaxMaterialOverCone(vps[lobeless_[k]], c));
           return m;
         },
         kMapCells);
   };
   for (size_t i = nodes_.size(); i-- > 0;) {
     GatherNode& n = nodes_[i];
-    if (n.leaf || n.glossy_count < kMapMembers) continue;
+    if (n.leaf || n.lobeless_count < kMapMembers) continue;
     CubeMapBound map;
     for (uint32_t child : {n.left, n.right}) {
       const GatherNode& c = nodes_[child];
       if (c.map != GatherNode::kNoMap) map = CubeMapBound::Max(map, maps_[c.map], kMapCells);
-      else if (c.glossy_count > 0) map = CubeMapBound::Max(map, members_map(c), kMapCells);
+      else if (c.lobeless_count > 0) map = CubeMapBound::Max(map, members_map(c), kMapCells);
     }
     nodes_[i].map = uint32_t(maps_.size());
     maps_.push_back(std::move(map));

@@ -20,8 +20,9 @@ struct GatherNode {
   // (Bsdf::BoundingLobe) contribute m_cos · max(0, cos(ψ, n)) for a normal n
   // in `normals` plus, per lobe shape, peak · LobeFalloff(shape, rate,
   // tan²(δ/2)), δ the angle from ψ to an axis in that shape's cone (O(1) per
-  // bound, exact for Lambertian); the others are bounded one by one:
-  // GatherTree::glossy()[glossy_first, glossy_first + glossy_count),
+  // bound, exact for Lambertian); the others ("lobeless": transmitting
+  // lobes) are bounded one by one:
+  // GatherTree::lobeless()[lobeless_first, lobeless_first + lobeless_count),
   // or, for clusters of many, by a cube map: GatherTree::maps()[map].
   Cone normals;
   float m_cos = 0;    // 0: no cosine lobe
@@ -29,7 +30,7 @@ struct GatherNode {
     Cone axes;
     float peak = 0, rate = 0;  // peak 0: no member has a lobe of this shape
   } lobes[kLobeShapes];
-  uint32_t glossy_first = 0, glossy_count = 0;
+  uint32_t lobeless_first = 0, lobeless_count = 0;
   uint32_t map = kNoMap;
   static constexpr uint32_t kNoMap = 0xffffffffu;
   uint32_t left = 0, right = 0;
@@ -56,7 +57,7 @@ inline float MaxLobeMaterialOverCone(const GatherNode& g, const Cone& c) {
 
 class GatherTree {
  public:
-  // Clusters of at least this many glossy VPSs bound them by a cube map of
+  // Clusters of at least this many lobeless VPSs bound them by a cube map of
   // at most kMapCells cells (one bound costs a map lookup instead of one
   // BSDF bound per member).
   static constexpr uint32_t kMapMembers = 16;
@@ -74,7 +75,7 @@ class GatherTree {
     return position_[vps] < left.first + left.count ? nodes_[node].left : nodes_[node].right;
   }
   // The VPSs without a lobe bound, in tree order.
-  const std::vector<uint32_t>& glossy() const { return glossy_; }
+  const std::vector<uint32_t>& lobeless() const { return lobeless_; }
   const std::vector<CubeMapBound>& maps() const { return maps_; }
   uint32_t root() const { return 0; }
 
@@ -96,7 +97,7 @@ class GatherTree {
   std::vector<float> cdf_;
   std::vector<uint32_t> order_;
   std::vector<uint32_t> position_;  // inverse of order_
-  std::vector<uint32_t> glossy_;
+  std::vector<uint32_t> lobeless_;
   std::vector<CubeMapBound> maps_;
   // Per VPS, during the build: its lobe bound in M units (world axis), if any.
   std::vector<std::optional<LobeBound>> lobe_;

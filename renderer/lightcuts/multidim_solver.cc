@@ -55,7 +55,7 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
     t_hat = 1 / BoxBoxDistance2(G.lo, G.hi, L.lo, L.hi);
   }
   // The clamp often binds (near or overlapping boxes): the costly terms —
-  // cube maps and glossy members — only when they can change the bound.
+  // cube maps and lobeless members — only when they can change the bound.
   float clamped = G.S.Max() * L.I.Max() * s.c_clamp;
   auto binds = [&](float m, float d) { return m > 0 && d > 0 && m * t_hat * d >= s.c_clamp; };
   Cone toward = c.Reversed();
@@ -68,9 +68,9 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   if (G.map != GatherNode::kNoMap) {
     m_hat = std::max(m_hat, gather.maps()[G.map].MaxOver(c));
   } else {
-    const auto& glossy = gather.glossy();
-    for (uint32_t k = G.glossy_first; k < G.glossy_first + G.glossy_count; ++k) {
-      m_hat = std::max(m_hat, MaxMaterialOverCone(vps[glossy[k]], c));
+    const auto& lobeless = gather.lobeless();
+    for (uint32_t k = G.lobeless_first; k < G.lobeless_first + G.lobeless_count; ++k) {
+      m_hat = std::max(m_hat, MaxMaterialOverCone(vps[lobeless[k]], c));
       if (!(m_hat < kInfinity)) break;
     }
   }

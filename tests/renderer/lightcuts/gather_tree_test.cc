@@ -45,7 +45,7 @@ TEST(GatherTree, NodesCoverTheirVpsWithSummedStrength) {
     if (n.leaf) seen[n.rep]++;
     // Lambertian members: the cosine-lobe constant ρ/π over α.
     EXPECT_NEAR(n.m_cos, 0.5f * kInvPi / 0.5f, 1e-6f);
-    EXPECT_EQ(n.glossy_count, 0u);
+    EXPECT_EQ(n.lobeless_count, 0u);
   }
   for (int c : seen) EXPECT_EQ(c, 1);
 }

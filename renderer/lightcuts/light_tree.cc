@@ -13,7 +13,6 @@
 namespace bdlc {
 namespace {
 
-
 // The probability of descending into the left child, from intensities.
 float LeftProbability(const LightNode& l, const LightNode& r) {
   float a = l.I.Luminance(), b = r.I.Luminance();
@@ -21,9 +20,7 @@ float LeftProbability(const LightNode& l, const LightNode& r) {
   return a / (a + b);
 }
 
-
 bool Oriented(VplKind k) { return k == VplKind::kSurface || k == VplKind::kCosine; }
-
 
 }  // namespace
 

@@ -51,13 +51,23 @@ inline float AngleBetween(const Vec3& a, const Vec3& b) {
   return std::atan2(Length(Cross(a, b)), Dot(a, b));
 }
 
-// Maximum of cos(angle to the unit `d`) over the cone, clamped to ≥ 0:
-// cos(θ − h) = cos θ cos h + sin θ sin h outside the cone.
-inline float MaxCosTo(const Cone& c, const Vec3& d) {
+// The cosine and sine of θ − h, the angle from the unit `d` to the cone
+// (θ from d to the axis, h the half angle), without trigonometry; false
+// when d is inside the cone (the angle is 0). The sine is negative beyond π.
+inline bool GapToCone(const Cone& c, const Vec3& d, float* cos_gap, float* sin_gap) {
   float cos_t = Dot(c.axis, d);
-  if (cos_t >= c.cos_half) return 1;
+  if (cos_t >= c.cos_half) return false;
   float sin_t = Length(Cross(c.axis, d));
-  return std::clamp(cos_t * c.cos_half + sin_t * c.sin_half, 0.f, 1.f);
+  *cos_gap = cos_t * c.cos_half + sin_t * c.sin_half;
+  *sin_gap = sin_t * c.cos_half - cos_t * c.sin_half;
+  return true;
+}
+
+// Maximum of cos(angle to the unit `d`) over the cone, clamped to ≥ 0.
+inline float MaxCosTo(const Cone& c, const Vec3& d) {
+  float cos_m, sin_m;
+  if (!GapToCone(c, d, &cos_m, &sin_m)) return 1;
+  return std::clamp(cos_m, 0.f, 1.f);
 }
 
 // The range [lo, hi] of cos(ω, d) over the directions ω of the cone.
@@ -70,12 +80,9 @@ inline void CosRangeTo(const Cone& c, const Vec3& d, float* lo, float* hi) {
 
 // The smallest angle between direction `d` and any direction of the cone.
 inline float MinAngleTo(const Cone& c, const Vec3& d) {
-  float cos_t = Dot(c.axis, d);
-  if (cos_t >= c.cos_half) return 0;
-  float sin_t = Length(Cross(c.axis, d));
-  // sin and cos of θ − h, with θ > h.
-  return std::max(0.f, std::atan2(sin_t * c.cos_half - cos_t * c.sin_half,
-                                  cos_t * c.cos_half + sin_t * c.sin_half));
+  float cos_m, sin_m;
+  if (!GapToCone(c, d, &cos_m, &sin_m)) return 0;
+  return std::max(0.f, std::atan2(sin_m, cos_m));
 }
 
 // A cone containing both (near the smallest one).
@@ -128,11 +135,8 @@ inline bool HalfVectorCone(const Vec3& wo, const Cone& c, Cone* h, float* cos_d_
 
 // tan² of the smallest angle between `d` and the cone; infinity from π/2 on.
 inline float MinAngleTan2(const Cone& c, const Vec3& d) {
-  float cos_t = Dot(c.axis, d);
-  if (cos_t >= c.cos_half) return 0;
-  float sin_t = Length(Cross(c.axis, d));
-  float cos_m = cos_t * c.cos_half + sin_t * c.sin_half;  // cos and sin of θ − h
-  float sin_m = sin_t * c.cos_half - cos_t * c.sin_half;
+  float cos_m, sin_m;
+  if (!GapToCone(c, d, &cos_m, &sin_m)) return 0;
   if (!(cos_m > 0)) return kInfinity;
   return std::max(0.f, sin_m) * std::max(0.f, sin_m) / (cos_m * cos_m);
 }
@@ -141,13 +145,10 @@ inline float MinAngleTan2(const Cone& c, const Vec3& d) {
 // sine and cosine of δ (precise for the tiny angles of sharp lobes); δ is
 // capped at π/2 (the value 1), which only loosens a decreasing bound.
 inline float MinAngleHalfTan2(const Cone& c, const Vec3& d) {
-  float cos_t = Dot(c.axis, d);
-  if (cos_t >= c.cos_half) return 0;
-  float sin_t = Length(Cross(c.axis, d));
-  float cos_m = cos_t * c.cos_half + sin_t * c.sin_half;  // cos and sin of θ − h
-  float sin_m = std::max(0.f, sin_t * c.cos_half - cos_t * c.sin_half);
+  float cos_m, sin_m;
+  if (!GapToCone(c, d, &cos_m, &sin_m)) return 0;
   if (!(cos_m > 0)) return 1;
-  return std::min(1.f, Sqr(sin_m / (1 + cos_m)));
+  return std::min(1.f, Sqr(std::max(0.f, sin_m) / (1 + cos_m)));
 }
 
 // How a glossy lobe's bound falls off with t = tan²(δ/2), δ the angle from

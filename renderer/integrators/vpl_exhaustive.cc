@@ -19,13 +19,7 @@ Color VplExhaustive::ShadeVps(const Vps& vps, RenderCounters* counters) const {
     PairTerms t = EvaluatePair(scene_, vps, vpl);
     ++pairs;
     if (!t.valid) continue;
-    Color mtd = t.M * t.D * t.T;
-    // Eq. 4 with w^E = w^μ = 1 (eye paths of length 1).
-    float w = 1;
-    float m = mtd.Max(), d = t.D.Max();
-    if (m > 0) w = std::min(w, s_.c_clamp / m);
-    if (d > 0) w = std::min(w, s_.c_d / d);
-    Color c = mtd * vpl.I * w;
+    Color c = t.M * t.D * t.T * vpl.I * StandardVplWeight(t, vpl, s_.c_clamp, s_.c_d);
     if (c.IsBlack()) continue;
     ++counters->shadow_rays;
     if (scene_.Occluded(t.shadow)) continue;

@@ -262,10 +262,11 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, BuildItem* items, uint32
 
 void LightTree::SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const {
   switch (v.kind) {
-    case VplKind::kCosine:  // D = cos θ / π about n
+    // Emitter VPLs keep their whole D: the weight applies no C_D to them.
+    case VplKind::kCosine:  // D = cos θ / α about n
       node->cone = Cone{v.n, 1, 0};
       node->oriented = 1;
-      node->d_cos = std::min(kInvPi, c_d_);
+      node->d_cos = 1.0001f / v.alpha_d;
       break;
     case VplKind::kSurface: {
       node->cone = Cone{v.ng, 1, 0};
@@ -283,10 +284,8 @@ void LightTree::SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const 
     }
     case VplKind::kIsotropic:
     case VplKind::kSpot:  // falloff ≤ 1
-      node->d_omni = std::min(kInv4Pi, c_d_);
-      break;
     case VplKind::kInfinite:
-      node->d_omni = 1;
+      node->d_omni = 1.0001f / v.alpha_d;
       break;
   }
 }

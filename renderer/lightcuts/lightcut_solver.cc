@@ -27,10 +27,7 @@ Color PairValue(const Scene& scene, const Vps& vps, const Vpl& vpl, float c_clam
   PairTerms t = EvaluatePair(scene, vps, vpl);
   if (!t.valid) return {};
   Color mtd = t.M * t.D * t.T;
-  float w = 1;
-  float m = mtd.Max(), d = t.D.Max();
-  if (m > 0) w = std::min(w, c_clamp / m);
-  if (d > 0) w = std::min(w, c_d / d);
+  float w = StandardVplWeight(t, vpl, c_clamp, c_d);
   if (!(w > 0)) return {};
   ++stats->shadow_rays;
   if (scene.Occluded(t.shadow)) return {};

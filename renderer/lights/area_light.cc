@@ -84,6 +84,7 @@ EmissionSample AreaLight::SampleLe(Vec2 u_pos, Vec2 u_dir) const {
   // Le cos / (pdf_pos · cos/π): the cosine cancels.
   e.weight = radiance_ * (kPi * area_);
   e.vpl_intensity = e.weight;
+  e.vpl_alpha_d = kPi;
   e.pattern = EmitterPattern::kCosine;
   e.valid = true;
   return e;

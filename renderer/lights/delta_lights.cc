@@ -31,7 +31,14 @@ SpotLight::SpotLight(Vec3 position, Frame frame, Color intensity, float cutoff_d
       cutoff_(cutoff_deg * kPi / 180),
       beam_(std::min(beam_deg, cutoff_deg) * kPi / 180),
       cos_cutoff_(std::cos(cutoff_)),
-      cos_beam_(std::cos(beam_)) {}
+      cos_beam_(std::cos(beam_)) {
+  // ∫ falloff dω = 2π ∫ falloff(θ) sin θ dθ: 2π(1 − cos θc) with no transition
+  // ring, else 2π(1 − (sin θc − sin θb) / (θc − θb)) (the linear ramp in θ
+  // integrated by parts).
+  falloff_integral_ = cutoff_ - beam_ > 1e-6f
+                          ? 2 * kPi * (1 - (std::sin(cutoff_) - std::sin(beam_)) / (cutoff_ - beam_))
+                          : 2 * kPi * (1 - cos_cutoff_);
+}
 
 float SpotLight::Falloff(const Vec3& local) const {
   float c = local.z;
@@ -63,6 +70,7 @@ EmissionSample PointLight::SampleLe(Vec2, Vec2 u_dir) const {
   e.d = SquareToUniformSphere(u_dir);
   e.weight = I_ * (4 * kPi);  // I / (1/4π)
   e.vpl_intensity = e.weight;
+  e.vpl_alpha_d = 4 * kPi;
   e.pattern = EmitterPattern::kIsotropic;
   e.valid = true;
   return e;
@@ -77,16 +85,16 @@ EmissionSample SpotLight::SampleLe(Vec2, Vec2 u_dir) const {
   e.n = frame_.n;
   e.d = frame_.ToWorld(local);
   e.weight = I_ * (falloff / UniformConePdf(cos_cutoff_));
-  e.vpl_intensity = I_ * (4 * kPi);  // with D = falloff / 4π
+  // The flux of the whole beam, with D = falloff / ∫ falloff: the path's own
+  // weight varies with the falloff, which D already carries.
+  e.vpl_intensity = I_ * falloff_integral_;
+  e.vpl_alpha_d = falloff_integral_;
   e.pattern = EmitterPattern::kSpot;
   e.valid = true;
   return e;
 }
 
-Color SpotLight::Power() const {
-  // Solid angle of the full beam plus half of the transition ring.
-  return I_ * (2 * kPi * (1 - 0.5f * (cos_cutoff_ + cos_beam_)));
-}
+Color SpotLight::Power() const { return I_ * falloff_integral_; }
 
 // Parallel light enters through a disk of the scene's bounding radius,
 // perpendicular to it, one radius before the scene's centre.
@@ -98,7 +106,8 @@ EmissionSample DirectionalLight::SampleLe(Vec2 u_pos, Vec2) const {
   e.n = -d_;
   e.d = d_;
   e.weight = E_ * (kPi * radius_ * radius_);
-  e.vpl_intensity = E_;
+  e.vpl_intensity = e.weight;
+  e.vpl_alpha_d = kPi * radius_ * radius_;
   e.pattern = EmitterPattern::kInfinite;
   e.valid = true;
   return e;

@@ -27,13 +27,15 @@ class SpotLight final : public Light {
   Color Power() const override;
   EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
   float Falloff(const Vec3& local_dir) const;
+  // ∫ Falloff dω over the sphere [sr].
+  float FalloffIntegral() const { return falloff_integral_; }
   const Frame& frame() const { return frame_; }
 
  private:
   Vec3 p_;
   Frame frame_;
   Color I_;
-  float cutoff_, beam_, cos_cutoff_, cos_beam_;
+  float cutoff_, beam_, cos_cutoff_, cos_beam_, falloff_integral_;
 };
 
 // Parallel light travelling along `direction`, irradiance on a surface

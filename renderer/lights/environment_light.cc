@@ -33,7 +33,8 @@ EmissionSample InfiniteEmission(const Vec3& toward_light, Color radiance, float 
   e.n = toward_light;
   e.d = -toward_light;
   e.weight = radiance * (kPi * radius * radius / pdf_dir);
-  e.vpl_intensity = radiance / pdf_dir;
+  e.vpl_intensity = e.weight;
+  e.vpl_alpha_d = kPi * radius * radius;
   e.pattern = EmitterPattern::kInfinite;
   e.valid = true;
   return e;

@@ -14,13 +14,19 @@
 
 namespace bdlc {
 
-// How a VPL placed on a light itself spreads its intensity over directions
-// (the directionality D of Walter et al. 2012, normalised to integrate to 1).
+// How a VPL placed on a light itself spreads its intensity over directions:
+// D = pattern(ω) / α, α the pattern's integral over the sphere, so that D
+// integrates to 1 (the directionality of Walter et al. 2012, eq. 18) and
+// the VPL's intensity is the flux its path carries — the same units for
+// every light, so that VPL intensities are nearly equal and C_clamp, which
+// divides by their average, means the same in every scene.
 enum class EmitterPattern : uint8_t {
-  kCosine,     // diffuse area emitter: D = max(0, cos θ) / π about the normal
-  kIsotropic,  // point light: D = 1 / 4π
-  kSpot,       // spot light: D = falloff(θ) / 4π about the axis
-  kInfinite,   // directional or environment light: a VPL at infinity, no distance term
+  kCosine,     // diffuse area emitter: pattern max(0, cos θ) about the normal, α = π
+  kIsotropic,  // point light: pattern 1, α = 4π
+  kSpot,       // spot light: pattern falloff(θ) about the axis, α = ∫ falloff dω
+  kInfinite,   // directional or environment light: a VPL at infinity, no distance
+               // term; pattern 1 along its one direction, α = the area of the disk
+               // its paths enter through, so that D · I is the irradiance it delivers
 };
 
 // The start of a light path (pass 1 of VPL rendering).
@@ -32,9 +38,11 @@ struct EmissionSample {
   // Flux carried by the path: Le cos / (pdf_pos pdf_dir), before dividing by
   // the light-selection probability and the number of paths.
   Color weight;
-  // Intensity of the VPL at the light itself (so that its pattern D has unit
-  // integral); for infinite lights the radiance / pdf of its direction.
+  // The VPL at the light itself: its intensity (the flux of the path, but
+  // for the spot's falloff, which D carries) and α, the normalisation of its
+  // directionality D = pattern / α (see EmitterPattern).
   Color vpl_intensity;
+  float vpl_alpha_d = 1;
   EmitterPattern pattern = EmitterPattern::kCosine;
   bool valid = false;
 };

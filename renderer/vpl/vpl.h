@@ -18,10 +18,11 @@ namespace bdlc {
 
 enum class VplKind : uint8_t {
   kSurface,    // scattering vertex: D from its BSDF and the direction light came from
-  kCosine,     // on a diffuse area emitter: D = max(0, cos θ) / π
-  kIsotropic,  // point light: D = 1 / 4π
-  kSpot,       // spot light `index`: D = falloff / 4π
-  kInfinite,   // directional or environment light: direction `n`, no distance term
+  kCosine,     // on a diffuse area emitter: D = max(0, cos θ) / α (α = π)
+  kIsotropic,  // point light: D = 1 / α (α = 4π)
+  kSpot,       // spot light `index`: D = falloff / α (α = ∫ falloff dω)
+  kInfinite,   // directional or environment light: direction `n`, no distance term,
+               // D = 1 / α (α: the area its paths enter through; D · I = irradiance)
 };
 
 struct Vpl {
@@ -34,7 +35,8 @@ struct Vpl {
   Color I;       // intensity
   Vec2 uv;       // kSurface: texture coordinates
   uint32_t index = 0;  // kSurface: shape (for its BSDF); kSpot: light
-  float alpha_d = 1;   // kSurface: the normalisation of D (an albedo)
+  float alpha_d = 1;   // the normalisation of D: an albedo (kSurface), the
+                       // emitter pattern's integral (see EmitterPattern)
   VplKind kind = VplKind::kSurface;
 };
 

@@ -39,6 +39,7 @@ void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
   emitter.n = e.n;
   emitter.ng = e.n;
   emitter.I = e.vpl_intensity / pmf;
+  emitter.alpha_d = e.vpl_alpha_d;
   if (emitter.kind == VplKind::kSpot) {
     for (uint32_t i = 0; i < scene.lights().size(); ++i)
       if (scene.lights()[i].get() == light) emitter.index = i;

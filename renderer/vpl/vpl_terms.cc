@@ -10,15 +10,15 @@ namespace bdlc {
 Color VplDirectionality(const Scene& scene, const Vpl& v, const Vec3& w) {
   switch (v.kind) {
     case VplKind::kCosine:
-      return Color(std::max(0.f, Dot(v.n, w)) * kInvPi);
+      return Color(std::max(0.f, Dot(v.n, w)) / v.alpha_d);
     case VplKind::kIsotropic:
-      return Color(kInv4Pi);
+      return Color(1 / v.alpha_d);
     case VplKind::kSpot: {
       const auto* spot = static_cast<const SpotLight*>(scene.lights()[v.index].get());
-      return Color(spot->Falloff(spot->frame().ToLocal(w)) * kInv4Pi);
+      return Color(spot->Falloff(spot->frame().ToLocal(w)) / v.alpha_d);
     }
     case VplKind::kInfinite:
-      return Color(1.f);
+      return Color(1 / v.alpha_d);
     case VplKind::kSurface:
       break;
   }

@@ -2,6 +2,8 @@
 // sensor point, transit T, directionality D and intensity I of the VPL.
 #pragma once
 
+#include <algorithm>
+
 #include "renderer/scene/scene.h"
 #include "renderer/vpl/vpl.h"
 
@@ -28,6 +30,18 @@ struct PairTerms {
 // give valid = false, and d² is floored relative to the scene's size only
 // through clamping, by the caller.
 PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl);
+
+// The weight of standard VPL rendering, eq. 4 of Walter et al. 2012 with
+// w^E = w^μ = 1: min(w^C, w^D). w^D applies to scattering VPLs only: no
+// later technique takes what it removes, and on an emitter it would remove
+// direct light for good (ALGORITHM.md §4, our choice).
+inline float StandardVplWeight(const PairTerms& t, const Vpl& vpl, float c_clamp, float c_d) {
+  float w = 1;
+  float mtd = (t.M * t.D).Max() * t.T, d = t.D.Max();
+  if (mtd > 0) w = std::min(w, c_clamp / mtd);
+  if (d > 0 && vpl.kind == VplKind::kSurface) w = std::min(w, c_d / d);
+  return w;
+}
 
 // D of a VPL toward unit direction `w` (from the VPL outward).
 Color VplDirectionality(const Scene& scene, const Vpl& vpl, const Vec3& w);

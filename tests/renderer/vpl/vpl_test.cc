@@ -62,6 +62,77 @@ TEST(VplPass, IntensitiesAreNearlyEqualOnDiffuseSurfaces) {
   EXPECT_GT(first, 0);
 }
 
+// ∫ D dω over the sphere, by the midpoint rule in (θ, φ) about +z: fine in
+// θ, where a narrow beam's edge is.
+double DirectionalityIntegral(const Scene& scene, const Vpl& v) {
+  constexpr int kTheta = 40000, kPhi = 16;
+  double sum = 0;
+  for (int i = 0; i < kTheta; ++i) {
+    double theta = (i + 0.5) * kPi / kTheta;
+    float z = float(std::cos(theta)), r = float(std::sin(theta));
+    for (int j = 0; j < kPhi; ++j) {
+      float phi = (j + 0.5f) * 2 * kPi / kPhi;
+      sum += VplDirectionality(scene, v, Vec3(r * std::cos(phi), r * std::sin(phi), z)).g * r;
+    }
+  }
+  return sum * (kPi / kTheta) * (2 * kPi / kPhi);
+}
+
+// Each kind of light alone; paths of one vertex, so every VPL sits on it.
+struct EmitterCase {
+  const char* name;
+  const char* xml;
+  VplKind kind;
+};
+
+class EmitterVplTest : public ::testing::TestWithParam<EmitterCase> {};
+
+TEST_P(EmitterVplTest, CarriesThePathsFluxWithADirectionalityOfUnitIntegral) {
+  // Equal intensity (ALGORITHM.md §3): a VPL on a light holds the flux of
+  // its path, whatever the light, and D integrates to 1 (for a light at
+  // infinity D · I is the irradiance it delivers: D = 1 / the entry area).
+  // A spot whose D were normalised by 4π instead of its beam would hold
+  // 4π / ∫ falloff times the flux and make C_clamp, which divides by the
+  // mean intensity, that much too strict.
+  auto scene = test::LoadXml(test::SceneXml(
+      std::string(GetParam().xml) + R"(<shape type="sphere"><float name="radius" value="2"/>
+        <bsdf type="diffuse"/></shape>)", 4, 4, R"(<lookat origin="0,0,5" target="0,0,0" up="0,1,0"/>)", 40));
+  VplSet set = TraceVpls(*scene, {.target_vpls = 2000, .seed = 2, .max_depth = 2});
+  ASSERT_GT(set.vpls.size(), 0u);
+  double power = scene->lights()[0]->Power().g;
+  for (const Vpl& v : set.vpls) {
+    ASSERT_EQ(v.kind, GetParam().kind);
+    EXPECT_NEAR(v.I.g * double(set.paths), power, 1e-4 * power);
+  }
+  if (GetParam().kind != VplKind::kInfinite) {
+    EXPECT_NEAR(DirectionalityIntegral(*scene, set.vpls[0]), 1.0, 2e-3);
+  } else {
+    float r = 0.5f * Length(scene->bounds().Diagonal());
+    EXPECT_NEAR(VplDirectionality(*scene, set.vpls[0], Vec3(0, 0, 1)).g * kPi * r * r, 1.0, 1e-5);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Lights, EmitterVplTest,
+    ::testing::Values(
+        EmitterCase{"Point", R"(<emitter type="point"><point name="position" x="0" y="0" z="3"/>
+          <rgb name="intensity" value="5"/></emitter>)", VplKind::kIsotropic},
+        EmitterCase{"SpotWithRamp", R"(<emitter type="spot"><float name="cutoff_angle" value="30"/>
+          <float name="beam_width" value="20"/><rgb name="intensity" value="5"/>
+          <transform name="to_world"><lookat origin="0,0,3" target="0,0,0" up="0,1,0"/></transform></emitter>)",
+                     VplKind::kSpot},
+        EmitterCase{"NarrowSpot", R"(<emitter type="spot"><float name="cutoff_angle" value="8"/>
+          <float name="beam_width" value="8"/><rgb name="intensity" value="5"/>
+          <transform name="to_world"><lookat origin="0,0,3" target="0,0,0" up="0,1,0"/></transform></emitter>)",
+                     VplKind::kSpot},
+        EmitterCase{"Area", R"(<shape type="rectangle"><transform name="to_world"><translate z="3"/></transform>
+          <emitter type="area"><rgb name="radiance" value="2"/></emitter></shape>)", VplKind::kCosine},
+        EmitterCase{"Directional", R"(<emitter type="directional"><vector name="direction" x="0" y="0" z="-1"/>
+          <rgb name="irradiance" value="3"/></emitter>)", VplKind::kInfinite},
+        EmitterCase{"Constant", R"(<emitter type="constant"><rgb name="radiance" value="0.5"/></emitter>)",
+                    VplKind::kInfinite}),
+    [](const auto& info) { return std::string(info.param.name); });
+
 TEST(VplExhaustive, ClosedSphereOracleIsOne) {
   // Inside a diffuse sphere every pair has M T D = 1/(4π²): the estimate is
   // 1/2 (direct, exact) + 1/2 · K/2, K the mean number of surface VPLs per
@@ -105,6 +176,26 @@ TEST(VplExhaustive, DirectLightFromEmitterVplsMatchesPathTracing) {
   ImageMetrics m = CompareImages(a, b);
   EXPECT_NEAR(m.energy_ratio, 1.0, 0.02);
   EXPECT_LT(m.rel_mse, 0.01);
+}
+
+TEST(VplExhaustive, NarrowSpotKeepsItsDirectLightUnderTheDiffuseVplConstraint) {
+  // An 8° spot has D = 1 / ∫ falloff ≈ 16 > C_D = 1. w^D applies to
+  // scattering VPLs only: on the emitter it would remove direct light that
+  // no other technique takes, so C_D = 1 must give the unconstrained image.
+  auto scene = test::LoadXml(test::SceneXml(R"(
+    <emitter type="spot"><float name="cutoff_angle" value="8"/><float name="beam_width" value="6"/>
+      <rgb name="intensity" value="50"/>
+      <transform name="to_world"><lookat origin="0,0,3" target="0,0,0" up="0,1,0"/></transform></emitter>
+    <shape type="rectangle"><transform name="to_world"><scale value="2"/></transform>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>)",
+                                            16, 16, R"(<lookat origin="0,0,4" target="0,0,0" up="0,1,0"/>)",
+                                            12));
+  VplSet set = TraceVpls(*scene, {.target_vpls = 500, .seed = 4, .max_depth = 2});
+  VplExhaustive vpl(*scene, set,
+                    {.eye_paths = 4, .seed = 1, .max_depth = 2, .c_clamp = kInfinity, .c_d = 1});
+  Image a = RenderImage(vpl, 16, 16, 8, 0, nullptr);
+  Image b = test::RenderPt(*scene, {.spp = 64, .max_depth = 2, .rr_depth = 5, .seed = 3});
+  EXPECT_NEAR(CompareImages(a, b).energy_ratio, 1.0, 0.02);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "coordinator/render_command.h"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -98,9 +99,14 @@ int RunRender(const RenderCommandOptions& o) {
     frame = PrepareVplFrame(*scene, {.vpls = settings.vpls, .seed = seed, .max_depth = max_depth,
                                      .c_d = settings.c_d, .clamp = settings.clamp,
                                      .adaptation = settings.adaptation});
-    spdlog::info("vpl: {} VPLs from {} light paths in {:.2f} s, tree {:.2f} s, L_a {:.4g}, C_clamp {:.4g}",
+    spdlog::info("vpl: {} VPLs from {} light paths in {:.2f} s, tree {:.2f} s, L_a {:.4g} ({}), "
+                 "C_clamp {:.4g} ({})",
                  frame->vpls.vpls.size(), frame->vpls.paths, frame->vpls.seconds,
-                 frame->tree_seconds, frame->adaptation, frame->c_clamp);
+                 frame->tree_seconds, frame->adaptation, frame->adaptation_source, frame->c_clamp,
+                 frame->clamp_source);
+    if (frame->clamp_source == "unlit")
+      spdlog::warn("the pre-pass found no reflected light to adapt to: not clamping "
+                   "(set adaptation=L or clamp=C to choose)");
     VplLightcutSettings ls;
     ls.render = {.eye_paths = settings.eye_paths, .seed = seed, .max_depth = max_depth,
                  .c_clamp = frame->c_clamp, .c_d = settings.c_d};
@@ -168,6 +174,14 @@ int RunRender(const RenderCommandOptions& o) {
           {"pixel_pass", stats.seconds},
           {"broadcast", 0.0}}},
         {"vpls", frame ? frame->vpls.vpls.size() : 0},
+        {"clamp", frame ? nlohmann::json{{"adaptation_luminance", frame->adaptation},
+                                         {"adaptation_source", frame->adaptation_source},
+                                         {"c_clamp", std::isinf(frame->c_clamp)
+                                                         ? nlohmann::json("off")
+                                                         : nlohmann::json(frame->c_clamp)},
+                                         {"c_clamp_source", frame->clamp_source},
+                                         {"i_avg", frame->vpls.i_avg}}
+                        : nlohmann::json(nullptr)},
         {"light_paths", frame ? frame->vpls.paths : 0},
         {"eye_paths_per_pixel", frame ? settings.eye_paths : pt.spp},
         {"vps_per_pixel", lightcuts ? double(lightcuts->sensor_points()) / pixels : 0.0},

@@ -33,6 +33,7 @@ add_library(bdlc_renderer
   scene/loader/ply_reader.cc
   scene/loader/serialized_reader.cc
   scene/loader/primitives.cc
+  image/adaptation.cc
   image/image_io.cc
   image/metrics.cc
   integrators/path_tracer.cc

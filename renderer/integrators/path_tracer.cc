@@ -31,6 +31,7 @@ Color PathTracer::RenderPixel(int x, int y, RenderCounters* counters) const {
 Color PathTracer::Li(Ray ray, Sampler& sampler, RenderCounters* counters) const {
   Color L(0.f), beta(1.f);
   bool specular = true;   // previous bounce was delta (or this is the camera ray)
+  bool all_delta = true;  // no non-delta vertex yet: emission found now is direct
   float bsdf_pdf = 0;     // solid-angle pdf of the previous BSDF sample
   float eta_scale = 1;    // undoes radiance scaling at refractions for roulette
   Vec3 prev_p;
@@ -40,7 +41,7 @@ Color PathTracer::Li(Ray ray, Sampler& sampler, RenderCounters* counters) const 
     if (!hit) {
       for (const Light* light : scene_.infinite_lights()) {
         Color Le = light->Background(ray.d);
-        if (Le.IsBlack()) continue;
+        if (Le.IsBlack() || (all_delta && !s_.direct_emission)) continue;
         float w = 1;
         if (!specular) {
           float light_pdf = scene_.LightPmf(light) * light->PdfBackground(ray.d);
@@ -53,7 +54,7 @@ Color PathTracer::Li(Ray ray, Sampler& sampler, RenderCounters* counters) const 
     Vec3 wo_world = -ray.d;
     if (hit->light) {
       Color Le = hit->light->Emitted(*hit, wo_world);
-      if (!Le.IsBlack()) {
+      if (!Le.IsBlack() && !(all_delta && !s_.direct_emission)) {
         float w = 1;
         if (!specular) {
           float light_pdf = scene_.LightPmf(hit->light) * hit->light->PdfLi(prev_p, *hit);
@@ -101,6 +102,7 @@ Color PathTracer::Li(Ray ray, Sampler& sampler, RenderCounters* counters) const 
     if (Dot(wi_world, hit->ng) * bs->wi.z <= 0) break;
     beta *= bs->weight;
     specular = bs->delta;
+    all_delta = all_delta && bs->delta;
     bsdf_pdf = bs->pdf;
     prev_p = hit->p;
     eta_scale *= bs->eta * bs->eta;

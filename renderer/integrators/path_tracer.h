@@ -17,6 +17,10 @@ struct PathTracerSettings {
   int max_depth = -1;  // Mitsuba semantics: vertices per path; -1 = unbounded
   int rr_depth = 5;    // first depth at which Russian roulette may stop a path
   uint64_t seed = 0;
+  // false: light that reaches the camera from an emitter through delta
+  // vertices only (an emitter seen directly or in a mirror) is left out, so
+  // only light reflected by a non-delta surface counts.
+  bool direct_emission = true;
 };
 
 class PathTracer final : public Integrator {

@@ -15,7 +15,14 @@
 //   error       float    0.02               vpl: lightcut error threshold (relative)
 //   max_cut     int      20000              vpl: maximum lightcut size
 //   clamp       float    auto               vpl: C_clamp; auto = L_a / (800 I_avg), off = none
-//   adaptation  float    auto               vpl: L_a, the adaptation luminance (auto: pre-pass)
+//   adaptation  float    auto               vpl: L_a, the adaptation luminance. auto: from a
+//                                           path-traced pre-pass (64×64 pixels, 16 spp) of
+//                                           the light surfaces reflect (emitters seen directly
+//                                           left out), 3×3-median filtered (no hot pixels),
+//                                           then the log-average weighted by luminance,
+//                                           exp(Σ L ln L / Σ L): the brightness where the
+//                                           image's light is, so unlit pixels do not drag it
+//                                           down (renderer/image/adaptation.h says why)
 //   c_d         float    1                  vpl: diffuse-VPL constant C_D (off = none)
 //   cut         string   pixel              vpl: pixel = one multidimensional cut per pixel
 //                                           over (gather tree × light tree); vps = one

@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "renderer/core/rng.h"
+#include "renderer/image/adaptation.h"
 #include "renderer/integrators/path_tracer.h"
 #include "renderer/vpl/vpl_pass.h"
 #include "renderer/vpl/vpl_terms.h"
@@ -19,29 +20,20 @@ double Since(std::chrono::steady_clock::time_point t) {
 }  // namespace
 
 float EstimateAdaptationLuminance(const Scene& scene, uint64_t seed, int max_depth) {
-  // 32×32 pixels spread over the image at 16 spp: enough samples that the
-  // log of a pixel is not dominated by its noise (log is concave: noisy
-  // pixels would pull the average down).
-  constexpr int kGrid = 32;
+  // 64×64 pixels spread over the image at 16 spp: fine enough that a lit
+  // patch covers more than one 3×3 median window, and cheap (~0.1 s).
+  constexpr int kGrid = 64;
   PathTracer pt(scene, {.spp = 16, .max_depth = max_depth, .rr_depth = 3,
-                        .seed = HashCombine(seed, kPrepassDomain)});
+                        .seed = HashCombine(seed, kPrepassDomain), .direct_emission = false});
   int w = scene.camera().width(), h = scene.camera().height();
-  std::vector<double> lum(kGrid * kGrid);
+  std::vector<float> lum(kGrid * kGrid);
   tbb::parallel_for(0, kGrid * kGrid, [&](int i) {
     RenderCounters c;
     int x = std::min(w - 1, int((i % kGrid + 0.5) * w / kGrid));
     int y = std::min(h - 1, int((i / kGrid + 0.5) * h / kGrid));
-    lum[i] = std::max(0.0, double(pt.RenderPixel(x, y, &c).Luminance()));
+    lum[i] = pt.RenderPixel(x, y, &c).Luminance();
   });
-  double mean = 0;
-  for (double v : lum) mean += v;  // fixed order: deterministic
-  mean /= lum.size();
-  if (!(mean > 0)) return 0;
-  // Log-average (Reinhard et al. 2002), offset relative to the mean so that
-  // black pixels count as very dark at any scene scale.
-  double delta = 1e-3 * mean, sum = 0;
-  for (double v : lum) sum += std::log(delta + v);
-  return float(std::exp(sum / lum.size()));
+  return AdaptationLuminance(lum, kGrid, kGrid);
 }
 
 LightTree BuildLightTree(const Scene& scene, const VplSet& vpls, float c_d, uint32_t map_members) {
@@ -60,11 +52,21 @@ VplFrame PrepareVplFrame(const Scene& scene, const VplFrameSettings& s) {
   f.tree.ReorderVpls(&f.vpls.vpls);
   f.tree_seconds = Since(t0);
   auto t1 = std::chrono::steady_clock::now();
+  f.adaptation_source = s.adaptation ? "given" : "auto";
   f.adaptation = s.adaptation ? *s.adaptation : EstimateAdaptationLuminance(scene, s.seed, s.max_depth);
   f.prepass_seconds = s.adaptation ? 0 : Since(t1);
-  // Eq. 6 of Walter et al. 2012: no single VPL adds more than about L_a/800.
-  f.c_clamp = s.clamp ? *s.clamp
-                      : (f.vpls.i_avg > 0 ? float(f.adaptation / (800 * f.vpls.i_avg)) : kInfinity);
+  if (s.clamp) {
+    f.c_clamp = *s.clamp;
+    f.clamp_source = std::isinf(*s.clamp) ? "off" : "given";
+  } else if (f.adaptation > 0 && f.vpls.i_avg > 0) {
+    // Eq. 6 of Walter et al. 2012: no single VPL adds more than about L_a/800.
+    f.c_clamp = float(f.adaptation / (800 * f.vpls.i_avg));
+    f.clamp_source = "auto";
+  } else {
+    // Nothing to adapt to: a clamp of 0 would remove all light.
+    f.c_clamp = kInfinity;
+    f.clamp_source = "unlit";
+  }
   return f;
 }
 

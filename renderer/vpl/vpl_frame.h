@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "renderer/lightcuts/light_tree.h"
 #include "renderer/scene/scene.h"
@@ -25,6 +26,10 @@ struct VplFrame {
   LightTree tree;
   float adaptation = 0;  // L_a
   float c_clamp = 0;
+  // Where each came from: "auto" (estimated), "given" (a setting), or for
+  // the clamp "off" (given as infinity) and "unlit" (auto, but the pre-pass
+  // found no reflected light to adapt to: no clamping).
+  std::string adaptation_source, clamp_source;
   double tree_seconds = 0, prepass_seconds = 0;
 };
 
@@ -35,8 +40,9 @@ VplFrame PrepareVplFrame(const Scene& scene, const VplFrameSettings& settings);
 LightTree BuildLightTree(const Scene& scene, const VplSet& vpls, float c_d,
                          uint32_t map_members = LightTree::kMapMembers);
 
-// L_a: the log-average luminance of a cheap path-traced pre-pass on a 32×32
-// grid of the image's pixels (16 spp): the brightness of a mid-grey surface.
+// L_a (see renderer/image/adaptation.h) from a cheap path-traced pre-pass of
+// the light reflected by surfaces — emitters seen directly or through
+// mirrors and glass left out — on a 64×64 grid of the image's pixels.
 float EstimateAdaptationLuminance(const Scene& scene, uint64_t seed, int max_depth);
 
 }  // namespace bdlc

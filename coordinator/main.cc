@@ -48,7 +48,13 @@ int main(int argc, char** argv) {
   compare->add_option("reference", reference, "reference image")->required();
   compare->add_flag("--json", json, "print machine-readable JSON");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 prints help (exit 0) or the error; every usage error is exit 2,
+    // whatever CLI11's own code for it.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   auto logger = spdlog::stderr_color_mt("bdlc");
   spdlog::set_default_logger(logger);
   spdlog::set_level(spdlog::level::from_str(log_level));
@@ -58,15 +64,15 @@ int main(int argc, char** argv) {
     if (*render) {
       for (const std::string& d : defines) {
         size_t eq = d.find('=');
-        if (eq == std::string::npos || eq == 0) {
-          spdlog::error("-D {}: expected name=value", d);
-          return 2;
-        }
+        if (eq == std::string::npos || eq == 0) throw bdlc::UsageError("-D " + d, "expected name=value");
         r.defines[d.substr(0, eq)] = d.substr(eq + 1);
       }
       return bdlc::RunRender(r);
     }
     if (*compare) return bdlc::RunCompare(image, reference, json);
+  } catch (const bdlc::UsageError& e) {
+    std::fprintf(stderr, "bdlc: usage error: %s\n", e.what());
+    return 2;
   } catch (const bdlc::InputError& e) {
     std::fprintf(stderr, "bdlc: error: %s\n", e.what());
     return 1;

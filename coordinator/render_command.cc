@@ -26,27 +26,37 @@ namespace {
 RenderSettings ResolveSettings(const RenderCommandOptions& o) {
   RenderSettings s;
   for (const std::string& c : o.configs) s.LoadYaml(c);
+  // What the command line sets is a usage error when wrong (exit 2); what
+  // a config file sets is bad input (exit 1, with its file and line).
+  auto flag = [&](const std::string& key, const std::string& value, const std::string& where) {
+    try {
+      s.Set(key, value, where);
+    } catch (const UsageError&) {
+      throw;
+    } catch (const InputError& e) {
+      throw UsageError("", e.what());
+    }
+  };
   for (const std::string& kv : o.sets) {
     size_t eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
-      ThrowInputError("--set " + kv, "expected key=value");
-    s.Set(kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv);
+    if (eq == std::string::npos || eq == 0) throw UsageError("--set " + kv, "expected key=value");
+    flag(kv.substr(0, eq), kv.substr(eq + 1), "--set " + kv);
   }
-  if (o.method) s.Set("method", *o.method, "--method");
-  if (o.spp) s.Set("spp", std::to_string(*o.spp), "--spp");
-  if (o.threads) s.Set("threads", std::to_string(*o.threads), "--threads");
-  if (o.max_depth) s.Set("max_depth", std::to_string(*o.max_depth), "--max-depth");
+  if (o.method) flag("method", *o.method, "--method");
+  if (o.spp) flag("spp", std::to_string(*o.spp), "--spp");
+  if (o.threads) flag("threads", std::to_string(*o.threads), "--threads");
+  if (o.max_depth) flag("max_depth", std::to_string(*o.max_depth), "--max-depth");
   if (o.seed) s.seed = *o.seed;
-  if (o.vpls) s.Set("vpls", *o.vpls, "--vpls");
-  if (o.eye_paths) s.Set("eye_paths", *o.eye_paths, "--eye-paths");
-  if (o.error) s.Set("error", *o.error, "--error");
-  if (o.max_cut) s.Set("max_cut", *o.max_cut, "--max-cut");
+  if (o.vpls) flag("vpls", *o.vpls, "--vpls");
+  if (o.eye_paths) flag("eye_paths", *o.eye_paths, "--eye-paths");
+  if (o.error) flag("error", *o.error, "--error");
+  if (o.max_cut) flag("max_cut", *o.max_cut, "--max-cut");
   if (o.resolution) {
     const std::string& r = *o.resolution;
     size_t x = r.find('x');
-    if (x == std::string::npos) ThrowInputError("--res " + r, "expected WIDTHxHEIGHT, e.g. 512x512");
-    s.Set("width", r.substr(0, x), "--res " + r);
-    s.Set("height", r.substr(x + 1), "--res " + r);
+    if (x == std::string::npos) throw UsageError("--res " + r, "expected WIDTHxHEIGHT, e.g. 512x512");
+    flag("width", r.substr(0, x), "--res " + r);
+    flag("height", r.substr(x + 1), "--res " + r);
   }
   return s;
 }

@@ -20,6 +20,13 @@ class InputError : public std::runtime_error {
   std::string where_;
 };
 
+// A problem with the command line itself: an unknown or malformed flag, a
+// flag's value out of range (exit code 2, where InputError gives 1).
+class UsageError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 template <typename... Args>
 [[noreturn]] void ThrowInputError(std::string where, fmt::format_string<Args...> f,
                                   Args&&... args) {

@@ -122,26 +122,46 @@ TEST(Cli, EveryMalformedSceneOfTheCorpusExitsNonZeroNamingItsLine) {
   EXPECT_GE(checked, 30);
 }
 
-TEST(Cli, BadSettingsAreRejectedByName) {
+TEST(Cli, BadSettingsAreRejectedByNameWithTheirExitCode) {
+  // On the command line a bad setting is a usage error (2); in a config
+  // file it is bad input (1) and names the file and line.
   CommandResult r = Bdlc("render --set sppp=4 -o /dev/null");
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("unknown setting 'sppp'"), std::string::npos) << r.output;
   r = Bdlc("render --res 12 -o /dev/null");
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("WIDTHxHEIGHT"), std::string::npos) << r.output;
   fs::path d = TempDir();
   std::ofstream(d / "c.yaml") << "spp: 4\nmax_cuts: 20000\n";
   r = Bdlc("render -c " + (d / "c.yaml").string() + " -o /dev/null");
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("c.yaml:2"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("unknown setting 'max_cuts'"), std::string::npos) << r.output;
+  std::ofstream(d / "m.yaml") << "method: nope\n";
+  r = Bdlc("render -c " + (d / "m.yaml").string() + " -o /dev/null");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("m.yaml:1"), std::string::npos) << r.output;
   r = Bdlc("render --method vpl --error 1.5 -o /dev/null");
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("setting 'error'"), std::string::npos) << r.output;
   r = Bdlc("render --method bdlc -o /dev/null");
-  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("'bdlc' is not available"), std::string::npos) << r.output;
   fs::remove_all(d);
+}
+
+TEST(Cli, EveryUsageErrorExitsTwo) {
+  // README: 2 = usage. CLI11's own codes (105-114) must not leak out.
+  for (const char* args : {"render --method foo", "render --bogus-flag", "render --spp abc",
+                           "render -D novalue", "render --set noequals", "frobnicate", "",
+                           "compare only-one.exr", "render --log-level loud"}) {
+    CommandResult r = Bdlc(std::string(args) + " -o /dev/null");
+    EXPECT_EQ(r.exit_code, 2) << "bdlc " << args << ": " << r.output;
+    EXPECT_FALSE(r.output.empty()) << "bdlc " << args;
+  }
+  EXPECT_EQ(Bdlc("render --help").exit_code, 0);
+  EXPECT_EQ(Bdlc("--help").exit_code, 0);
+  EXPECT_EQ(Bdlc("render /nonexistent/scene.xml -o /dev/null").exit_code, 1);
 }
 
 TEST(Cli, CompareReportsMetricsAndRefusesSizeMismatch) {

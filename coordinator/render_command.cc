@@ -193,6 +193,7 @@ int RunRender(const RenderCommandOptions& o) {
                                          {"i_avg", frame->vpls.i_avg}}
                         : nlohmann::json(nullptr)},
         {"light_paths", frame ? frame->vpls.paths : 0},
+        {"light_vertices", frame ? frame->vpls.vertices : 0},
         {"eye_paths_per_pixel", frame ? settings.eye_paths : pt.spp},
         {"vps_per_pixel", lightcuts ? double(lightcuts->sensor_points()) / pixels : 0.0},
         {"cut_size",

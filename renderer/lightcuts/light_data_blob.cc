@@ -69,6 +69,7 @@ std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
   w.Put(uint64_t(set.vpls.size()));
   w.Put(uint64_t(tree.nodes().size()));
   w.Put(set.paths);
+  w.Put(set.vertices);
   w.Put(set.i_avg);
   w.Put(tree.finite_root());
   w.Put(tree.infinite_root());
@@ -113,6 +114,7 @@ void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree)
   if (nv > body / kVplBytes || nn > body / kNodeBytes || nv * kVplBytes + nn * kNodeBytes > body)
     ThrowInputError("light data", "claims {} VPLs and {} nodes, more than its {} bytes", nv, nn, body);
   set->paths = r.Get<uint64_t>();
+  set->vertices = r.Get<uint64_t>();
   set->i_avg = r.Get<double>();
   uint32_t finite_root = r.Get<uint32_t>(), infinite_root = r.Get<uint32_t>();
   set->vpls.resize(nv);

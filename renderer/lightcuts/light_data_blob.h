@@ -11,7 +11,7 @@
 
 namespace bdlc {
 
-constexpr uint32_t kLightDataVersion = 6;
+constexpr uint32_t kLightDataVersion = 7;
 
 std::string SerializeLightData(const VplSet& vpls, const LightTree& tree);
 // Throws InputError naming what is wrong (magic, version, size, checksum).

@@ -34,7 +34,7 @@ struct Vpl {
   PackedUnit wi;   // kSurface: unit direction toward where the light came from
   Color I;       // intensity
   Vec2 uv;       // kSurface: texture coordinates
-  uint32_t index = 0;  // kSurface: shape (for its BSDF); kSpot: light
+  uint32_t index = 0;  // kSurface: shape (for its BSDF); on a light: the light
   float alpha_d = 1;   // the normalisation of D: an albedo (kSurface), the
                        // emitter pattern's integral (see EmitterPattern)
   VplKind kind = VplKind::kSurface;
@@ -43,6 +43,9 @@ struct Vpl {
 struct VplSet {
   std::vector<Vpl> vpls;
   uint64_t paths = 0;     // light paths traced (intensities are divided by it)
+  // Light-path vertices made; more than the VPLs stored, which keep one VPL
+  // for all the coincident ones on a point, spot or directional light.
+  uint64_t vertices = 0;
   double i_avg = 0;       // mean luminance of the intensities (for C_clamp)
   double seconds = 0;     // time of the pass
   size_t bytes() const { return vpls.size() * sizeof(Vpl); }

@@ -40,10 +40,8 @@ void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
   emitter.ng = e.n;
   emitter.I = e.vpl_intensity / pmf;
   emitter.alpha_d = e.vpl_alpha_d;
-  if (emitter.kind == VplKind::kSpot) {
-    for (uint32_t i = 0; i < scene.lights().size(); ++i)
-      if (scene.lights()[i].get() == light) emitter.index = i;
-  }
+  for (uint32_t i = 0; i < scene.lights().size(); ++i)
+    if (scene.lights()[i].get() == light) emitter.index = i;
   out->push_back(emitter);
 
   // Light vertex j (the emitter is 0) lights camera paths of j + 2 segments.
@@ -96,6 +94,29 @@ void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
   }
 }
 
+// Every path from a point, spot or directional light starts with the same
+// VPL: one position (or direction), one pattern, equal intensity. N of them
+// contribute exactly what one with their summed intensity does — the weight
+// depends on M T D only, the same for all — so each such light keeps one.
+// Left apart, a spot's 10^5 coincident VPLs form clusters that no split can
+// shrink, and a cut refines through all of them wherever the beam is dark.
+// Sums run in path order: deterministic.
+void MergeDeltaEmitterVpls(const Scene& scene, std::vector<Vpl>* vpls) {
+  std::vector<int64_t> merged_at(scene.lights().size(), -1);
+  size_t out = 0;
+  for (size_t i = 0; i < vpls->size(); ++i) {
+    const Vpl& v = (*vpls)[i];
+    bool delta_emitter = v.kind != VplKind::kSurface && scene.lights()[v.index]->IsDelta();
+    if (delta_emitter && merged_at[v.index] >= 0) {
+      (*vpls)[size_t(merged_at[v.index])].I += v.I;
+      continue;
+    }
+    if (delta_emitter) merged_at[v.index] = int64_t(out);
+    (*vpls)[out++] = v;
+  }
+  vpls->resize(out);
+}
+
 }  // namespace
 
 std::vector<uint8_t> GlossyFlags(const Scene& scene, const VplSet& set) {
@@ -129,7 +150,10 @@ VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
     v.I *= inv;
     sum += v.I.Luminance();
   }
+  // The mean over light-path vertices, before merging (C_clamp's I_avg).
   set.i_avg = set.vpls.empty() ? 0 : sum / double(set.vpls.size());
+  set.vertices = set.vpls.size();
+  MergeDeltaEmitterVpls(scene, &set.vpls);
   set.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return set;
 }

@@ -99,10 +99,21 @@ TEST_P(EmitterVplTest, CarriesThePathsFluxWithADirectionalityOfUnitIntegral) {
         <bsdf type="diffuse"/></shape>)", 4, 4, R"(<lookat origin="0,0,5" target="0,0,0" up="0,1,0"/>)", 40));
   VplSet set = TraceVpls(*scene, {.target_vpls = 2000, .seed = 2, .max_depth = 2});
   ASSERT_GT(set.vpls.size(), 0u);
+  EXPECT_EQ(set.vertices, set.paths);
   double power = scene->lights()[0]->Power().g;
+  if (scene->lights()[0]->IsDelta()) {
+    // The coincident VPLs of a point, spot or sun are stored as one: the
+    // light's whole flux.
+    ASSERT_EQ(set.vpls.size(), 1u);
+    EXPECT_NEAR(set.vpls[0].I.g, power, 1e-4 * power);
+  } else {
+    EXPECT_EQ(set.vpls.size(), set.vertices);
+  }
   for (const Vpl& v : set.vpls) {
     ASSERT_EQ(v.kind, GetParam().kind);
-    EXPECT_NEAR(v.I.g * double(set.paths), power, 1e-4 * power);
+    if (!scene->lights()[0]->IsDelta()) {
+      EXPECT_NEAR(v.I.g * double(set.paths), power, 1e-4 * power);
+    }
   }
   if (GetParam().kind != VplKind::kInfinite) {
     EXPECT_NEAR(DirectionalityIntegral(*scene, set.vpls[0]), 1.0, 2e-3);
@@ -146,7 +157,7 @@ TEST(VplExhaustive, ClosedSphereOracleIsOne) {
     EXPECT_NEAR(c.r, 1.0, 4 * sigma + 1e-4);
     EXPECT_NEAR(c.g, c.r, 1e-5);
   }
-  EXPECT_GT(vpl.pairs_evaluated(), 16u * 30000u - 1);
+  EXPECT_EQ(vpl.pairs_evaluated(), 16u * set.vpls.size());  // every pair, once
 }
 
 std::unique_ptr<Scene> DiffuseBox() {

@@ -32,8 +32,12 @@ bdlc_test(corpus_replay_test SOURCES fuzz/corpus_replay_test.cc fuzz/scene_parse
 bdlc_test(image_test SOURCES renderer/image/image_test.cc)
 bdlc_test(adaptation_test SOURCES renderer/image/adaptation_test.cc)
 bdlc_test(robustness_test SOURCES renderer/geometry/robustness_test.cc)
-bdlc_test(cli_test SOURCES coordinator/cli_test.cc LIBS nlohmann_json::nlohmann_json)
+bdlc_test(cli_test SOURCES coordinator/cli_test.cc support/bdlc_process.cc
+          LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test bdlc)
+bdlc_test(hard_lighting_test SOURCES coordinator/hard_lighting_test.cc support/bdlc_process.cc
+          LIBS nlohmann_json::nlohmann_json LABELS slow)
+add_dependencies(hard_lighting_test bdlc)
 bdlc_test(wire_test SOURCES proto/wire_test.cc LIBS bdlc::proto)
 
 if(BDLC_BUILD_BENCHMARKS)

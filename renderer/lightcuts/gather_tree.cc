@@ -97,6 +97,7 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
       // The cosine lobe is on wo's side of the shading normal (LobeBound).
       Vec3 normal = v.hit.frame.n * (v.wo.z >= 0 ? 1.f : -1.f);
       n.normals = Cone{normal, 1, 0};
+      n.lobed = 1;
       n.m_cos = b->cosine;
       if (b->peak > 0) n.lobes[int(b->shape)] = {Cone{b->axis, 1, 0}, b->peak, b->rate};
     }
@@ -125,8 +126,9 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
   n.first = first;
   n.count = count;
   n.m_cos = std::max(l.m_cos, r.m_cos);
-  if (l.m_cos > 0 && r.m_cos > 0) n.normals = ConeUnion(l.normals, r.normals);
-  else n.normals = l.m_cos > 0 ? l.normals : r.normals;
+  n.lobed = l.lobed | r.lobed;
+  if (l.lobed && r.lobed) n.normals = ConeUnion(l.normals, r.normals);
+  else n.normals = l.lobed ? l.normals : r.normals;
   // Per shape: the widest axes, the highest peak, the slowest fall-off.
   for (int s = 0; s < kLobeShapes; ++s) {
     const GatherNode::Lobes &a = l.lobes[s], &b = r.lobes[s];

@@ -24,6 +24,8 @@ struct GatherNode {
   // lobes) are bounded one by one:
   // GatherTree::lobeless()[lobeless_first, lobeless_first + lobeless_count),
   // or, for clusters of many, by a cube map: GatherTree::maps()[map].
+  // The wo-side shading normals of every member with a lobe bound (all of
+  // them reflect only: M = 0 below their tangent planes).
   Cone normals;
   float m_cos = 0;    // 0: no cosine lobe
   struct Lobes {
@@ -37,6 +39,7 @@ struct GatherNode {
   uint32_t rep = 0;   // leaves: their VPS
   uint32_t first = 0, count = 0;  // the VPSs below: order[first, first + count)
   uint8_t leaf = 0;
+  uint8_t lobed = 0;  // some member has a lobe bound (`normals` is set)
 };
 
 // Upper bound of a VPS's M over the directions of a world-space cone.

@@ -30,6 +30,26 @@ struct Entry {
   bool operator<(const Entry& o) const { return bound < o.bound; }
 };
 
+// True when every point of box L lies on or behind the tangent plane of
+// every point of box G whose normal is in `normals`: max over n in the cone
+// and v in L − G of n·v ≤ 0, bounded by cos θ · max(a·v) + sin θ · max |v|
+// (a the cone's axis). Exact for a flat cluster (θ = 0): VPLs on the VPSs'
+// own wall or behind it, which the sphere-to-sphere direction cone cannot
+// tell apart from VPLs in front. The slack of 1e-5 of the boxes' extent
+// covers rounding in the hit points of a shared plane.
+bool BehindTangentPlanes(const Vec3& glo, const Vec3& ghi, const Cone& normals, const Vec3& llo,
+                         const Vec3& lhi) {
+  if (normals.IsSphere() || normals.cos_half <= 0) return false;
+  float max_dot = 0, max_len2 = 0;
+  for (int i = 0; i < 3; ++i) {
+    float lo = llo[i] - ghi[i], hi = lhi[i] - glo[i];  // v's range on this axis
+    max_dot += std::max(normals.axis[i] * lo, normals.axis[i] * hi);
+    max_len2 += std::max(lo * lo, hi * hi);
+  }
+  float max_len = std::sqrt(max_len2);
+  return normals.cos_half * max_dot + normals.sin_half * max_len <= 1e-5f * max_len;
+}
+
 }  // namespace
 
 float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint32_t g,
@@ -37,6 +57,10 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   const LightNode& L = lights.nodes()[l];
   const GatherNode& G = gather.nodes()[g];
   if (G.leaf && L.leaf) return 0;
+  // Members that only reflect see nothing of lights behind them.
+  if (G.lobed && G.lobeless_count == 0 && !L.infinite &&
+      BehindTangentPlanes(G.lo, G.hi, G.normals, L.lo, L.hi))
+    return 0;
   Cone c;
   float t_hat;
   if (L.infinite) {

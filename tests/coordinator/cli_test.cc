@@ -1,6 +1,4 @@
 // The `bdlc` executable as a user runs it: exit codes, messages, outputs.
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,32 +9,16 @@
 
 #include "renderer/image/image_io.h"
 #include "renderer/image/metrics.h"
+#include "tests/support/bdlc_process.h"
 
 namespace bdlc {
 namespace {
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
+using test::Bdlc;
+using test::CommandResult;
 
-CommandResult Bdlc(const std::string& args) {
-  std::string cmd = std::string(BDLC_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
-  int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-fs::path TempDir() {
-  fs::path d = fs::temp_directory_path() / ("bdlc_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path TempDir() { return test::TempDir("cli_test"); }
 
 TEST(Cli, RendersTheBuiltinSceneWithMetadataPngAndStats) {
   fs::path d = TempDir();

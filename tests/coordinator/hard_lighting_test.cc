@@ -1,0 +1,112 @@
+// The hard-lighting scenes (scenes/hard-lighting), CI-sized, through the
+// `bdlc` executable: `vpl` against the project's own `pt` on lighting that
+// real scenes have — a spot in a dark room, a point light by a wall, 225
+// point lights, a tiny bright area light, the sun through a window, a sky.
+//
+// Settings: 64², 2·10^5 VPLs, 16 eye paths, the paper's 2 % and max cut,
+// seeds fixed. The reference is `pt` at 1024 spp, rendered here with two
+// seeds: their energies agree to ≤ 1 % on every scene (asserted; the spot's
+// small patch is the noisiest, 0.7 %), so the windows below are the VPL
+// estimate's own.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "renderer/image/image_io.h"
+#include "renderer/image/metrics.h"
+#include "tests/support/bdlc_process.h"
+
+namespace bdlc {
+namespace {
+namespace fs = std::filesystem;
+
+struct Case {
+  const char* scene;
+  // |energy / pt − 1| allowed without clamping: the VPL estimate's noise at
+  // these settings (about 3σ over seeds; see the closing note of issue 8).
+  double unclamped_window;
+  // The most energy the automatic clamp may remove at these settings (its
+  // designed bias; at the paper's 10^6 VPLs it is about a tenth of this).
+  double clamp_loss;
+  // Mean cut allowed, in units of the ceiling light's at the same settings.
+  double cut_ratio = 3;
+};
+
+std::string ScenePath(const char* name) {
+  return std::string(BDLC_SOURCE_DIR) + "/scenes/hard-lighting/" + name + ".xml";
+}
+
+struct Outcome {  // of one render, from its stats
+  double mean_luminance = 0;
+  double mean_cut = 0;
+  uint64_t at_max_cut = 0;
+  uint64_t nonfinite = 0;
+};
+
+Outcome Render(const std::string& scene, const std::string& args, const fs::path& dir) {
+  std::string exr = (dir / "out.exr").string(), stats = (dir / "stats.json").string();
+  test::CommandResult r = test::Bdlc("render " + scene + " --res 64x64 --log-level warn " + args +
+                                     " -o " + exr + " --stats " + stats);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(stats);
+  nlohmann::json j = nlohmann::json::parse(in);
+  return {j["mean_luminance"].get<double>(), j["cut_size"]["mean"].get<double>(),
+          j["cut_size"]["at_max_cut"].get<uint64_t>(), j["nonfinite_pixels"].get<uint64_t>()};
+}
+
+constexpr const char* kVpl = "--method vpl --vpls 200000 --eye-paths 16 --seed 3";
+
+class HardLighting : public ::testing::TestWithParam<Case> {};
+
+TEST_P(HardLighting, VplMatchesPathTracingUpToTheClampWithBoundedCuts) {
+  fs::path dir = test::TempDir(std::string("hard_lighting_") + GetParam().scene);
+  std::string scene = ScenePath(GetParam().scene);
+  Outcome pt1 = Render(scene, "--method pt --spp 1024 --seed 1", dir);
+  Outcome pt2 = Render(scene, "--method pt --spp 1024 --seed 2", dir);
+  ASSERT_GT(pt1.mean_luminance, 0);
+  ASSERT_NEAR(pt1.mean_luminance / pt2.mean_luminance, 1, 0.01) << "the reference is too noisy";
+  double reference = 0.5 * (pt1.mean_luminance + pt2.mean_luminance);
+
+  // Without the clamp VPL rendering is unbiased: each kind of light's VPLs
+  // (on the light, at infinity, merged or not) must carry its whole light.
+  Outcome off = Render(scene, std::string(kVpl) + " --set clamp=off", dir);
+  EXPECT_NEAR(off.mean_luminance / reference, 1, GetParam().unclamped_window);
+  EXPECT_EQ(off.nonfinite, 0u);
+
+  // The automatic clamp removes some light near the VPLs, never adds any.
+  Outcome clamped = Render(scene, kVpl, dir);
+  double ratio = clamped.mean_luminance / reference;
+  EXPECT_GE(ratio, 1 - GetParam().clamp_loss);
+  EXPECT_LE(ratio, off.mean_luminance / reference + 1e-3);
+  EXPECT_EQ(clamped.nonfinite, 0u);
+
+  // Work is bounded: within 3× (by default) the cut of the room with its
+  // usual ceiling light at the same settings, and no pixel stopped by max_cut.
+  Outcome baseline = Render(ScenePath("ceiling-light"), kVpl, dir);
+  EXPECT_LE(clamped.mean_cut, GetParam().cut_ratio * baseline.mean_cut);
+  EXPECT_EQ(clamped.at_max_cut, 0u);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, HardLighting,
+                         ::testing::Values(Case{"ceiling-light", 0.02, 0.03},
+                                           Case{"spot-dark-room", 0.08, 0.03},
+                                           Case{"point-near-wall", 0.03, 0.08},
+                                           Case{"many-points", 0.02, 0.12},
+                                           Case{"tiny-area", 0.02, 0.04},
+                                           // All but a small patch is lit indirectly
+                                           // in a closed room: 3.3× here, 2.9× at the
+                                           // paper's settings (issue 8's notes).
+                                           Case{"sun-window", 0.04, 0.06, 3.6},
+                                           Case{"env-only", 0.02, 0.04}),
+                         [](const auto& info) {
+                           std::string n = info.param.scene;
+                           for (char& c : n) if (c == '-') c = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace bdlc

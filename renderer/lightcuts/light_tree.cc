@@ -82,7 +82,7 @@ void LightTree::BuildMaps(const GlossyBound& bound, uint32_t map_members) {
   for (size_t i = n; i-- > 0;) {
     const LightNode& node = nodes_[i];
     if (node.leaf) {
-      count[i] = (*glossy_)[node.rep];
+      count[i] = (*glossy_)[node.rep] != 0;
       end[i] = uint32_t(i + 1);
     } else {
       count[i] = count[i + 1] + count[node.right];
@@ -218,7 +218,7 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, BuildItem* items, uint32
     node.rep = items[0].vpl;
     node.leaf = 1;
     node.infinite = infinite;
-    SetLeafBounds(&node, v, glossy_ && (*glossy_)[items[0].vpl]);
+    SetLeafBounds(&node, v, glossy_ ? (*glossy_)[items[0].vpl] : 0);
     return id;
   }
   // Split at the median of the widest key axis (the first of equals).
@@ -260,7 +260,7 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, BuildItem* items, uint32
   return id;
 }
 
-void LightTree::SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const {
+void LightTree::SetLeafBounds(LightNode* node, const Vpl& v, uint8_t glossy) const {
   switch (v.kind) {
     // Emitter VPLs keep their whole D: the weight applies no C_D to them.
     case VplKind::kCosine:  // D = cos θ / α about n
@@ -269,9 +269,17 @@ void LightTree::SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const 
       node->d_cos = 1.0001f / v.alpha_d;
       break;
     case VplKind::kSurface: {
-      node->cone = Cone{v.ng, 1, 0};
+      // The side light arrived on, which is the side it leaves from: a
+      // two-sided surface lit from behind sends it against its winding.
+      Vec3 ng = v.ng, wi = v.wi;
+      node->cone = Cone{Dot(wi, ng) >= 0 ? ng : -ng, 1, 0};
       node->oriented = 1;
-      if (glossy) {
+      if (glossy == 2) {
+        // Transmitting: light leaves on either side, capped at C_D (a cube
+        // map covers it in clusters of many, which drop d_hemi).
+        node->cone = Cone::Sphere();
+        node->d_hemi = c_d_;
+      } else if (glossy) {
         // Any lobe: the diffuse-VPL constraint caps min(D, C_D) at C_D.
         node->d_hemi = c_d_;
       } else {

@@ -115,7 +115,7 @@ class LightTree {
     uint32_t vpl;
   };
   uint32_t Build(const std::vector<Vpl>& vpls, BuildItem* items, uint32_t n, bool infinite);
-  void SetLeafBounds(LightNode* node, const Vpl& v, bool glossy) const;
+  void SetLeafBounds(LightNode* node, const Vpl& v, uint8_t glossy) const;
   void BuildMaps(const GlossyBound& bound, uint32_t map_members);
   uint32_t Descend(uint32_t node, uint32_t set) const;
   // Tabulates the representatives of the nodes above depth 0.7 log2(n), so the

@@ -125,7 +125,8 @@ std::vector<uint8_t> GlossyFlags(const Scene& scene, const VplSet& set) {
     const Vpl& v = set.vpls[i];
     if (v.kind != VplKind::kSurface) continue;
     uint32_t lobes = scene.shapes()[v.index].bsdf->lobes();
-    flags[i] = lobes != kDiffuseReflection;  // only a pure Lambertian has D ∝ cos
+    // Only a pure Lambertian has D ∝ cos.
+    flags[i] = (lobes & kGlossyTransmission) ? 2 : lobes != kDiffuseReflection;
   }
   return flags;
 }

@@ -24,8 +24,9 @@ struct VplPassSettings {
 
 VplSet TraceVpls(const Scene& scene, const VplPassSettings& settings);
 
-// Per VPL: 1 when its directionality is not a Lambertian cosine (a surface
-// VPL on a BSDF with glossy lobes), for the light tree's bounds.
+// Per VPL: 0 when its directionality is a Lambertian cosine, else (a
+// surface VPL on a BSDF with glossy lobes) 1, or 2 when the BSDF also
+// transmits (its light may leave on either side), for the light tree.
 std::vector<uint8_t> GlossyFlags(const Scene& scene, const VplSet& set);
 
 }  // namespace bdlc

@@ -118,6 +118,34 @@ TEST(ClusterBounds, NodeBoundCoversEveryMembersWeightedContribution) {
   EXPECT_GT(f.tree.maps().size(), 10u);
 }
 
+TEST(ClusterBounds, NodeBoundCoversVplsOnTheBackOfTwoSidedSurfaces) {
+  // A two-sided sheet lit from below: its VPLs face away from its winding
+  // normal, and light the floor under it. A cluster bound whose normal cone
+  // kept the winding normal would bound their light toward the floor by 0.
+  auto scene = test::LoadXml(test::SceneXml(R"(
+    <emitter type="point"><point name="position" x="0" y="0" z="-0.5"/>
+      <rgb name="intensity" value="10"/></emitter>
+    <shape type="rectangle"><bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="0.8"/></bsdf></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="3"/><translate z="-2"/></transform>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>)",
+                                            16, 16, R"(<lookat origin="0,0,-1.5" target="0,0,-2" up="0,1,0"/>)", 120));
+  VplSet vpls = TraceVpls(*scene, {.target_vpls = 400, .seed = 3, .max_depth = 3});
+  LightTree tree = BuildLightTree(*scene, vpls, 1, 4);
+  LightcutSettings s{.c_clamp = kInfinity, .c_d = 1};
+  std::vector<Vps> vpss = RandomVps(*scene, 20);
+  std::vector<std::vector<uint32_t>> members = Members(tree);
+  int violations = 0, lit = 0;
+  for (const Vps& v : vpss)
+    for (size_t i = 0; i < tree.nodes().size(); ++i) {
+      if (tree.nodes()[i].leaf) continue;
+      double sum = WeightedSum(*scene, vpls, v, members[i], s.c_clamp, s.c_d).Max();
+      lit += sum > 0;
+      if (sum > NodeErrorBound(v, tree, uint32_t(i), s) * 1.001 + 1e-9) ++violations;
+    }
+  EXPECT_GT(lit, 100);
+  EXPECT_EQ(violations, 0);
+}
+
 TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
   Fixture f = Builtin(64, 1500, 1);
   MultidimSettings s{.c_clamp = 50.f, .c_d = 1};

@@ -23,6 +23,7 @@ function(bdlc_test name)
 endfunction()
 
 bdlc_test(bsdf_test SOURCES renderer/materials/bsdf_test.cc)
+bdlc_test(albedo_test SOURCES renderer/materials/albedo_test.cc)
 target_sources(bdlc_test_support PRIVATE support/test_scenes.cc)
 target_compile_definitions(bdlc_test_support PUBLIC BDLC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 bdlc_test(warp_test SOURCES renderer/sampling/warp_test.cc)

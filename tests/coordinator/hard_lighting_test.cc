@@ -108,5 +108,48 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HardLighting,
                            return n;
                          });
 
+TEST(VplLightTypes, BitmapEnvironmentLightMatchesPathTracingWithoutTheClamp) {
+  // The one light whose VPLs the room set does not make: an importance-
+  // sampled lat-long map (a sky gradient and a small, 200× brighter sun),
+  // over a floor and a sphere. Without the clamp, vpl is unbiased.
+  fs::path dir = test::TempDir("envmap_vpl");
+  Image sky;
+  sky.width = 64;
+  sky.height = 32;
+  sky.pixels.resize(64 * 32);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 64; ++x) {
+      float up = 1 - (y + 0.5f) / 16;  // 1 at the zenith row, < 0 below the horizon
+      sky.pixels[y * 64 + x] = Color(0.2f, 0.3f, 0.5f) * std::max(0.05f, up);
+      if (std::abs(x - 20) <= 1 && std::abs(y - 8) <= 1) sky.pixels[y * 64 + x] = Color(100, 90, 70);
+    }
+  WriteExr((dir / "sky.exr").string(), sky);
+  std::ofstream(dir / "scene.xml") << R"(<scene version="3.0.0">
+    <sensor type="perspective"><float name="fov" value="50"/>
+      <transform name="to_world"><lookat origin="0, 2, 6" target="0, 0.5, 0" up="0, 1, 0"/></transform>
+      <film type="hdrfilm"><integer name="width" value="48"/><integer name="height" value="48"/></film>
+    </sensor>
+    <emitter type="envmap"><string name="filename" value="sky.exr"/></emitter>
+    <shape type="rectangle"><transform name="to_world"><scale value="5"/><rotate x="1" angle="-90"/></transform>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.6"/></bsdf></shape>
+    <shape type="sphere"><point name="center" x="0" y="1" z="0"/><float name="radius" value="1"/>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.8, 0.5, 0.3"/></bsdf></shape>
+  </scene>)";
+  std::string scene = (dir / "scene.xml").string();
+  auto render = [&](const std::string& args) {
+    std::string exr = (dir / "out.exr").string(), stats = (dir / "stats.json").string();
+    test::CommandResult r =
+        test::Bdlc("render " + scene + " --log-level warn " + args + " -o " + exr + " --stats " + stats);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(stats);
+    return nlohmann::json::parse(in)["mean_luminance"].get<double>();
+  };
+  double pt1 = render("--method pt --spp 512 --seed 1"), pt2 = render("--method pt --spp 512 --seed 2");
+  ASSERT_NEAR(pt1 / pt2, 1, 0.01);
+  double vpl = render("--method vpl --vpls 100000 --eye-paths 16 --seed 3 --set clamp=off");
+  EXPECT_NEAR(vpl / (0.5 * (pt1 + pt2)), 1, 0.02);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace bdlc

@@ -255,6 +255,30 @@ TEST(Lightcuts, MultidimensionalCutsAtAQuarterOfTheErrorMatchForNearlyAllPixels)
   EXPECT_NEAR(c.energy, 1.0, 0.01);
 }
 
+TEST(Lightcuts, MultidimensionalCutWorkIsBoundedAndScalesWithTheError) {
+  // Not only recorded: a solver that refined every cut toward the leaves
+  // would evaluate up to 3000 VPLs × 4 VPSs = 12,000 pairs per pixel.
+  // Measured at 24², 3000 VPLs, 4 eye paths: 524 pairs and a mean cut of
+  // ~520 per pixel at 2 %, 2.36× the pairs at 0.5 %.
+  Fixture f = Builtin(24, 3000, 1);
+  VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .c_clamp = 50.f, .c_d = 1};
+  auto run = [&](float error, double mean_cut_limit, uint64_t at_max_limit) {
+    VplLightcutSettings ls{.render = r, .error = error, .max_cut = 20000};
+    ls.multidimensional = true;
+    VplLightcuts cuts(*f.scene, f.vpls, f.tree, ls);
+    RenderImage(cuts, 24, 24, 8, 0, nullptr);
+    EXPECT_LE(cuts.cuts_at_max(), at_max_limit) << error;
+    EXPECT_LT(double(cuts.cut_total()) / double(cuts.cuts()), mean_cut_limit) << error;
+    return double(cuts.pairs()) / (24 * 24);
+  };
+  // At 0.5 % the mean cut is 1252 and one pixel of 576 reaches max_cut.
+  double coarse = run(0.02f, 800, 0), fine = run(0.005f, 2000, 2);
+  EXPECT_LT(coarse, 800) << "pairs per pixel at 2 %";
+  EXPECT_GT(coarse, 100) << "pairs per pixel at 2 %: a cut this small cannot reach 2 %";
+  EXPECT_GT(fine / coarse, 1.5);
+  EXPECT_LT(fine / coarse, 3.5);
+}
+
 TEST(Lightcuts, MatchExhaustiveSumWithinTheErrorForNearlyAllPixels) {
   Fixture f = Builtin(24, 3000, 1);
   VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .c_clamp = 50.f, .c_d = 1};

@@ -33,6 +33,42 @@ TEST(PathTracer, WhiteFurnaceSphereInUniformLightIsOne) {
   EXPECT_LT(s.max, 1 + 8 * s.stddev + 1e-3);
 }
 
+// Under a uniform sky of radiance 1 anything that neither absorbs nor emits
+// is invisible: every pixel is 1, whatever the paths do on the way.
+void ExpectFurnace(const std::string& shapes, const char* what, int rr_depth = 5) {
+  SCOPED_TRACE(what);
+  auto scene = LoadXml(SceneXml(R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>)" +
+                                    shapes,
+                                24, 24, R"(<lookat origin="0.3,0.4,4" target="0,0,0" up="0,1,0"/>)", 40));
+  Image img = RenderPt(*scene, {.spp = 64, .max_depth = -1, .rr_depth = rr_depth, .seed = 2});
+  EXPECT_EQ(CountNonFinite(img), 0u);
+  for (int c = 0; c < 3; ++c) {
+    test::Stats st = PixelStats(img, c);
+    EXPECT_NEAR(st.mean, 1.0, 4 * st.stderr_mean + 1e-4) << "channel " << c;
+  }
+}
+
+TEST(PathTracer, SpecularFurnacesAreInvisible) {
+  // Glass refracts and reflects by Fresnel, with total internal reflection
+  // inside; radiance scales by η² on the way in and back on the way out.
+  ExpectFurnace(R"(<shape type="sphere"><bsdf type="dielectric"><float name="int_ior" value="1.5"/></bsdf></shape>)",
+                "glass sphere");
+  ExpectFurnace(R"(<shape type="sphere"><bsdf type="thindielectric"><float name="int_ior" value="1.5"/></bsdf></shape>)",
+                "thin-glass sphere");
+  // (Rough glass is no furnace: single-scattering microfacets lose what
+  // masking and shadowing stop, 1.9 % here at α = 0.2; albedo_test bounds it.)
+}
+
+TEST(PathTracer, ConcaveWhiteEnclosureWithRussianRouletteIsOne) {
+  // A unit-albedo open box seen from its open side: paths bounce inside
+  // many times, Russian roulette (from depth 2) ends them, and must not
+  // change the mean.
+  ExpectFurnace(R"(<shape type="obj"><string name="filename" value=")" + std::string(BDLC_SOURCE_DIR) +
+                    R"(/tests/renderer/integrators/open-box.obj"/><boolean name="face_normals" value="true"/>
+                    <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></bsdf></shape>)",
+                "open box", 2);
+}
+
 TEST(PathTracer, ClosedSphereWithCentralPointLightSeesRadianceOne) {
   // Inside a closed diffuse sphere (radius 1, albedo 1/2) a point light of
   // intensity π at the centre gives direct radiance 1/2 everywhere, and the

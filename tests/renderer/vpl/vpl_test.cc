@@ -189,6 +189,30 @@ TEST(VplExhaustive, DirectLightFromEmitterVplsMatchesPathTracing) {
   EXPECT_LT(m.rel_mse, 0.01);
 }
 
+TEST(VplExhaustive, FurnacesThroughTheVplPassAreOne) {
+  // Under a uniform sky of radiance 1, a unit-albedo open box seen from its
+  // open side (light bounces many times inside: VPLs at every depth, light
+  // paths ended by Russian roulette) and a glass sphere (no VPL or VPS on
+  // it; eye paths through it end in the sky) render 1 without clamping.
+  for (const char* shape :
+       {R"(<shape type="obj"><string name="filename" value=")" BDLC_SOURCE_DIR
+        R"(/tests/renderer/integrators/open-box.obj"/><boolean name="face_normals" value="true"/>
+          <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></bsdf></shape>)",
+        R"(<shape type="sphere"><bsdf type="dielectric"/></shape>)"}) {
+    SCOPED_TRACE(shape);
+    auto scene = test::LoadXml(test::SceneXml(
+        std::string(R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>)") + shape,
+        8, 8, R"(<lookat origin="0.3,0.4,4" target="0,0,0" up="0,1,0"/>)", 30));
+    VplSet set = TraceVpls(*scene, {.target_vpls = 20000, .seed = 6});
+    VplExhaustive vpl(*scene, set, {.eye_paths = 4, .seed = 2, .c_clamp = kInfinity, .c_d = kInfinity});
+    Image img = RenderImage(vpl, 8, 8, 8, 0, nullptr);
+    ASSERT_EQ(CountNonFinite(img), 0u);
+    double mean = 0;
+    for (const Color& c : img.pixels) mean += c.g / img.pixels.size();
+    EXPECT_NEAR(mean, 1.0, 0.02);
+  }
+}
+
 TEST(VplExhaustive, NarrowSpotKeepsItsDirectLightUnderTheDiffuseVplConstraint) {
   // An 8° spot has D = 1 / ∫ falloff ≈ 16 > C_D = 1. w^D applies to
   // scattering VPLs only: on the emitter it would remove direct light that

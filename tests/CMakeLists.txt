@@ -30,7 +30,7 @@ bdlc_test(warp_test SOURCES renderer/sampling/warp_test.cc)
 bdlc_test(path_tracer_test SOURCES renderer/integrators/path_tracer_test.cc LABELS slow)
 bdlc_test(scene_loader_test SOURCES renderer/scene/scene_loader_test.cc)
 bdlc_test(corpus_replay_test SOURCES fuzz/corpus_replay_test.cc fuzz/scene_parser_fuzzer.cc)
-bdlc_test(image_test SOURCES renderer/image/image_test.cc)
+bdlc_test(image_test SOURCES renderer/image/image_test.cc LIBS PkgConfig::STB)
 bdlc_test(adaptation_test SOURCES renderer/image/adaptation_test.cc)
 bdlc_test(robustness_test SOURCES renderer/geometry/robustness_test.cc)
 bdlc_test(cli_test SOURCES coordinator/cli_test.cc support/bdlc_process.cc

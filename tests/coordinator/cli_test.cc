@@ -159,9 +159,33 @@ TEST(Cli, CompareReportsMetricsAndRefusesSizeMismatch) {
   CommandResult text = Bdlc("compare " + a + " " + a);
   EXPECT_NE(text.output.find("relMSE"), std::string::npos);
   CommandResult mismatch = Bdlc("compare " + a + " " + b);
-  EXPECT_NE(mismatch.exit_code, 0);
+  EXPECT_EQ(mismatch.exit_code, 1);
   EXPECT_NE(mismatch.output.find("16x16"), std::string::npos) << mismatch.output;
   EXPECT_NE(mismatch.output.find("16x8"), std::string::npos) << mismatch.output;
+  fs::remove_all(d);
+}
+
+TEST(Cli, CompareOfTwoDifferentImagesPrintsTheirKnownMetrics) {
+  // Grey pixels: the image is 1.1 and 0.1 where the reference is 1 and 0,
+  // and one image pixel is NaN (left out of the errors, counted).
+  fs::path d = TempDir();
+  Image img(3, 1), ref(3, 1);
+  ref.at(0, 0) = Color(1.f);
+  img.at(0, 0) = Color(1.1f);
+  img.at(1, 0) = Color(0.1f);
+  img.at(2, 0) = Color(NAN, 0.f, 0.f);
+  WriteExr((d / "img.exr").string(), img);
+  WriteExr((d / "ref.exr").string(), ref);
+  CommandResult r = Bdlc("compare --json " + (d / "img.exr").string() + " " + (d / "ref.exr").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  nlohmann::json j = nlohmann::json::parse(r.output);
+  // relMSE = mean of (x − r)² / (r² + 0.01): (0.01/1.01 + 0.01/0.01) / 2.
+  EXPECT_NEAR(j["relmse"].get<double>(), (0.01 / 1.01 + 1.0) / 2, 1e-6);
+  EXPECT_NEAR(j["rmse"].get<double>(), 0.1, 1e-6);
+  EXPECT_NEAR(j["max_abs_error"].get<double>(), 0.1, 1e-6);
+  EXPECT_NEAR(j["energy_ratio"].get<double>(), 1.2, 1e-5);  // means 1.2/2 and 1/2
+  EXPECT_EQ(j["nonfinite_pixels"].get<int>(), 1);
+  EXPECT_EQ(j["reference_nonfinite_pixels"].get<int>(), 0);
   fs::remove_all(d);
 }
 

@@ -54,6 +54,18 @@ TEST(Camera, ThinLensRaysMeetOnTheFocusPlane) {
     EXPECT_NEAR(at.y, first.y, 1e-4f);
     EXPECT_LE(std::hypot(r.o.x, r.o.y), 0.5f + 1e-6f);
   }
+  // A pinhole passes the above: the lens must also be used — the rays of
+  // one pixel start over the aperture and spread apart off the focus plane.
+  float spread_origin = 0, spread_near = 0;
+  Ray r0 = cam.GenerateRay({20.5f, 40.25f}, Vec2(0.5f, 0.5f));
+  for (int i = 0; i < 50; ++i) {
+    Ray r = cam.GenerateRay({20.5f, 40.25f}, s.Next2D());
+    spread_origin = std::max(spread_origin, Length(r.o - r0.o));
+    Vec3 a = r.o + r.d * ((3 - r.o.z) / r.d.z), b = r0.o + r0.d * ((3 - r0.o.z) / r0.d.z);
+    spread_near = std::max(spread_near, Length(a - b));
+  }
+  EXPECT_GT(spread_origin, 0.25f) << "rays all start at one point: a pinhole";
+  EXPECT_GT(spread_near, 0.1f) << "rays meet off the focus plane: no depth of field";
 }
 
 // 1-D chi-square of filter offsets against the filter's shape.

@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
+#include <stb_image.h>
 
 #include "renderer/core/error.h"
 #include "renderer/image/image_io.h"
@@ -47,12 +48,32 @@ TEST(Exr, ReadingGarbageIsAClearError) {
   EXPECT_THROW(ReadImage(Temp("x.tiff")), InputError);
 }
 
-TEST(Png, WritesAFileAndMasksNothingButNonFinite) {
-  Image img(4, 4);
-  img.at(1, 1) = Color(NAN, 1, 1);
+TEST(Png, WritesWhatItDecodesToAndMasksNothingButNonFinite) {
+  // Decoded again (stb_image): the sRGB encoding of each linear value,
+  // clamped to [0, 1]; only the non-finite channel becomes 0.
+  Image img(4, 3);
+  img.at(0, 0) = Color(0.5f, 0.f, 1.f);
+  img.at(1, 1) = Color(NAN, 1, 0.2f);
+  img.at(3, 2) = Color(4.f, 0.0031308f, INFINITY);
   std::string path = Temp("p.png");
   WritePng(path, img);
-  EXPECT_GT(std::filesystem::file_size(path), 0u);
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load(path.c_str(), &w, &h, &n, 3);
+  ASSERT_NE(px, nullptr);
+  EXPECT_EQ(w, 4);
+  EXPECT_EQ(h, 3);
+  auto at = [&](int x, int y, int c) { return int(px[3 * (y * w + x) + c]); };
+  EXPECT_EQ(at(0, 0, 0), 188);  // 255 · (1.055 · 0.5^(1/2.4) − 0.055) = 187.5
+  EXPECT_EQ(at(0, 0, 1), 0);
+  EXPECT_EQ(at(0, 0, 2), 255);
+  EXPECT_EQ(at(1, 1, 0), 0);    // NaN
+  EXPECT_EQ(at(1, 1, 1), 255);
+  EXPECT_EQ(at(1, 1, 2), 124);  // 255 · (1.055 · 0.2^(1/2.4) − 0.055) = 124.3
+  EXPECT_EQ(at(3, 2, 0), 255);  // clamped
+  EXPECT_EQ(at(3, 2, 1), 10);   // the linear segment's end: 12.92 · 0.0031308 · 255
+  EXPECT_EQ(at(3, 2, 2), 0);    // +∞
+  EXPECT_EQ(at(2, 0, 0), 0);
+  stbi_image_free(px);
   std::remove(path.c_str());
 }
 

@@ -74,12 +74,16 @@ TEST(ReferenceImage, CornellBoxMatchesMitsuba06InEnergyPerChannel) {
     double mean_d = sd / n, se = std::sqrt((sd2 / n - mean_d * mean_d) / n);
     double ratio = so / sr, ratio_noise = se / (sr / n);
     RecordProperty("channel_" + std::to_string(c) + "_ratio", std::to_string(ratio));
-    // 5σ of the noise, and never looser than 2 %.
-    EXPECT_NEAR(ratio, 1.0, std::max(5 * ratio_noise, 0.02))
+    RecordProperty("channel_" + std::to_string(c) + "_noise", std::to_string(ratio_noise));
+    // Measured 0.9961, 0.9988, 0.9972: within 1 % per channel, or 5σ of
+    // the noise where that is more.
+    EXPECT_NEAR(ratio, 1.0, std::max(5 * ratio_noise, 0.01))
         << "channel " << c << ": ratio " << ratio << " ± " << ratio_noise;
   }
   ImageMetrics m = CompareImages(ours, ref);
-  EXPECT_NEAR(m.energy_ratio, 1.0, 0.015);
+  // Measured 0.998: the README's "to 0.2 %", asserted with some room.
+  RecordProperty("energy_ratio", std::to_string(m.energy_ratio));
+  EXPECT_NEAR(m.energy_ratio, 1.0, 0.005);
   // Structure: measured 0.0085 (mostly the reference's own noise); the
   // triangle-sampling bug of the first version, which kept the energy but
   // moved the light, measured 0.022.

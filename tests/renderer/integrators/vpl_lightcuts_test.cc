@@ -51,12 +51,13 @@ TEST(VplMethod, NeverExceedsThePathTracedEnergyAndLosesLittle) {
   ASSERT_EQ(CountNonFinite(vpl), 0u);
   ImageMetrics m = CompareImages(vpl, pt);
   RecordProperty("energy_ratio", std::to_string(m.energy_ratio));
-  // Clamping only removes energy. Measured: 0.889 with C_clamp = L_a/(800
-  // I_avg); 0.960 with clamping off (the diffuse-VPL cap C_D = 1 on the
-  // glossy sphere); 0.978 with no weight at all, the rest being the noise of
-  // the sphere's highlight, which point lights render as sparse lobes.
+  // Clamping only removes energy. Measured: 0.892 with C_clamp = L_a/(800
+  // I_avg) (0.889 with the plain log-average L_a); 0.960 with clamping off
+  // (the diffuse-VPL cap C_D = 1 on the glossy sphere); 0.978 with no
+  // weight at all, the rest being the noise of the sphere's highlight,
+  // which point lights render as sparse lobes.
   EXPECT_LT(m.energy_ratio, 1.02);
-  EXPECT_GT(m.energy_ratio, 0.8) << "clamping should lose a tenth here, not more";
+  EXPECT_GT(m.energy_ratio, 0.87) << "clamping and C_D lose about a tenth here (0.89), not more";
 }
 
 TEST(VplMethod, SameImageForOneAndTwoThreads) {

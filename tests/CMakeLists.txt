@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # Shared test helpers (chi-square, scene snippets).
-add_library(bdlc_test_support support/chi_square.cc support/bsdf_cases.cc)
+add_library(bdlc_test_support support/chi_square.cc support/bsdf_cases.cc support/temp_dir.cc)
 target_link_libraries(bdlc_test_support PUBLIC bdlc::renderer GTest::gtest)
 
 # bdlc_test(NAME SOURCES... [LABELS label...]): one gtest executable; its

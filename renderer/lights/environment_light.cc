@@ -79,14 +79,16 @@ EnvironmentMapLight::EnvironmentMapLight(Image image, const Transform& to_world,
 
 Vec2 EnvironmentMapLight::DirectionToUv(const Vec3& world_dir) const {
   Vec3 d = Normalize(to_local_.Vector(world_dir));
-  float u = std::atan2(d.x, -d.z) * kInv2Pi + 0.5f;
+  // Mitsuba's lat-long convention (0.6 and 3): u = 0 looks along −z, the
+  // image's centre along +z, v = 0 up (+y).
+  float u = std::atan2(d.x, -d.z) * kInv2Pi;
   u -= std::floor(u);
   float v = SafeAcos(d.y) * kInvPi;
   return {u, v};
 }
 
 Vec3 EnvironmentMapLight::UvToDirection(Vec2 uv) const {
-  float phi = (uv.x - 0.5f) * 2 * kPi, theta = uv.y * kPi;
+  float phi = uv.x * 2 * kPi, theta = uv.y * kPi;
   float s = std::sin(theta);
   Vec3 local(s * std::sin(phi), std::cos(theta), -s * std::cos(phi));
   return Normalize(to_world_.Vector(local));

@@ -79,7 +79,9 @@ class Bsdf {
   virtual std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
                                            const BsdfContext& ctx) const = 0;
   // Estimate of the directional albedo toward `wo` (for path-length control
-  // and light-path intensities); need not be exact.
+  // and light-path intensities, and the α of M and D); need not be exact,
+  // but 0 exactly where Eval is 0 for every wi (a reflecting surface seen
+  // from behind), so that no VPL or VPS is made where nothing scatters.
   virtual Color Albedo(const Vec3& wo, const BsdfContext& ctx) const = 0;
 
   // Upper bound of max over channels of Eval(wo, wi) for every wi in the

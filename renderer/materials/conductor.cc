@@ -14,6 +14,7 @@ std::optional<BsdfSample> Conductor::Sample(const Vec3& wo, float, Vec2,
 }
 
 Color Conductor::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
+  if (!(wo.z > 0)) return {};
   Color f = ior_.perfect_mirror ? Color(1.f) : FresnelConductor(wo.z, ior_.eta, ior_.k);
   return f * ks_->Eval(ctx.uv);
 }
@@ -54,7 +55,7 @@ std::optional<BsdfSample> RoughConductor::Sample(const Vec3& wo, float, Vec2 u,
 }
 
 Color RoughConductor::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
-  return Fresnel(std::max(wo.z, 0.f)) * ks_->Eval(ctx.uv);
+  return wo.z > 0 ? Fresnel(wo.z) * ks_->Eval(ctx.uv) : Color();
 }
 
 }  // namespace bdlc

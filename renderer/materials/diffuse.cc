@@ -26,8 +26,8 @@ std::optional<BsdfSample> Diffuse::Sample(const Vec3& wo, float, Vec2 u,
   return BsdfSample{wi, reflectance_->Eval(ctx.uv), wi.z * kInvPi};
 }
 
-Color Diffuse::Albedo(const Vec3&, const BsdfContext& ctx) const {
-  return reflectance_->Eval(ctx.uv);
+Color Diffuse::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
+  return wo.z > 0 ? reflectance_->Eval(ctx.uv) : Color();
 }
 
 std::optional<LobeBound> Diffuse::BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const {

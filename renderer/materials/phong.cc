@@ -55,8 +55,8 @@ std::optional<BsdfSample> Phong::Sample(const Vec3& wo, float u_lobe, Vec2 u,
   return SampleFor(wo, wi, ctx);
 }
 
-Color Phong::Albedo(const Vec3&, const BsdfContext& ctx) const {
-  return kd_->Eval(ctx.uv) + ks_->Eval(ctx.uv);
+Color Phong::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
+  return wo.z > 0 ? kd_->Eval(ctx.uv) + ks_->Eval(ctx.uv) : Color();
 }
 
 }  // namespace bdlc

@@ -71,7 +71,8 @@ std::optional<BsdfSample> Plastic::Sample(const Vec3& wo, float u_lobe, Vec2 u,
 }
 
 Color Plastic::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
-  float f = FresnelDielectric(std::max(wo.z, 0.f), p_.eta);
+  if (!(wo.z > 0)) return {};
+  float f = FresnelDielectric(wo.z, p_.eta);
   return p_.specular->Eval(ctx.uv) * f + p_.diffuse->Eval(ctx.uv) * (1 - f);
 }
 

@@ -85,8 +85,8 @@ std::optional<BsdfSample> Ward::Sample(const Vec3& wo, float u_lobe, Vec2 u,
   return SampleFor(wo, wi, ctx);
 }
 
-Color Ward::Albedo(const Vec3&, const BsdfContext& ctx) const {
-  return kd_->Eval(ctx.uv) + ks_->Eval(ctx.uv);
+Color Ward::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
+  return wo.z > 0 ? kd_->Eval(ctx.uv) + ks_->Eval(ctx.uv) : Color();
 }
 
 }  // namespace bdlc

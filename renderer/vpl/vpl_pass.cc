@@ -1,6 +1,7 @@
 #include "renderer/vpl/vpl_pass.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 
 #include <tbb/parallel_for.h>
@@ -100,21 +101,26 @@ void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
 // depends on M T D only, the same for all — so each such light keeps one.
 // Left apart, a spot's 10^5 coincident VPLs form clusters that no split can
 // shrink, and a cut refines through all of them wherever the beam is dark.
-// Sums run in path order: deterministic.
+// Sums run in path order, in double (10^6 terms): deterministic.
 void MergeDeltaEmitterVpls(const Scene& scene, std::vector<Vpl>* vpls) {
-  std::vector<int64_t> merged_at(scene.lights().size(), -1);
+  size_t n = scene.lights().size();
+  std::vector<int64_t> merged_at(n, -1);
+  std::vector<std::array<double, 3>> sum(n, {0, 0, 0});
   size_t out = 0;
   for (size_t i = 0; i < vpls->size(); ++i) {
     const Vpl& v = (*vpls)[i];
     bool delta_emitter = v.kind != VplKind::kSurface && scene.lights()[v.index]->IsDelta();
-    if (delta_emitter && merged_at[v.index] >= 0) {
-      (*vpls)[size_t(merged_at[v.index])].I += v.I;
-      continue;
+    if (delta_emitter) {
+      for (int c = 0; c < 3; ++c) sum[v.index][c] += v.I[c];
+      if (merged_at[v.index] >= 0) continue;
+      merged_at[v.index] = int64_t(out);
     }
-    if (delta_emitter) merged_at[v.index] = int64_t(out);
     (*vpls)[out++] = v;
   }
   vpls->resize(out);
+  for (size_t l = 0; l < n; ++l)
+    if (merged_at[l] >= 0)
+      (*vpls)[size_t(merged_at[l])].I = Color(float(sum[l][0]), float(sum[l][1]), float(sum[l][2]));
 }
 
 }  // namespace
@@ -136,14 +142,30 @@ VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
   VplSet set;
   if (scene.lights().empty()) return set;
   std::vector<std::vector<Vpl>> per_path(s.batch);
-  while (set.vpls.size() < s.target_vpls) {
+  // The target counts the VPLs kept: those on point, spot and directional
+  // lights merge into one per light (MergeDeltaEmitterVpls). Scenes whose
+  // paths keep nothing new (a delta light over nothing, or direct light
+  // only from delta lights) stop after 16 such batches in a row.
+  std::vector<uint8_t> delta_seen(scene.lights().size(), 0);
+  uint64_t kept = 0;
+  int barren = 0;
+  while (kept < s.target_vpls && barren < 16) {
+    uint64_t kept_before = kept;
     uint64_t first = set.paths;
     tbb::parallel_for(0, s.batch, [&](int i) {
       per_path[i].clear();
       TracePath(scene, s, first + uint64_t(i), &per_path[i]);
     });
-    for (const auto& v : per_path) set.vpls.insert(set.vpls.end(), v.begin(), v.end());
+    for (const auto& path : per_path) {
+      for (const Vpl& v : path) {
+        bool delta_emitter = v.kind != VplKind::kSurface && scene.lights()[v.index]->IsDelta();
+        if (!delta_emitter) ++kept;
+        else if (!delta_seen[v.index]) kept += (delta_seen[v.index] = 1);
+      }
+      set.vpls.insert(set.vpls.end(), path.begin(), path.end());
+    }
     set.paths += uint64_t(s.batch);
+    barren = kept > kept_before ? 0 : barren + 1;
   }
   double sum = 0;
   float inv = 1.f / float(set.paths);

@@ -14,7 +14,7 @@
 namespace bdlc {
 
 struct VplPassSettings {
-  uint64_t target_vpls = 100000;  // stop after the batch whose light-path vertices reach this count
+  uint64_t target_vpls = 100000;  // stop after the batch whose kept VPLs reach this count
   uint64_t seed = 0;
   // Mitsuba semantics for the complete paths VPLs create: a VPL at light
   // vertex j lights camera paths of j + 2 segments, so j ≤ max_depth − 2.

@@ -97,10 +97,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HardLighting,
                                            Case{"point-near-wall", 0.03, 0.08},
                                            Case{"many-points", 0.02, 0.12},
                                            Case{"tiny-area", 0.02, 0.04},
-                                           // All but a small patch is lit indirectly
-                                           // in a closed room: 3.3× here, 2.9× at the
-                                           // paper's settings (issue 8's notes).
-                                           Case{"sun-window", 0.04, 0.06, 3.6},
+                                           Case{"sun-window", 0.04, 0.06},
                                            Case{"env-only", 0.02, 0.04}),
                          [](const auto& info) {
                            std::string n = info.param.scene;

@@ -1,7 +1,6 @@
 #include "tests/support/bdlc_process.h"
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 
@@ -17,13 +16,6 @@ CommandResult Bdlc(const std::string& args) {
   while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
   int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-std::filesystem::path TempDir(const std::string& tag) {
-  std::filesystem::path d =
-      std::filesystem::temp_directory_path() / ("bdlc_" + tag + "_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(d);
-  return d;
 }
 
 }  // namespace bdlc::test

@@ -1,8 +1,9 @@
 // The `bdlc` executable run as a user runs it, for end-to-end tests.
 #pragma once
 
-#include <filesystem>
 #include <string>
+
+#include "tests/support/temp_dir.h"  // users of Bdlc() write files
 
 namespace bdlc::test {
 
@@ -13,9 +14,5 @@ struct CommandResult {
 
 // Runs `bdlc ARGS` through the shell and waits for it.
 CommandResult Bdlc(const std::string& args);
-
-// A fresh directory under the system's temporary one, named after `tag`
-// and this process.
-std::filesystem::path TempDir(const std::string& tag);
 
 }  // namespace bdlc::test

@@ -99,7 +99,9 @@ TEST_P(EmitterVplTest, CarriesThePathsFluxWithADirectionalityOfUnitIntegral) {
         <bsdf type="diffuse"/></shape>)", 4, 4, R"(<lookat origin="0,0,5" target="0,0,0" up="0,1,0"/>)", 40));
   VplSet set = TraceVpls(*scene, {.target_vpls = 2000, .seed = 2, .max_depth = 2});
   ASSERT_GT(set.vpls.size(), 0u);
-  EXPECT_EQ(set.vertices, set.paths);
+  // Every path starts with a VPL but for the rare direction on a sharp
+  // beam's very edge, where the falloff is 0.
+  EXPECT_NEAR(double(set.vertices), double(set.paths), 1e-4 * set.paths);
   double power = scene->lights()[0]->Power().g;
   if (scene->lights()[0]->IsDelta()) {
     // The coincident VPLs of a point, spot or sun are stored as one: the

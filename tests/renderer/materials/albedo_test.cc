@@ -4,6 +4,8 @@
 // code, which the chi-square tests check only against Pdf, and of
 // NeverGainsEnergy, an upper bound that a material losing a fifth passes.
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -95,6 +97,22 @@ TEST(Albedo, SmoothMicrofacetConductorWithUnitFresnelReflectsAlmostAll) {
       EXPECT_GT(a, 0.97) << int(type) << " " << theta;
       EXPECT_LE(a, 1.001) << int(type) << " " << theta;
     }
+}
+
+TEST(Albedo, ReflectingSurfacesSeenFromBehindReflectNothing) {
+  // Eval is 0 from behind, and so must Albedo be: a VPL or VPS made there
+  // (with α = the front's albedo) carries no light and costs cuts.
+  ConductorIor gold{{0.143f, 0.375f, 1.442f}, {3.983f, 2.386f, 1.603f}};
+  std::vector<std::shared_ptr<Bsdf>> materials = {
+      std::make_shared<Diffuse>(C(0.7f)), std::make_shared<Phong>(C(0.2f), C(0.7f), 30.f),
+      std::make_shared<Ward>(C(0.1f), C(0.5f), 0.1f, 0.1f),
+      std::make_shared<RoughConductor>(Microfacet(MicrofacetType::kGGX, 0.2f, 0.2f), gold, C(1))};
+  for (const auto& m : materials) {
+    Vec3 behind(0.3f, 0.1f, -0.9f);
+    EXPECT_EQ(m->Albedo(Normalize(behind), {}).Max(), 0.f);
+    EXPECT_EQ(Albedo(*m, Normalize(behind), Vec3(0, 0, 1)), 0.0);
+    EXPECT_GT(m->Albedo(Vec3(0, 0, 1), {}).Max(), 0.f);
+  }
 }
 
 // Fresnel reflectance of a smooth dielectric interface (unpolarised), from

@@ -146,6 +146,24 @@ INSTANTIATE_TEST_SUITE_P(
                     VplKind::kInfinite}),
     [](const auto& info) { return std::string(info.param.name); });
 
+TEST(VplPass, NoVplOnTheBackOfAOneSidedSurface) {
+  // A point light behind a one-sided diffuse sheet (its back faces the
+  // light) and in front of a second one: only the second gets VPLs.
+  auto scene = test::LoadXml(test::SceneXml(R"(
+    <emitter type="point"><point name="position" x="0" y="0" z="-1"/><rgb name="intensity" value="1"/></emitter>
+    <shape type="rectangle"><bsdf type="diffuse"/></shape>
+    <shape type="rectangle"><transform name="to_world"><translate z="-2"/></transform><bsdf type="diffuse"/></shape>)",
+                                            4, 4, R"(<lookat origin="0,0,3" target="0,0,0" up="0,1,0"/>)", 30));
+  VplSet set = TraceVpls(*scene, {.target_vpls = 2000, .seed = 1});
+  int on_sheet = 0, on_floor = 0;
+  for (const Vpl& v : set.vpls) {
+    if (v.kind != VplKind::kSurface) continue;
+    (v.index == 0 ? on_sheet : on_floor)++;
+  }
+  EXPECT_EQ(on_sheet, 0);
+  EXPECT_GT(on_floor, 1000);
+}
+
 TEST(VplExhaustive, ClosedSphereOracleIsOne) {
   // Inside a diffuse sphere every pair has M T D = 1/(4π²): the estimate is
   // 1/2 (direct, exact) + 1/2 · K/2, K the mean number of surface VPLs per

@@ -67,6 +67,23 @@ TEST(Cli, VplMethodWithThePaperConfigRendersAndReportsItsCuts) {
   // Two eye paths per pixel, nearly all of which hit the box: up to 2 VPSs.
   EXPECT_GT(j["vps_per_pixel"].get<double>(), 1.5);
   EXPECT_LE(j["vps_per_pixel"].get<double>(), 2.0);
+  // The clamp as derived: C_clamp = L_a / (800 I_avg), both estimated here.
+  const nlohmann::json& c = j["clamp"];
+  EXPECT_EQ(c["adaptation_source"], "auto");
+  EXPECT_EQ(c["c_clamp_source"], "auto");
+  double la = c["adaptation_luminance"].get<double>(), i_avg = c["i_avg"].get<double>();
+  EXPECT_GT(la, 0.01);  // the built-in box's walls: about 0.08
+  EXPECT_NEAR(c["c_clamp"].get<double>(), la / (800 * i_avg), 1e-6 * la / i_avg);
+  EXPECT_GE(j["light_vertices"].get<uint64_t>(), j["vpls"].get<uint64_t>());
+  r = Bdlc("render -c " + paper + " --set vpls=300 --set adaptation=0.5 --set clamp=off " +
+           "--eye-paths 1 --res 8x8 -o " + exr + " --stats " + stats);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream again(stats);
+  nlohmann::json k = nlohmann::json::parse(again);
+  EXPECT_EQ(k["clamp"]["adaptation_source"], "given");
+  EXPECT_EQ(k["clamp"]["adaptation_luminance"].get<double>(), 0.5);
+  EXPECT_EQ(k["clamp"]["c_clamp"], "off");
+  EXPECT_EQ(k["clamp"]["c_clamp_source"], "off");
   fs::remove_all(d);
 }
 

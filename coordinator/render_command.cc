@@ -15,7 +15,7 @@
 #include "renderer/image/metrics.h"
 #include "renderer/integrators/path_tracer.h"
 #include "renderer/integrators/vpl_lightcuts.h"
-#include "renderer/vpl/vpl_frame.h"
+#include "renderer/frame/vpl_frame.h"
 #include "renderer/render/render_image.h"
 #include "renderer/render/render_settings.h"
 #include "renderer/scene/loader/scene_loader.h"

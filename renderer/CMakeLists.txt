@@ -19,9 +19,9 @@ add_library(bdlc_renderer
   camera/camera.cc
   camera/pixel_filter.cc
   geometry/accel.cc
+  geometry/shape.cc
+  geometry/surface_hit.cc
   scene/spectrum.cc
-  scene/shape.cc
-  scene/surface_hit.cc
   scene/scene.cc
   scene/loader/scene_object.cc
   scene/loader/mitsuba_xml.cc
@@ -45,10 +45,10 @@ add_library(bdlc_renderer
   lightcuts/gather_tree.cc
   lightcuts/multidim_solver.cc
   lightcuts/light_tree.cc
-  lightcuts/light_data_blob.cc
   vpl/vpl_pass.cc
   vpl/vpl_terms.cc
-  vpl/vpl_frame.cc
+  frame/vpl_frame.cc
+  frame/light_data_blob.cc
   render/tile.cc
   render/render_image.cc
   render/render_settings.cc

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "renderer/core/transform.h"
-#include "renderer/scene/surface_hit.h"
+#include "renderer/geometry/surface_hit.h"
 
 namespace bdlc {
 

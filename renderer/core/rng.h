@@ -23,6 +23,9 @@ constexpr uint64_t Mix64(uint64_t x) {
 }
 constexpr uint64_t HashCombine(uint64_t seed, uint64_t v) { return Mix64(seed ^ Mix64(v)); }
 
+// Random-number domains, so independent uses of one (seed, index) differ.
+enum SamplerDomain : uint64_t { kCameraDomain = 1, kLightPathDomain = 2, kPrepassDomain = 3 };
+
 class Sampler {
  public:
   // `domain` separates independent uses (camera paths, light paths, ...).

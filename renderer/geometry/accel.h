@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "renderer/scene/shape.h"
-#include "renderer/scene/surface_hit.h"
+#include "renderer/geometry/shape.h"
+#include "renderer/geometry/surface_hit.h"
 
 namespace bdlc {
 

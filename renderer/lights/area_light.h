@@ -4,7 +4,7 @@
 
 #include "renderer/lights/light.h"
 #include "renderer/sampling/distribution.h"
-#include "renderer/scene/shape.h"
+#include "renderer/geometry/shape.h"
 
 namespace bdlc {
 

@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #include "renderer/core/vec.h"
-#include "renderer/scene/surface_hit.h"
+#include "renderer/geometry/surface_hit.h"
 
 namespace bdlc {
 

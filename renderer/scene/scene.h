@@ -15,7 +15,7 @@
 #include "renderer/lights/light.h"
 #include "renderer/materials/bsdf.h"
 #include "renderer/sampling/distribution.h"
-#include "renderer/scene/shape.h"
+#include "renderer/geometry/shape.h"
 
 namespace bdlc {
 

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "renderer/core/rng.h"
-#include "renderer/integrators/integrator.h"
+#include "renderer/core/render_counters.h"
 #include "renderer/materials/bsdf.h"
 #include "renderer/scene/scene.h"
 #include "renderer/vpl/vpl_terms.h"

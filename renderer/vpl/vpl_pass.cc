@@ -7,7 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "renderer/core/rng.h"
-#include "renderer/integrators/integrator.h"
+#include "renderer/core/render_counters.h"
 #include "renderer/materials/bsdf.h"
 
 namespace bdlc {

@@ -17,7 +17,7 @@
 #include "renderer/render/render_image.h"
 #include "renderer/scene/loader/scene_loader.h"
 #include "renderer/integrators/vpl_lightcuts.h"
-#include "renderer/vpl/vpl_frame.h"
+#include "renderer/frame/vpl_frame.h"
 #include "renderer/vpl/vpl_pass.h"
 #include "tests/support/test_scenes.h"
 

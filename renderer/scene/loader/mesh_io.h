@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "renderer/scene/shape.h"
+#include "renderer/geometry/shape.h"
 
 namespace bdlc {
 

@@ -6,7 +6,7 @@
 #include "renderer/integrators/vpl_lightcuts.h"
 #include "renderer/materials/ward.h"
 #include "renderer/render/render_image.h"
-#include "renderer/vpl/vpl_frame.h"
+#include "renderer/frame/vpl_frame.h"
 #include "tests/support/test_scenes.h"
 
 namespace bdlc {

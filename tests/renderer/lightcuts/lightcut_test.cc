@@ -11,7 +11,7 @@
 #include "renderer/materials/dielectric.h"
 #include "renderer/textures/texture.h"
 #include "renderer/render/render_image.h"
-#include "renderer/vpl/vpl_frame.h"
+#include "renderer/frame/vpl_frame.h"
 #include "renderer/vpl/vpl_pass.h"
 #include "tests/support/test_scenes.h"
 

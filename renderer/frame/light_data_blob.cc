@@ -1,4 +1,4 @@
-#include "renderer/lightcuts/light_data_blob.h"
+#include "renderer/frame/light_data_blob.h"
 
 #include <bit>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "renderer/scene/shape.h"
+#include "renderer/geometry/shape.h"
 
 #include <algorithm>
 

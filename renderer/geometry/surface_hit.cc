@@ -1,4 +1,4 @@
-#include "renderer/scene/surface_hit.h"
+#include "renderer/geometry/surface_hit.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "renderer/vpl/vpl_frame.h"
+#include "renderer/frame/vpl_frame.h"
 
 #include <chrono>
 #include <cmath>

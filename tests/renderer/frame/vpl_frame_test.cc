@@ -1,6 +1,6 @@
 // What a VPL frame shares: the adaptation luminance of its pre-pass and
 // the clamping constant derived from it.
-#include "renderer/vpl/vpl_frame.h"
+#include "renderer/frame/vpl_frame.h"
 
 #include <gtest/gtest.h>
 

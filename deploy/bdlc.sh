@@ -4,5 +4,6 @@
 #   deploy/bdlc.sh render -o out.exr --png
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-"$root/deploy/build.sh" release >&2
+# Only the executables a render runs, not the tests.
+"$root/deploy/build.sh" release bdlc >&2
 exec "$root/build/release/coordinator/bdlc" "$@"

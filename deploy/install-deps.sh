@@ -9,6 +9,8 @@ packages=(
   # rendering
   libembree-dev libtbb-dev libopenexr-dev libimath-dev zlib1g-dev
   libtinyobjloader-dev libpugixml-dev libstb-dev libpcg-cpp-dev
+  # content digests (SHA-256) of the frame's shared data
+  libssl-dev
   # logs, config, command line, JSON
   libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   # wire

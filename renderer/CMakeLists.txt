@@ -23,6 +23,7 @@ add_library(bdlc_renderer
   geometry/surface_hit.cc
   scene/spectrum.cc
   scene/scene.cc
+  scene/loader/file_locator.cc
   scene/loader/scene_object.cc
   scene/loader/mitsuba_xml.cc
   scene/loader/ior_tables.cc
@@ -49,6 +50,7 @@ add_library(bdlc_renderer
   vpl/vpl_terms.cc
   frame/vpl_frame.cc
   frame/light_data_blob.cc
+  frame/scene_bundle.cc
   render/tile.cc
   render/render_image.cc
   render/render_settings.cc
@@ -58,4 +60,4 @@ target_include_directories(bdlc_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bdlc_renderer
   PUBLIC bdlc_flags fmt::fmt spdlog::spdlog Imath::Imath
   PRIVATE embree TBB::tbb OpenEXR::OpenEXR yaml-cpp pugixml tinyobjloader::tinyobjloader
-          ZLIB::ZLIB PkgConfig::STB)
+          ZLIB::ZLIB PkgConfig::STB OpenSSL::Crypto)

@@ -22,12 +22,12 @@ namespace fs = std::filesystem;
 std::string BuildContext::ResolvePath(const SceneObject& obj, const std::string& name) const {
   if (!allow_files_) obj.Fail("file access is disabled (file '" + name + "')");
   fs::path p(name);
-  if (p.is_absolute()) return p.string();
   std::vector<std::string> dirs = {directory_};
   dirs.insert(dirs.end(), search_paths_.begin(), search_paths_.end());
+  if (p.is_absolute()) dirs = {""};
   for (const std::string& d : dirs) {
-    fs::path candidate = fs::path(d) / p;
-    if (fs::exists(candidate)) return candidate.string();
+    std::string located = locate_((d.empty() ? p : fs::path(d) / p).string());
+    if (!located.empty()) return located;
   }
   obj.Fail("file '" + name + "' not found (looked in " + dirs.front() + ")");
 }

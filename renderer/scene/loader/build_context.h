@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "renderer/materials/bsdf.h"
+#include "renderer/scene/loader/file_locator.h"
 #include "renderer/scene/loader/scene_object.h"
 #include "renderer/textures/texture.h"
 
@@ -15,17 +16,20 @@ namespace bdlc {
 class BuildContext {
  public:
   BuildContext(bool lenient, int version_major, std::string directory,
-               std::vector<std::string> search_paths, bool allow_files = true)
+               std::vector<std::string> search_paths, bool allow_files = true,
+               FileLocator locate = LocateOnDisk)
       : lenient_(lenient),
         allow_files_(allow_files),
         version_major_(version_major),
         directory_(std::move(directory)),
-        search_paths_(std::move(search_paths)) {}
+        search_paths_(std::move(search_paths)),
+        locate_(std::move(locate)) {}
 
   bool lenient() const { return lenient_; }
   int version_major() const { return version_major_; }
 
-  // Resolves a file name against the scene directory and <path> entries.
+  // Resolves a file name against the scene directory and <path> entries;
+  // returns the path to read it from (see file_locator.h).
   std::string ResolvePath(const SceneObject& obj, const std::string& name) const;
 
   // An error, or with --lenient a warning that says what is skipped.
@@ -47,6 +51,7 @@ class BuildContext {
   int version_major_;
   std::string directory_;
   std::vector<std::string> search_paths_;
+  FileLocator locate_;
   std::map<const SceneObject*, std::shared_ptr<const Bsdf>> bsdfs_;
   std::map<const SceneObject*, TextureRef> textures_;
 };

@@ -157,8 +157,9 @@ class Parser {
 
  public:
   void Load(Document& d, const std::string& referrer) {
-    std::ifstream in(d.name, std::ios::binary);
-    if (!in) {
+    std::string located = opts_.locate ? opts_.locate(d.name) : d.name;
+    std::ifstream in(located, std::ios::binary);
+    if (located.empty() || !in) {
       throw InputError(referrer.empty() ? d.name : referrer,
                        "cannot open scene file '" + d.name + "'");
     }

@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "renderer/scene/loader/file_locator.h"
 #include "renderer/scene/loader/scene_object.h"
 
 namespace bdlc {
@@ -21,6 +22,7 @@ struct XmlParseOptions {
   std::map<std::string, std::string> defines;  // -D name=value, override <default>
   bool lenient = false;  // warn and skip unsupported elements instead of failing
   bool allow_files = true;  // false: <include> fails (for fuzzing untrusted input)
+  FileLocator locate = LocateOnDisk;  // where included files are read from
 };
 
 struct ParsedScene {

@@ -250,7 +250,7 @@ std::optional<Shape> BuildShape(const SceneObject& o, BuildContext& ctx) {
 
 std::unique_ptr<Scene> Build(const ParsedScene& parsed, const SceneLoadOptions& options) {
   BuildContext ctx(options.lenient, parsed.version_major, parsed.directory, parsed.search_paths,
-                   options.allow_files);
+                   options.allow_files, options.locate);
   const SceneObject& root = *parsed.root;
   auto sensors = root.TakeChildren("sensor");
   if (sensors.empty()) root.Fail("the scene has no <sensor>");
@@ -309,7 +309,7 @@ std::unique_ptr<Scene> Build(const ParsedScene& parsed, const SceneLoadOptions& 
 }  // namespace
 
 std::unique_ptr<Scene> LoadScene(const std::string& path, const SceneLoadOptions& options) {
-  XmlParseOptions xo{options.defines, options.lenient, options.allow_files};
+  XmlParseOptions xo{options.defines, options.lenient, options.allow_files, options.locate};
   ParsedScene parsed = ParseMitsubaXmlFile(path, xo);
   return Build(parsed, options);
 }
@@ -317,7 +317,7 @@ std::unique_ptr<Scene> LoadScene(const std::string& path, const SceneLoadOptions
 std::unique_ptr<Scene> LoadSceneFromString(const std::string& xml, const std::string& name,
                                            const std::string& directory,
                                            const SceneLoadOptions& options) {
-  XmlParseOptions xo{options.defines, options.lenient, options.allow_files};
+  XmlParseOptions xo{options.defines, options.lenient, options.allow_files, options.locate};
   ParsedScene parsed = ParseMitsubaXmlString(xml, name, directory, xo);
   return Build(parsed, options);
 }

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "renderer/scene/loader/file_locator.h"
 #include "renderer/scene/scene.h"
 
 namespace bdlc {
@@ -16,6 +17,9 @@ struct SceneLoadOptions {
   // False: any reference to a file (include, mesh, image) is an error. For
   // fuzzing and other untrusted input.
   bool allow_files = true;
+  // Where every file the scene names (the XML itself, includes, meshes,
+  // images) is read from; see file_locator.h.
+  FileLocator locate = LocateOnDisk;
 };
 
 // Throws InputError (file:line and the element) on malformed or unsupported

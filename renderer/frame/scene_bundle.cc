@@ -1,0 +1,196 @@
+#include "renderer/frame/scene_bundle.h"
+
+#include <openssl/evp.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "renderer/core/error.h"
+
+namespace bdlc {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr char kMagic[8] = {'B', 'D', 'L', 'C', 'S', 'B', 'N', 'D'};
+constexpr uint32_t kVersion = 1;
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) ThrowInputError(path, "cannot read a file of the scene");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Writer {
+ public:
+  void U32(uint32_t v) { out_.append(reinterpret_cast<const char*>(&v), 4); }
+  void U64(uint64_t v) { out_.append(reinterpret_cast<const char*>(&v), 8); }
+  void Str(const std::string& s) {
+    U64(s.size());
+    out_ += s;
+  }
+  std::string out_;
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::string& d) : d_(d) {}
+  const char* Take(size_t n) {
+    if (n > d_.size() - at_) ThrowInputError("scene bundle", "truncated at byte {}", at_);
+    const char* p = d_.data() + at_;
+    at_ += n;
+    return p;
+  }
+  uint32_t U32() {
+    uint32_t v;
+    std::memcpy(&v, Take(4), 4);
+    return v;
+  }
+  uint64_t U64() {
+    uint64_t v;
+    std::memcpy(&v, Take(8), 8);
+    return v;
+  }
+  std::string Str() {
+    uint64_t n = U64();
+    return std::string(Take(n), n);
+  }
+  bool Done() const { return at_ == d_.size(); }
+
+ private:
+  const std::string& d_;
+  size_t at_ = 0;
+};
+
+}  // namespace
+
+std::string Sha256Hex(const std::string& bytes) {
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  if (!EVP_Digest(bytes.data(), bytes.size(), md, &len, EVP_sha256(), nullptr))
+    throw std::runtime_error("SHA-256 failed");
+  static const char* kHex = "0123456789abcdef";
+  std::string hex;
+  for (unsigned i = 0; i < len; ++i) {
+    hex += kHex[md[i] >> 4];
+    hex += kHex[md[i] & 15];
+  }
+  return hex;
+}
+
+std::string SceneBundle::Digest() const {
+  std::string manifest = main + '\n';
+  for (const auto& [k, v] : defines) manifest += k + '=' + v + '\n';
+  for (const BundleFile& f : files) manifest += f.path + ' ' + f.sha256 + '\n';
+  return Sha256Hex(manifest);
+}
+
+uint64_t SceneBundle::bytes() const {
+  uint64_t n = 0;
+  for (const BundleFile& f : files) n += f.bytes.size();
+  return n;
+}
+
+SceneBundle BundleScene(const std::string& xml, const SceneLoadOptions& options) {
+  std::set<std::string> read;
+  SceneLoadOptions recording = options;
+  recording.locate = [&](const std::string& path) {
+    std::string located = options.locate ? options.locate(path) : LocateOnDisk(path);
+    if (!located.empty()) read.insert(path);
+    return located;
+  };
+  LoadScene(xml, recording);
+  SceneBundle b;
+  b.main = xml;
+  b.defines = options.defines;
+  for (const std::string& path : read) {
+    std::string located = options.locate ? options.locate(path) : LocateOnDisk(path);
+    BundleFile f{path, "", ReadFile(located)};
+    f.sha256 = Sha256Hex(f.bytes);
+    b.files.push_back(std::move(f));
+  }
+  return b;
+}
+
+std::string SerializeSceneBundle(const SceneBundle& b) {
+  Writer w;
+  w.out_.append(kMagic, sizeof kMagic);
+  w.U32(kVersion);
+  w.Str(b.main);
+  w.U64(b.defines.size());
+  for (const auto& [k, v] : b.defines) {
+    w.Str(k);
+    w.Str(v);
+  }
+  w.U64(b.files.size());
+  for (const BundleFile& f : b.files) {
+    w.Str(f.path);
+    w.Str(f.sha256);
+    w.Str(f.bytes);
+  }
+  return std::move(w.out_);
+}
+
+SceneBundle DeserializeSceneBundle(const std::string& data) {
+  Reader r(data);
+  if (data.size() < sizeof kMagic || std::memcmp(r.Take(sizeof kMagic), kMagic, sizeof kMagic) != 0)
+    ThrowInputError("scene bundle", "not a scene bundle");
+  uint32_t version = r.U32();
+  if (version != kVersion)
+    ThrowInputError("scene bundle", "version {} but this build reads {}", version, kVersion);
+  SceneBundle b;
+  b.main = r.Str();
+  for (uint64_t n = r.U64(), i = 0; i < n; ++i) {
+    std::string k = r.Str();
+    b.defines[k] = r.Str();
+  }
+  for (uint64_t n = r.U64(), i = 0; i < n; ++i) {
+    BundleFile f;
+    f.path = r.Str();
+    f.sha256 = r.Str();
+    f.bytes = r.Str();
+    if (Sha256Hex(f.bytes) != f.sha256)
+      ThrowInputError("scene bundle", "file '{}' does not match its SHA-256", f.path);
+    b.files.push_back(std::move(f));
+  }
+  if (!r.Done()) ThrowInputError("scene bundle", "trailing bytes after the last file");
+  return b;
+}
+
+std::unique_ptr<Scene> LoadBundledScene(const SceneBundle& b, const std::string& cache_dir,
+                                        bool lenient) {
+  std::map<std::string, std::string> local;
+  for (const BundleFile& f : b.files) {
+    // The file's own name is kept: readers choose the format by extension.
+    fs::path dir = fs::path(cache_dir) / "objects" / f.sha256;
+    fs::path p = dir / fs::path(f.path).filename();
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec) || fs::file_size(p, ec) != f.bytes.size()) {
+      fs::create_directories(dir);
+      fs::path tmp = p;
+      tmp += ".part";
+      {
+        std::ofstream out(tmp, std::ios::binary);
+        out.write(f.bytes.data(), std::streamsize(f.bytes.size()));
+        if (!out) ThrowInputError(tmp.string(), "cannot write to the scene cache");
+      }
+      fs::rename(tmp, p);
+    }
+    local[f.path] = p.string();
+  }
+  SceneLoadOptions o;
+  o.defines = b.defines;
+  o.lenient = lenient;
+  o.locate = [&local](const std::string& path) {
+    auto it = local.find(path);
+    return it == local.end() ? std::string() : it->second;
+  };
+  return LoadScene(b.main, o);
+}
+
+}  // namespace bdlc

@@ -15,9 +15,10 @@
 #include "renderer/image/metrics.h"
 #include "renderer/integrators/path_tracer.h"
 #include "renderer/integrators/vpl_lightcuts.h"
+#include "renderer/frame/render_frame.h"
 #include "renderer/frame/vpl_frame.h"
 #include "renderer/render/render_image.h"
-#include "renderer/render/render_settings.h"
+#include "renderer/frame/render_settings.h"
 #include "renderer/scene/loader/scene_loader.h"
 
 namespace bdlc {
@@ -72,43 +73,30 @@ int RunRender(const RenderCommandOptions& o) {
   auto t0 = std::chrono::steady_clock::now();
   RenderSettings settings = ResolveSettings(o);
 
-  std::unique_ptr<Scene> scene;
+  std::unique_ptr<Scene> loaded;
   if (o.scene.empty()) {
     spdlog::info("rendering the built-in scene");
-    scene = MakeBuiltinScene();
+    loaded = MakeBuiltinScene();
   } else {
-    scene = LoadScene(o.scene, SceneLoadOptions{o.defines, o.lenient});
+    loaded = LoadScene(o.scene, SceneLoadOptions{o.defines, o.lenient});
   }
-  if (settings.width || settings.height) {
-    CameraParams cp = scene->camera().params();
-    cp.width = settings.width.value_or(cp.width);
-    cp.height = settings.height.value_or(cp.height);
-    scene->SetCamera(cp);
-  }
-  scene->Finalize();
-  double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  const SceneHints& hints = scene->hints();
-  uint64_t seed = settings.seed.value_or(hints.seed.value_or(0));
-  int max_depth = settings.max_depth.value_or(hints.max_depth);
-  std::unique_ptr<Integrator> integrator;
-  std::optional<VplFrame> frame;
-  const VplLightcuts* lightcuts = nullptr;
+  std::unique_ptr<RenderFrame> rf = PrepareFrame(std::move(loaded), settings);
+  const Scene* scene = rf->scene.get();
+  const std::optional<VplFrame>& frame = rf->vpl;
+  // Loading and finalising the scene: the preparation but for the VPL work.
+  double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
+                        (frame ? frame->vpls.seconds + frame->tree_seconds + frame->prepass_seconds : 0);
+  uint64_t seed = rf->seed;
+  int max_depth = rf->max_depth;
+  const Integrator* integrator = rf->integrator.get();
+  const VplLightcuts* lightcuts = rf->lightcuts;
+  const PathTracerSettings& pt = rf->pt;
   nlohmann::json settings_json = {{"max_depth", max_depth}, {"seed", seed},
                                   {"tile_size", settings.tile_size}};
-  PathTracerSettings pt;
   if (settings.method == "pt") {
-    pt.spp = settings.spp.value_or(hints.spp > 0 ? hints.spp : 64);
-    pt.max_depth = max_depth;
-    pt.rr_depth = settings.rr_depth.value_or(hints.rr_depth);
-    pt.seed = seed;
     settings_json["spp"] = pt.spp;
     settings_json["rr_depth"] = pt.rr_depth;
-    integrator = std::make_unique<PathTracer>(*scene, pt);
   } else {
-    frame = PrepareVplFrame(*scene, {.vpls = settings.vpls, .seed = seed, .max_depth = max_depth,
-                                     .c_d = settings.c_d, .clamp = settings.clamp,
-                                     .adaptation = settings.adaptation});
     spdlog::info("vpl: {} VPLs from {} light paths in {:.2f} s, tree {:.2f} s, L_a {:.4g} ({}), "
                  "C_clamp {:.4g} ({})",
                  frame->vpls.vpls.size(), frame->vpls.paths, frame->vpls.seconds,
@@ -117,16 +105,6 @@ int RunRender(const RenderCommandOptions& o) {
     if (frame->clamp_source == "unlit")
       spdlog::warn("the pre-pass found no reflected light to adapt to: not clamping "
                    "(set adaptation=L or clamp=C to choose)");
-    VplLightcutSettings ls;
-    ls.render = {.eye_paths = settings.eye_paths, .seed = seed, .max_depth = max_depth,
-                 .c_clamp = frame->c_clamp, .c_d = settings.c_d};
-    ls.error = settings.error;
-    ls.max_cut = settings.max_cut;
-    ls.floor = 0.01f * frame->adaptation;
-    ls.multidimensional = settings.cut == "pixel";
-    auto lc = std::make_unique<VplLightcuts>(*scene, frame->vpls, frame->tree, ls);
-    lightcuts = lc.get();
-    integrator = std::move(lc);
     settings_json.update({{"vpls", settings.vpls},     {"eye_paths", settings.eye_paths},
                           {"error", settings.error},   {"max_cut", settings.max_cut},
                           {"c_clamp", frame->c_clamp}, {"adaptation", frame->adaptation},

@@ -51,9 +51,10 @@ add_library(bdlc_renderer
   frame/vpl_frame.cc
   frame/light_data_blob.cc
   frame/scene_bundle.cc
+  frame/render_settings.cc
+  frame/render_frame.cc
   render/tile.cc
   render/render_image.cc
-  render/render_settings.cc
 )
 add_library(bdlc::renderer ALIAS bdlc_renderer)
 target_include_directories(bdlc_renderer PUBLIC ${PROJECT_SOURCE_DIR})

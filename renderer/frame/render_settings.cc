@@ -1,4 +1,4 @@
-#include "renderer/render/render_settings.h"
+#include "renderer/frame/render_settings.h"
 
 #include <charconv>
 #include <cmath>

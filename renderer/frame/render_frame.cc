@@ -1,0 +1,69 @@
+#include "renderer/frame/render_frame.h"
+
+#include <stdexcept>
+
+namespace bdlc {
+namespace {
+
+std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSettings& settings,
+                                   std::optional<VplFrame> shared, bool make_vpls) {
+  auto frame = std::make_unique<RenderFrame>();
+  RenderFrame& f = *frame;
+  f.settings = settings;
+  if (settings.width || settings.height) {
+    CameraParams cp = scene->camera().params();
+    cp.width = settings.width.value_or(cp.width);
+    cp.height = settings.height.value_or(cp.height);
+    scene->SetCamera(cp);
+  }
+  scene->Finalize();
+  const SceneHints& hints = scene->hints();
+  f.seed = settings.seed.value_or(hints.seed.value_or(0));
+  f.max_depth = settings.max_depth.value_or(hints.max_depth);
+  if (settings.method == "pt") {
+    f.pt.spp = settings.spp.value_or(hints.spp > 0 ? hints.spp : 64);
+    f.pt.max_depth = f.max_depth;
+    f.pt.rr_depth = settings.rr_depth.value_or(hints.rr_depth);
+    f.pt.seed = f.seed;
+    f.integrator = std::make_unique<PathTracer>(*scene, f.pt);
+  } else {
+    if (make_vpls) {
+      f.vpl = PrepareVplFrame(*scene, {.vpls = settings.vpls, .seed = f.seed,
+                                       .max_depth = f.max_depth, .c_d = settings.c_d,
+                                       .clamp = settings.clamp, .adaptation = settings.adaptation});
+    } else {
+      f.vpl = std::move(shared);
+    }
+    VplLightcutSettings ls;
+    ls.render = {.eye_paths = settings.eye_paths, .seed = f.seed, .max_depth = f.max_depth,
+                 .c_clamp = f.vpl->c_clamp, .c_d = settings.c_d};
+    ls.error = settings.error;
+    ls.max_cut = settings.max_cut;
+    // The per-pixel cut's absolute floor (LightcutSettings::floor): a
+    // hundredth of mid-grey.
+    ls.floor = 0.01f * f.vpl->adaptation;
+    ls.multidimensional = settings.cut == "pixel";
+    auto lc = std::make_unique<VplLightcuts>(*scene, f.vpl->vpls, f.vpl->tree, ls);
+    f.lightcuts = lc.get();
+    f.integrator = std::move(lc);
+  }
+  f.scene = std::move(scene);
+  return frame;
+}
+
+}  // namespace
+
+std::unique_ptr<RenderFrame> PrepareFrame(std::unique_ptr<Scene> scene,
+                                          const RenderSettings& settings) {
+  return Build(std::move(scene), settings, std::nullopt, true);
+}
+
+std::unique_ptr<RenderFrame> PrepareFrame(std::unique_ptr<Scene> scene,
+                                          const RenderSettings& settings,
+                                          std::optional<VplFrame> shared) {
+  if (settings.method != "pt" && !shared)
+    throw std::invalid_argument("PrepareFrame: a VPL method needs the shared VPL data");
+  return Build(std::move(scene), settings, std::move(shared), false);
+}
+
+}  // namespace bdlc

@@ -53,6 +53,7 @@ add_library(bdlc_renderer
   frame/scene_bundle.cc
   frame/render_settings.cc
   frame/render_frame.cc
+  frame/frame_data.cc
   render/tile.cc
   render/render_image.cc
 )

@@ -1,11 +1,10 @@
 #include "renderer/frame/light_data_blob.h"
 
-#include <bit>
 #include <cstring>
-#include <type_traits>
 
 #include <zlib.h>
 
+#include "renderer/core/byte_io.h"
 #include "renderer/core/error.h"
 
 namespace bdlc {
@@ -13,57 +12,10 @@ namespace {
 
 constexpr char kMagic[8] = {'B', 'D', 'L', 'C', 'V', 'P', 'L', 'S'};
 
-class Writer {
- public:
-  template <typename T>
-  void Put(T v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    char b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));  // little-endian hosts only (checked at build time)
-    out.append(b, sizeof(T));
-  }
-  void Put(const Vec3& v) { Put(v.x), Put(v.y), Put(v.z); }
-  void Put(const Color& c) { Put(c.r), Put(c.g), Put(c.b); }
-  void Put(const Vec2& v) { Put(v.x), Put(v.y); }
-  std::string out;
-};
-
-class Reader {
- public:
-  Reader(const std::string& s, size_t end) : s_(s), end_(end) {}
-  template <typename T>
-  T Get() {
-    if (pos_ + sizeof(T) > end_) ThrowInputError("light data", "truncated at byte {}", pos_);
-    T v;
-    std::memcpy(&v, s_.data() + pos_, sizeof(T));
-    pos_ += sizeof(T);
-    return v;
-  }
-  Vec3 GetVec3() {
-    float x = Get<float>(), y = Get<float>();
-    return Vec3(x, y, Get<float>());
-  }
-  Color GetColor() {
-    float r = Get<float>(), g = Get<float>();
-    return Color(r, g, Get<float>());
-  }
-  Vec2 GetVec2() {
-    float x = Get<float>();
-    return Vec2(x, Get<float>());
-  }
-  size_t pos() const { return pos_; }
-
- private:
-  const std::string& s_;
-  size_t end_, pos_ = 0;
-};
-
-static_assert(std::endian::native == std::endian::little, "the blob format is little-endian");
-
 }  // namespace
 
 std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
-  Writer w;
+  ByteWriter w;
   w.out.append(kMagic, sizeof kMagic);
   w.Put(kLightDataVersion);
   w.Put(uint64_t(set.vpls.size()));
@@ -104,7 +56,7 @@ void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree)
   std::memcpy(&stored, blob.data() + body, 4);
   uint32_t crc = uint32_t(crc32(0, reinterpret_cast<const Bytef*>(blob.data()), uInt(body)));
   if (crc != stored) ThrowInputError("light data", "checksum mismatch (corrupted transfer?)");
-  Reader r(blob, body);
+  ByteReader r(blob, body, "light data");
   r.Get<uint64_t>();  // magic, checked above
   uint32_t version = r.Get<uint32_t>();
   if (version != kLightDataVersion)

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include "renderer/core/error.h"
@@ -98,6 +99,25 @@ const std::map<std::string, Setter>& Setters() {
 }
 
 }  // namespace
+
+std::vector<std::pair<std::string, std::string>> RenderSettings::Pairs() const {
+  auto f = [](float v) { return std::isinf(v) ? std::string("off") : fmt::format("{:.9g}", v); };
+  std::vector<std::pair<std::string, std::string>> p = {
+      {"method", method},       {"threads", std::to_string(threads)},
+      {"tile_size", std::to_string(tile_size)}, {"vpls", std::to_string(vpls)},
+      {"eye_paths", std::to_string(eye_paths)}, {"error", f(error)},
+      {"max_cut", std::to_string(max_cut)},     {"c_d", f(c_d)},
+      {"cut", cut}};
+  if (spp) p.emplace_back("spp", std::to_string(*spp));
+  if (max_depth) p.emplace_back("max_depth", std::to_string(*max_depth));
+  if (rr_depth) p.emplace_back("rr_depth", std::to_string(*rr_depth));
+  if (seed) p.emplace_back("seed", std::to_string(*seed));
+  if (width) p.emplace_back("width", std::to_string(*width));
+  if (height) p.emplace_back("height", std::to_string(*height));
+  if (clamp) p.emplace_back("clamp", f(*clamp));
+  if (adaptation) p.emplace_back("adaptation", f(*adaptation));
+  return p;
+}
 
 std::vector<std::string> RenderSettings::Keys() {
   std::vector<std::string> keys;

@@ -64,6 +64,9 @@ struct RenderSettings {
   void LoadYaml(const std::string& path);
   // The keys Set() accepts.
   static std::vector<std::string> Keys();
+  // Every key that is set, as text Set() reads back to the same value
+  // (floats to 9 significant digits: exact).
+  std::vector<std::pair<std::string, std::string>> Pairs() const;
 };
 
 }  // namespace bdlc

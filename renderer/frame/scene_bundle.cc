@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "renderer/core/byte_io.h"
 #include "renderer/core/error.h"
 
 namespace bdlc {
@@ -25,47 +26,6 @@ std::string ReadFile(const std::string& path) {
   ss << in.rdbuf();
   return ss.str();
 }
-
-class Writer {
- public:
-  void U32(uint32_t v) { out_.append(reinterpret_cast<const char*>(&v), 4); }
-  void U64(uint64_t v) { out_.append(reinterpret_cast<const char*>(&v), 8); }
-  void Str(const std::string& s) {
-    U64(s.size());
-    out_ += s;
-  }
-  std::string out_;
-};
-
-class Reader {
- public:
-  explicit Reader(const std::string& d) : d_(d) {}
-  const char* Take(size_t n) {
-    if (n > d_.size() - at_) ThrowInputError("scene bundle", "truncated at byte {}", at_);
-    const char* p = d_.data() + at_;
-    at_ += n;
-    return p;
-  }
-  uint32_t U32() {
-    uint32_t v;
-    std::memcpy(&v, Take(4), 4);
-    return v;
-  }
-  uint64_t U64() {
-    uint64_t v;
-    std::memcpy(&v, Take(8), 8);
-    return v;
-  }
-  std::string Str() {
-    uint64_t n = U64();
-    return std::string(Take(n), n);
-  }
-  bool Done() const { return at_ == d_.size(); }
-
- private:
-  const std::string& d_;
-  size_t at_ = 0;
-};
 
 }  // namespace
 
@@ -118,47 +78,47 @@ SceneBundle BundleScene(const std::string& xml, const SceneLoadOptions& options)
 }
 
 std::string SerializeSceneBundle(const SceneBundle& b) {
-  Writer w;
-  w.out_.append(kMagic, sizeof kMagic);
-  w.U32(kVersion);
-  w.Str(b.main);
-  w.U64(b.defines.size());
+  ByteWriter w;
+  w.out.append(kMagic, sizeof kMagic);
+  w.Put(kVersion);
+  w.PutString(b.main);
+  w.Put(uint64_t(b.defines.size()));
   for (const auto& [k, v] : b.defines) {
-    w.Str(k);
-    w.Str(v);
+    w.PutString(k);
+    w.PutString(v);
   }
-  w.U64(b.files.size());
+  w.Put(uint64_t(b.files.size()));
   for (const BundleFile& f : b.files) {
-    w.Str(f.path);
-    w.Str(f.sha256);
-    w.Str(f.bytes);
+    w.PutString(f.path);
+    w.PutString(f.sha256);
+    w.PutString(f.bytes);
   }
-  return std::move(w.out_);
+  return std::move(w.out);
 }
 
 SceneBundle DeserializeSceneBundle(const std::string& data) {
-  Reader r(data);
+  ByteReader r(data, "scene bundle");
   if (data.size() < sizeof kMagic || std::memcmp(r.Take(sizeof kMagic), kMagic, sizeof kMagic) != 0)
     ThrowInputError("scene bundle", "not a scene bundle");
-  uint32_t version = r.U32();
+  uint32_t version = r.Get<uint32_t>();
   if (version != kVersion)
     ThrowInputError("scene bundle", "version {} but this build reads {}", version, kVersion);
   SceneBundle b;
-  b.main = r.Str();
-  for (uint64_t n = r.U64(), i = 0; i < n; ++i) {
-    std::string k = r.Str();
-    b.defines[k] = r.Str();
+  b.main = r.GetString();
+  for (uint64_t n = r.Get<uint64_t>(), i = 0; i < n; ++i) {
+    std::string k = r.GetString();
+    b.defines[k] = r.GetString();
   }
-  for (uint64_t n = r.U64(), i = 0; i < n; ++i) {
+  for (uint64_t n = r.Get<uint64_t>(), i = 0; i < n; ++i) {
     BundleFile f;
-    f.path = r.Str();
-    f.sha256 = r.Str();
-    f.bytes = r.Str();
+    f.path = r.GetString();
+    f.sha256 = r.GetString();
+    f.bytes = r.GetString();
     if (Sha256Hex(f.bytes) != f.sha256)
       ThrowInputError("scene bundle", "file '{}' does not match its SHA-256", f.path);
     b.files.push_back(std::move(f));
   }
-  if (!r.Done()) ThrowInputError("scene bundle", "trailing bytes after the last file");
+  if (!r.done()) ThrowInputError("scene bundle", "trailing bytes after the last file");
   return b;
 }
 

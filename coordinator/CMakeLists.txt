@@ -1,12 +1,16 @@
-# The `bdlc` front-door executable.
+# The `bdlc` front-door executable and the coordinator's side of the wire.
 add_library(bdlc_coordinator
   progress_bar.cc
   render_command.cc
   compare_command.cc
+  tile_scheduler.cc
+  frame_service.cc
+  local_workers.cc
+  local_render.cc
 )
 add_library(bdlc::coordinator ALIAS bdlc_coordinator)
 target_link_libraries(bdlc_coordinator
-  PUBLIC bdlc::renderer
+  PUBLIC bdlc::renderer bdlc::proto
   PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(bdlc main.cc)

@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
   render->add_option("--res", r.resolution, "image size WIDTHxHEIGHT");
   render->add_option("--spp", r.spp, "samples per pixel");
   render->add_option("--max-depth", r.max_depth, "maximum path depth (-1: unbounded)");
-  render->add_option("--threads", r.threads, "render threads (0: all)");
+  render->add_option("--threads", r.threads, "render threads (0: all; with --workers: each worker's)");
+  render->add_option("--workers", r.workers, "render through N local bdlc-worker processes (0: in-process)")
+      ->check(CLI::Range(0, 256));
   render->add_option("--seed", r.seed, "frame seed");
   render->add_option("--stats", r.stats_path, "write statistics as JSON to this file");
   render->add_flag("--png", r.png, "also write a tone-mapped PNG preview beside the EXR");

@@ -9,13 +9,16 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "coordinator/local_render.h"
 #include "coordinator/progress_bar.h"
 #include "renderer/core/error.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/metrics.h"
 #include "renderer/integrators/path_tracer.h"
 #include "renderer/integrators/vpl_lightcuts.h"
+#include "renderer/frame/frame_data.h"
 #include "renderer/frame/render_frame.h"
+#include "renderer/frame/scene_bundle.h"
 #include "renderer/frame/vpl_frame.h"
 #include "renderer/render/render_image.h"
 #include "renderer/frame/render_settings.h"
@@ -115,10 +118,31 @@ int RunRender(const RenderCommandOptions& o) {
   spdlog::info("{}: {}x{}, max depth {}, seed {}", integrator->name(), w, h, max_depth, seed);
   ProgressBar bar;
   ImageRenderStats stats;
-  Image image = RenderImage(*integrator, w, h, settings.tile_size, settings.threads, &stats,
-                            [&](size_t done, size_t total, const RenderCounters& c) {
-                              bar.Update(done, total, c.rays + c.shadow_rays);
-                            });
+  Image image;
+  std::optional<DistributedRender> distributed;
+  if (o.workers > 0) {
+    // The frame's shared data, built once: workers repeat neither the VPL
+    // pass nor the tree, and read no file of the scene themselves.
+    auto b0 = std::chrono::steady_clock::now();
+    SceneBundle bundle = o.scene.empty() ? SceneBundle{}
+                                         : BundleScene(o.scene, SceneLoadOptions{o.defines, o.lenient});
+    std::string data = SerializeFrameData(MakeFrameData(bundle, *rf));
+    spdlog::info("frame data: {:.1f} MB (scene {:.1f} MB) in {:.2f} s", data.size() * 1e-6,
+                 bundle.bytes() * 1e-6,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count());
+    distributed = RenderWithLocalWorkers(data, w, h, settings.tile_size, o.workers, settings.threads);
+    image = std::move(distributed->image);
+    stats.counters = distributed->stats.counters;
+    stats.tiles = distributed->tiles;
+    stats.seconds = distributed->seconds;
+    if (distributed->workers_ok != o.workers)
+      spdlog::warn("{} of {} workers exited with an error", o.workers - distributed->workers_ok, o.workers);
+  } else {
+    image = RenderImage(*integrator, w, h, settings.tile_size, settings.threads, &stats,
+                        [&](size_t done, size_t total, const RenderCounters& c) {
+                          bar.Update(done, total, c.rays + c.shadow_rays);
+                        });
+  }
   bar.Finish();
   double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   size_t nonfinite = CountNonFinite(image);
@@ -192,9 +216,9 @@ int RunRender(const RenderCommandOptions& o) {
         {"nonfinite_pixels", nonfinite},
         {"mean_luminance", MeanLuminance(image)},
         {"threads", settings.threads > 0 ? unsigned(settings.threads) : hw},
-        {"workers", 0},
+        {"workers", o.workers},
         {"tiles", {{"total", stats.tiles}, {"rendered", stats.tiles}, {"from_journal", 0},
-                   {"requeued", 0}}},
+                   {"requeued", distributed ? distributed->stats.reissued : 0}}},
     };
     std::string tmp = o.stats_path + ".part";
     {

@@ -23,6 +23,7 @@ struct RenderCommandOptions {
   std::string stats_path;
   bool png = false;
   bool lenient = false;
+  int workers = 0;  // > 0: render through that many local bdlc-worker processes
 };
 
 // Returns the process exit code; throws InputError for bad input.

@@ -5,5 +5,5 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 # Only the executables a render runs, not the tests.
-"$root/deploy/build.sh" release bdlc >&2
+"$root/deploy/build.sh" release bdlc bdlc-worker >&2
 exec "$root/build/release/coordinator/bdlc" "$@"

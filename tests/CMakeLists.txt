@@ -38,6 +38,10 @@ bdlc_test(robustness_test SOURCES renderer/geometry/robustness_test.cc)
 bdlc_test(cli_test SOURCES coordinator/cli_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test bdlc)
+bdlc_test(tile_scheduler_test SOURCES coordinator/tile_scheduler_test.cc LIBS bdlc::coordinator)
+bdlc_test(workers_test SOURCES coordinator/workers_test.cc support/bdlc_process.cc
+          LIBS nlohmann_json::nlohmann_json)
+add_dependencies(workers_test bdlc bdlc-worker)
 bdlc_test(hard_lighting_test SOURCES coordinator/hard_lighting_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(hard_lighting_test bdlc)

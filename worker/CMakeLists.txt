@@ -1,2 +1,3 @@
-# The `bdlc-worker` executable arrives with the distributed renderer; until
-# then tiles are rendered in-process by `bdlc render`.
+# The `bdlc-worker` executable: joins a coordinator, renders leased tiles.
+add_executable(bdlc-worker main.cc)
+target_link_libraries(bdlc-worker PRIVATE bdlc::coordinator bdlc::proto CLI11::CLI11 spdlog::spdlog TBB::tbb)

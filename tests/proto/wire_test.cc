@@ -20,10 +20,13 @@ TEST(Wire, JoinRequestRoundTrips) {
   EXPECT_FALSE(back.ParseFromString("\xff\xff garbage"));
 }
 
-TEST(Wire, CoordinatorServiceHasJoin) {
+TEST(Wire, CoordinatorServiceHasTheFrameProtocol) {
   const auto* service = bdlc::wire::JoinRequest::descriptor()->file()->FindServiceByName("Coordinator");
-  ASSERT_NE(service->FindMethodByName("Join"), nullptr);
+  ASSERT_NE(service, nullptr);
+  for (const char* m : {"Join", "FetchFrame", "Lease", "Submit"})
+    ASSERT_NE(service->FindMethodByName(m), nullptr) << m;
   EXPECT_EQ(service->FindMethodByName("Join")->input_type()->full_name(), "bdlc.wire.JoinRequest");
+  EXPECT_TRUE(service->FindMethodByName("FetchFrame")->server_streaming());
 }
 
 }  // namespace

@@ -1,0 +1,178 @@
+#include "coordinator/frame_service.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <spdlog/spdlog.h>
+
+#include "renderer/frame/scene_bundle.h"
+
+namespace bdlc {
+namespace {
+
+constexpr size_t kChunk = 1 << 20;  // the stream's chunk size: 1 MiB
+
+// Equal without an early exit: the time taken tells nothing of the token.
+bool ConstantTimeEqual(const std::string& a, const std::string& b) {
+  unsigned char diff = a.size() != b.size();
+  for (size_t i = 0; i < std::max(a.size(), b.size()); ++i)
+    diff |= (i < a.size() ? a[i] : 0) ^ (i < b.size() ? b[i] : 0);
+  return diff == 0;
+}
+
+}  // namespace
+
+FrameService::FrameService(std::string token, std::string frame_data, int width, int height,
+                           std::vector<Tile> tiles, std::chrono::seconds lease_time)
+    : token_(std::move(token)),
+      frame_data_(std::move(frame_data)),
+      frame_sha256_(Sha256Hex(frame_data_)),
+      width_(width),
+      height_(height),
+      lease_time_(lease_time),
+      scheduler_(std::move(tiles), lease_time),
+      image_(width, height) {}
+
+bool FrameService::Authorized(grpc::ServerContext* ctx) const {
+  auto it = ctx->client_metadata().find("authorization");
+  if (it == ctx->client_metadata().end()) return false;
+  return ConstantTimeEqual(std::string(it->second.data(), it->second.size()), "Bearer " + token_);
+}
+
+grpc::Status FrameService::Join(grpc::ServerContext* ctx, const wire::JoinRequest* req,
+                                wire::JoinReply* reply) {
+  if (!Authorized(ctx)) return {grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token"};
+  if (req->build().protocol() != kWireProtocol || req->build().version() != kBuildVersion) {
+    reply->set_accepted(false);
+    reply->set_reason("this coordinator is bdlc " + std::string(kBuildVersion) + ", protocol " +
+                      std::to_string(kWireProtocol));
+    return {grpc::StatusCode::FAILED_PRECONDITION, reply->reason()};
+  }
+  std::lock_guard<std::mutex> lock(mu_);
+  ++stats_.joined;
+  reply->set_accepted(true);
+  reply->set_frame_id(frame_sha256_.substr(0, 16));
+  reply->set_worker_id(req->worker_name() + "#" + std::to_string(stats_.joined));
+  reply->set_frame_sha256(frame_sha256_);
+  reply->set_frame_bytes(frame_data_.size());
+  spdlog::debug("worker {} joined ({} threads)", reply->worker_id(), req->threads());
+  return grpc::Status::OK;
+}
+
+grpc::Status FrameService::FetchFrame(grpc::ServerContext* ctx, const wire::FetchRequest* req,
+                                      grpc::ServerWriter<wire::FrameChunk>* out) {
+  if (!Authorized(ctx)) return {grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token"};
+  if (req->frame_sha256() != frame_sha256_)
+    return {grpc::StatusCode::NOT_FOUND, "no frame data with that SHA-256"};
+  if (req->offset() > frame_data_.size())
+    return {grpc::StatusCode::OUT_OF_RANGE, "offset beyond the frame data"};
+  for (size_t at = req->offset(); at < frame_data_.size(); at += kChunk) {
+    wire::FrameChunk c;
+    c.set_offset(at);
+    c.set_data(frame_data_.substr(at, kChunk));
+    if (!out->Write(c)) return {grpc::StatusCode::CANCELLED, "the worker went away"};
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status FrameService::Lease(grpc::ServerContext* ctx, const wire::LeaseRequest* req,
+                                 wire::LeaseReply* reply) {
+  if (!Authorized(ctx)) return {grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token"};
+  std::lock_guard<std::mutex> lock(mu_);
+  if (scheduler_.Done()) {
+    reply->set_status(wire::LeaseReply::DONE);
+    return grpc::Status::OK;
+  }
+  auto lease = scheduler_.Acquire(req->worker_id(), TileScheduler::Clock::now());
+  if (!lease) {
+    reply->set_status(wire::LeaseReply::WAIT);
+    reply->set_retry_ms(50);
+    return grpc::Status::OK;
+  }
+  const Tile& t = lease->tile;
+  reply->set_status(wire::LeaseReply::TILE);
+  reply->set_lease_id(lease->id);
+  reply->set_lease_seconds(uint32_t(lease_time_.count()));
+  wire::TileRect* r = reply->mutable_tile();
+  r->set_index(uint32_t(t.index));
+  r->set_x0(uint32_t(t.x0)), r->set_y0(uint32_t(t.y0)), r->set_x1(uint32_t(t.x1)), r->set_y1(uint32_t(t.y1));
+  return grpc::Status::OK;
+}
+
+grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResult* req,
+                                  wire::SubmitReply* reply) {
+  if (!Authorized(ctx)) return {grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token"};
+  std::lock_guard<std::mutex> lock(mu_);
+  auto reject = [&](grpc::StatusCode code, const std::string& why) {
+    ++stats_.rejected;
+    spdlog::warn("tile {} from {}: rejected: {}", req->tile().index(), req->worker_id(), why);
+    return grpc::Status(code, why);
+  };
+  int index = int(req->tile().index());
+  if (index < 0 || size_t(index) >= scheduler_.total())
+    return reject(grpc::StatusCode::INVALID_ARGUMENT, "no such tile");
+  const Tile& t = scheduler_.tile(index);
+  if (int(req->tile().x0()) != t.x0 || int(req->tile().y0()) != t.y0 ||
+      int(req->tile().x1()) != t.x1 || int(req->tile().y1()) != t.y1)
+    return reject(grpc::StatusCode::INVALID_ARGUMENT, "tile rectangle differs from the frame's");
+  size_t n = size_t(t.width()) * t.height();
+  if (req->pixels().size() != n * 12)
+    return reject(grpc::StatusCode::INVALID_ARGUMENT,
+                  "expected " + std::to_string(n * 12) + " pixel bytes, got " +
+                      std::to_string(req->pixels().size()));
+  std::vector<Color> px(n);
+  for (size_t i = 0; i < n; ++i) {
+    float v[3];
+    std::memcpy(v, req->pixels().data() + 12 * i, 12);
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+      return reject(grpc::StatusCode::INVALID_ARGUMENT, "non-finite pixel " + std::to_string(i));
+    px[i] = Color(v[0], v[1], v[2]);
+  }
+  switch (scheduler_.Complete(req->lease_id(), index, TileScheduler::Clock::now())) {
+    case TileScheduler::Outcome::kUnknown:
+      return reject(grpc::StatusCode::FAILED_PRECONDITION, "no such lease");
+    case TileScheduler::Outcome::kStale:
+      return reject(grpc::StatusCode::FAILED_PRECONDITION, "the lease expired and was re-issued");
+    case TileScheduler::Outcome::kDuplicate: {
+      // Rendering is deterministic: a second result must equal the first.
+      ++stats_.duplicates;
+      size_t i = 0;
+      for (int y = t.y0; y < t.y1; ++y)
+        for (int x = t.x0; x < t.x1; ++x)
+          if (!(image_.at(x, y) == px[i++]))
+            spdlog::error("tile {}: a duplicate result differs from the accepted one", index);
+      reply->set_accepted(false);
+      return grpc::Status::OK;
+    }
+    case TileScheduler::Outcome::kAccepted:
+      break;
+  }
+  size_t i = 0;
+  for (int y = t.y0; y < t.y1; ++y)
+    for (int x = t.x0; x < t.x1; ++x) image_.at(x, y) = px[i++];
+  ++stats_.accepted;
+  const wire::TileCounters& c = req->counters();
+  stats_.counters += RenderCounters{c.camera_samples(), c.rays(), c.shadow_rays(), c.nonfinite_samples()};
+  reply->set_accepted(true);
+  if (scheduler_.Done()) done_cv_.notify_all();
+  return grpc::Status::OK;
+}
+
+bool FrameService::WaitDone(std::chrono::steady_clock::duration timeout) {
+  std::unique_lock<std::mutex> lock(mu_);
+  return done_cv_.wait_for(lock, timeout, [&] { return scheduler_.Done(); });
+}
+
+Image FrameService::TakeImage() {
+  std::lock_guard<std::mutex> lock(mu_);
+  return image_;
+}
+
+FrameServiceStats FrameService::stats() {
+  std::lock_guard<std::mutex> lock(mu_);
+  FrameServiceStats s = stats_;
+  s.reissued = scheduler_.reissued();
+  return s;
+}
+
+}  // namespace bdlc

@@ -1,0 +1,42 @@
+#include "coordinator/tile_scheduler.h"
+
+namespace bdlc {
+
+TileScheduler::TileScheduler(std::vector<Tile> tiles, Clock::duration lease_time)
+    : tiles_(std::move(tiles)), state_(tiles_.size()), lease_time_(lease_time) {}
+
+std::optional<TileScheduler::Lease> TileScheduler::Acquire(const std::string&,
+                                                           Clock::time_point now) {
+  size_t pick = tiles_.size();
+  if (next_fresh_ < tiles_.size()) {
+    pick = next_fresh_++;
+  } else {
+    for (size_t i = 0; i < tiles_.size(); ++i) {
+      if (!state_[i].finished && state_[i].expires <= now) {
+        pick = i;
+        ++reissued_;
+        break;
+      }
+    }
+  }
+  if (pick == tiles_.size()) return std::nullopt;
+  State& s = state_[pick];
+  s.lease = next_lease_++;
+  s.expires = now + lease_time_;
+  return Lease{s.lease, tiles_[pick]};
+}
+
+TileScheduler::Outcome TileScheduler::Complete(uint64_t lease_id, int tile_index,
+                                               Clock::time_point) {
+  if (tile_index < 0 || size_t(tile_index) >= tiles_.size() || lease_id == 0 ||
+      lease_id >= next_lease_)
+    return Outcome::kUnknown;
+  State& s = state_[size_t(tile_index)];
+  if (s.finished) return Outcome::kDuplicate;
+  if (s.lease != lease_id) return Outcome::kStale;
+  s.finished = true;
+  ++finished_;
+  return Outcome::kAccepted;
+}
+
+}  // namespace bdlc

@@ -1,0 +1,62 @@
+// `bdlc render --workers N`: real bdlc-worker processes over real sockets
+// render the in-process image bit for bit.
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "renderer/image/image_io.h"
+#include "tests/support/bdlc_process.h"
+
+namespace bdlc {
+namespace {
+namespace fs = std::filesystem;
+
+struct Case {
+  const char* name;
+  const char* scene;  // under the source tree; "" for the built-in scene
+  const char* args;
+};
+
+class Workers : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Workers, AnyNumberOfWorkersRendersTheInProcessImageBitForBit) {
+  fs::path d = test::TempDir(std::string("workers_") + GetParam().name);
+  auto render = [&](int workers) {
+    std::string exr = (d / fmt::format("w{}.exr", workers)).string();
+    std::string stats = (d / "stats.json").string();
+    std::string scene = *GetParam().scene ? std::string(BDLC_SOURCE_DIR) + "/" + GetParam().scene : "";
+    test::CommandResult r = test::Bdlc("render " + scene + " " + GetParam().args +
+                                       " --log-level warn --workers " +
+                                       std::to_string(workers) + " --threads 1 -o " + exr +
+                                       " --stats " + stats);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(stats);
+    nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["workers"], workers);
+    EXPECT_EQ(j["nonfinite_pixels"], 0);
+    return ReadExr(exr);
+  };
+  Image reference = render(0);
+  for (int n : {1, 2, 3}) {
+    Image img = render(n);
+    ASSERT_EQ(img.pixels.size(), reference.pixels.size());
+    for (size_t i = 0; i < img.pixels.size(); ++i)
+      ASSERT_EQ(img.pixels[i], reference.pixels[i]) << n << " workers, pixel " << i;
+  }
+  fs::remove_all(d);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Methods, Workers,
+    ::testing::Values(
+        Case{"pt_builtin", "", "--method pt --spp 4 --res 40x24 --set tile_size=8"},
+        Case{"vpl_builtin", "", "--method vpl --vpls 5000 --eye-paths 4 --res 40x24 --set tile_size=8"},
+        Case{"vpl_scene_file", "scenes/hard-lighting/spot-dark-room.xml",
+             "--method vpl --vpls 5000 --eye-paths 4 --res 32x32 --set tile_size=16"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace bdlc

@@ -1,0 +1,195 @@
+// bdlc-worker: joins a coordinator, fetches the frame's shared data once,
+// then leases tiles, renders them with all its threads and submits them
+// until the frame is done (exit 0). Needs no shared filesystem: the scene
+// arrives as a bundle and is cached under --cache by content.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <grpcpp/grpcpp.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <tbb/global_control.h>
+
+#include "coordinator/frame_service.h"
+#include "proto/bdlc.grpc.pb.h"
+#include "renderer/core/error.h"
+#include "renderer/frame/frame_data.h"
+#include "renderer/frame/scene_bundle.h"
+#include "renderer/render/tile.h"
+
+namespace {
+
+using bdlc::wire::Coordinator;
+
+struct Options {
+  std::string coordinator, token_file, cache, name;
+  int threads = 0;
+  int give_up_seconds = 30;
+};
+
+class Worker {
+ public:
+  Worker(const Options& o, std::string token)
+      : o_(o), token_(std::move(token)),
+        stub_(Coordinator::NewStub(grpc::CreateChannel(o.coordinator, grpc::InsecureChannelCredentials()))) {}
+
+  int Run() {
+    bdlc::wire::JoinReply join;
+    if (!Retry("join", [&](grpc::ClientContext* c) {
+          bdlc::wire::JoinRequest req;
+          req.mutable_build()->set_version(bdlc::kBuildVersion);
+          req.mutable_build()->set_protocol(bdlc::kWireProtocol);
+          req.set_worker_name(o_.name);
+          req.set_threads(uint32_t(o_.threads));
+          return stub_->Join(c, req, &join);
+        }))
+      return 1;
+    std::string data = Fetch(join);
+    if (data.empty()) return 1;
+    std::unique_ptr<bdlc::RenderFrame> frame =
+        bdlc::LoadFrame(bdlc::DeserializeFrameData(data), o_.cache);
+    std::optional<tbb::global_control> limit;
+    if (o_.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(o_.threads));
+    for (;;) {
+      bdlc::wire::LeaseReply lease;
+      if (!Retry("lease", [&](grpc::ClientContext* c) {
+            bdlc::wire::LeaseRequest req;
+            req.set_worker_id(join.worker_id());
+            return stub_->Lease(c, req, &lease);
+          }))
+        return 1;
+      if (lease.status() == bdlc::wire::LeaseReply::DONE) return 0;
+      if (lease.status() == bdlc::wire::LeaseReply::WAIT) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(lease.retry_ms()));
+        continue;
+      }
+      const bdlc::wire::TileRect& r = lease.tile();
+      bdlc::Tile tile{int(r.index()), int(r.x0()), int(r.y0()), int(r.x1()), int(r.y1())};
+      bdlc::TileResult result = bdlc::RenderTile(*frame->integrator, tile);
+      bdlc::wire::TileResult msg;
+      msg.set_worker_id(join.worker_id());
+      msg.set_lease_id(lease.lease_id());
+      *msg.mutable_tile() = r;
+      std::string* px = msg.mutable_pixels();
+      px->resize(result.pixels.size() * 12);
+      for (size_t i = 0; i < result.pixels.size(); ++i) {
+        float v[3] = {result.pixels[i].r, result.pixels[i].g, result.pixels[i].b};
+        std::memcpy(px->data() + 12 * i, v, 12);
+      }
+      bdlc::wire::TileCounters* c = msg.mutable_counters();
+      c->set_camera_samples(result.counters.camera_samples);
+      c->set_rays(result.counters.rays);
+      c->set_shadow_rays(result.counters.shadow_rays);
+      c->set_nonfinite_samples(result.counters.nonfinite_samples);
+      msg.set_seconds(result.seconds);
+      bdlc::wire::SubmitReply ack;
+      grpc::ClientContext ctx;
+      Authorize(&ctx);
+      grpc::Status s = stub_->Submit(&ctx, msg, &ack);
+      if (!s.ok()) spdlog::warn("tile {}: {}", r.index(), s.error_message());
+    }
+  }
+
+ private:
+  void Authorize(grpc::ClientContext* c) const { c->AddMetadata("authorization", "Bearer " + token_); }
+
+  // Calls `rpc` until it succeeds, backing off from 100 ms to 2 s, for at
+  // most give_up_seconds; an answer that is not UNAVAILABLE ends at once.
+  template <typename Rpc>
+  bool Retry(const char* what, Rpc rpc) {
+    auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(o_.give_up_seconds);
+    auto backoff = std::chrono::milliseconds(100);
+    for (;;) {
+      grpc::ClientContext ctx;
+      Authorize(&ctx);
+      grpc::Status s = rpc(&ctx);
+      if (s.ok()) return true;
+      if (s.error_code() != grpc::StatusCode::UNAVAILABLE || std::chrono::steady_clock::now() > deadline) {
+        spdlog::error("{}: coordinator {}: {}", what, o_.coordinator, s.error_message());
+        return false;
+      }
+      std::this_thread::sleep_for(backoff);
+      backoff = std::min(backoff * 2, std::chrono::milliseconds(2000));
+    }
+  }
+
+  // The frame data, resumed by offset after a broken stream, checked by SHA-256.
+  std::string Fetch(const bdlc::wire::JoinReply& join) {
+    std::string data;
+    for (int attempt = 0; attempt < 5 && data.size() < join.frame_bytes(); ++attempt) {
+      grpc::ClientContext ctx;
+      Authorize(&ctx);
+      bdlc::wire::FetchRequest req;
+      req.set_frame_sha256(join.frame_sha256());
+      req.set_offset(data.size());
+      auto reader = stub_->FetchFrame(&ctx, req);
+      bdlc::wire::FrameChunk chunk;
+      while (reader->Read(&chunk)) {
+        if (chunk.offset() != data.size()) break;
+        data += chunk.data();
+      }
+      reader->Finish();
+    }
+    if (data.size() != join.frame_bytes() || bdlc::Sha256Hex(data) != join.frame_sha256()) {
+      spdlog::error("frame data from {}: {} of {} bytes, or its SHA-256 differs", o_.coordinator,
+                    data.size(), join.frame_bytes());
+      return {};
+    }
+    return data;
+  }
+
+  Options o_;
+  std::string token_;
+  std::unique_ptr<Coordinator::Stub> stub_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bdlc-worker: renders tiles of a frame for a bdlc coordinator"};
+  Options o;
+  char host[256] = "worker";
+  gethostname(host, sizeof host - 1);
+  o.name = host;
+  o.cache = "/tmp/bdlc-cache-" + std::to_string(getuid());
+  std::string log_level = "warn";
+  app.add_option("--coordinator", o.coordinator, "coordinator address HOST:PORT")->required();
+  app.add_option("--token-file", o.token_file, "file holding the frame's token")->required();
+  app.add_option("--threads", o.threads, "render threads (0: all)");
+  app.add_option("--cache", o.cache, "cache of scene files, by content")->capture_default_str();
+  app.add_option("--name", o.name, "name in the coordinator's logs")->capture_default_str();
+  app.add_option("--give-up", o.give_up_seconds, "seconds to keep retrying an unreachable coordinator")
+      ->capture_default_str();
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  spdlog::set_default_logger(spdlog::stderr_color_mt("bdlc-worker"));
+  spdlog::set_level(spdlog::level::from_str(log_level));
+  spdlog::set_pattern("[%T.%e] [worker " + o.name + "] [%^%l%$] %v");
+  try {
+    std::ifstream in(o.token_file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string token = ss.str();
+    while (!token.empty() && (token.back() == '\n' || token.back() == '\r')) token.pop_back();
+    if (!in || token.empty()) throw bdlc::InputError(o.token_file, "cannot read the token");
+    return Worker(o, token).Run();
+  } catch (const bdlc::InputError& e) {
+    std::fprintf(stderr, "bdlc-worker: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bdlc-worker: internal error: %s\n", e.what());
+    return 70;
+  }
+}

@@ -99,6 +99,14 @@ grpc::Status FrameService::Lease(grpc::ServerContext* ctx, const wire::LeaseRequ
   return grpc::Status::OK;
 }
 
+grpc::Status FrameService::Renew(grpc::ServerContext* ctx, const wire::RenewRequest* req,
+                                 wire::RenewReply* reply) {
+  if (!Authorized(ctx)) return {grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token"};
+  std::lock_guard<std::mutex> lock(mu_);
+  reply->set_held(scheduler_.Renew(req->lease_id(), int(req->tile_index()), TileScheduler::Clock::now()));
+  return grpc::Status::OK;
+}
+
 grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResult* req,
                                   wire::SubmitReply* reply) {
   if (!Authorized(ctx)) return {grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token"};

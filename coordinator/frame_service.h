@@ -34,6 +34,8 @@ class FrameService final : public wire::Coordinator::Service {
                           grpc::ServerWriter<wire::FrameChunk>* out) override;
   grpc::Status Lease(grpc::ServerContext* ctx, const wire::LeaseRequest* req,
                      wire::LeaseReply* reply) override;
+  grpc::Status Renew(grpc::ServerContext* ctx, const wire::RenewRequest* req,
+                     wire::RenewReply* reply) override;
   grpc::Status Submit(grpc::ServerContext* ctx, const wire::TileResult* req,
                       wire::SubmitReply* reply) override;
 

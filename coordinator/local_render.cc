@@ -31,7 +31,8 @@ std::string RandomToken() {
 }  // namespace
 
 DistributedRender RenderWithLocalWorkers(const std::string& frame_data, int width, int height,
-                                         int tile_size, int workers, int threads) {
+                                         int tile_size, int workers, int threads,
+                                         int lease_seconds) {
   auto start = std::chrono::steady_clock::now();
   // The token goes to the workers in a file only the user can read, never
   // on a command line that `ps` shows.
@@ -48,7 +49,8 @@ DistributedRender RenderWithLocalWorkers(const std::string& frame_data, int widt
 
   std::vector<Tile> tiles = MakeTiles(width, height, tile_size);
   size_t n_tiles = tiles.size();
-  FrameService service(token, frame_data, width, height, std::move(tiles), std::chrono::seconds(60));
+  FrameService service(token, frame_data, width, height, std::move(tiles),
+                       std::chrono::seconds(lease_seconds));
   grpc::EnableDefaultHealthCheckService(true);
   grpc::ServerBuilder builder;
   int port = 0;

@@ -20,7 +20,11 @@ struct DistributedRender {
 
 // `frame_data`: SerializeFrameData of the prepared frame; `threads`: each
 // worker's threads (0: all).
+// `lease_seconds`: how long a worker holds a tile without renewing it (it
+// renews every third of that while rendering): a dead or hung worker's
+// tile is leased again that long after its last renewal.
 DistributedRender RenderWithLocalWorkers(const std::string& frame_data, int width, int height,
-                                         int tile_size, int workers, int threads);
+                                         int tile_size, int workers, int threads,
+                                         int lease_seconds = 30);
 
 }  // namespace bdlc

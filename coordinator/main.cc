@@ -38,6 +38,10 @@ int main(int argc, char** argv) {
   render->add_option("--threads", r.threads, "render threads (0: all; with --workers: each worker's)");
   render->add_option("--workers", r.workers, "render through N local bdlc-worker processes (0: in-process)")
       ->check(CLI::Range(0, 256));
+  render->add_option("--lease-seconds", r.lease_seconds,
+                     "with --workers: seconds a worker holds a tile without renewing it")
+      ->check(CLI::Range(1, 86400))
+      ->capture_default_str();
   render->add_option("--seed", r.seed, "frame seed");
   render->add_option("--stats", r.stats_path, "write statistics as JSON to this file");
   render->add_flag("--png", r.png, "also write a tone-mapped PNG preview beside the EXR");

@@ -130,7 +130,8 @@ int RunRender(const RenderCommandOptions& o) {
     spdlog::info("frame data: {:.1f} MB (scene {:.1f} MB) in {:.2f} s", data.size() * 1e-6,
                  bundle.bytes() * 1e-6,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count());
-    distributed = RenderWithLocalWorkers(data, w, h, settings.tile_size, o.workers, settings.threads);
+    distributed = RenderWithLocalWorkers(data, w, h, settings.tile_size, o.workers, settings.threads,
+                                         o.lease_seconds);
     image = std::move(distributed->image);
     stats.counters = distributed->stats.counters;
     stats.tiles = distributed->tiles;
@@ -217,6 +218,12 @@ int RunRender(const RenderCommandOptions& o) {
         {"mean_luminance", MeanLuminance(image)},
         {"threads", settings.threads > 0 ? unsigned(settings.threads) : hw},
         {"workers", o.workers},
+        {"results", distributed ? nlohmann::json{{"accepted", distributed->stats.accepted},
+                                                 {"duplicates", distributed->stats.duplicates},
+                                                 {"rejected", distributed->stats.rejected},
+                                                 {"workers_joined", distributed->stats.joined},
+                                                 {"workers_ok", distributed->workers_ok}}
+                                : nlohmann::json(nullptr)},
         {"tiles", {{"total", stats.tiles}, {"rendered", stats.tiles}, {"from_journal", 0},
                    {"requeued", distributed ? distributed->stats.reissued : 0}}},
     };

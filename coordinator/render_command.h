@@ -24,6 +24,7 @@ struct RenderCommandOptions {
   bool png = false;
   bool lenient = false;
   int workers = 0;  // > 0: render through that many local bdlc-worker processes
+  int lease_seconds = 30;  // with workers: a tile's lease without renewal
 };
 
 // Returns the process exit code; throws InputError for bad input.

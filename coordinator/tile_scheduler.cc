@@ -26,6 +26,14 @@ std::optional<TileScheduler::Lease> TileScheduler::Acquire(const std::string&,
   return Lease{s.lease, tiles_[pick]};
 }
 
+bool TileScheduler::Renew(uint64_t lease_id, int tile_index, Clock::time_point now) {
+  if (tile_index < 0 || size_t(tile_index) >= tiles_.size()) return false;
+  State& s = state_[size_t(tile_index)];
+  if (s.finished || s.lease != lease_id || lease_id == 0) return false;
+  s.expires = now + lease_time_;
+  return true;
+}
+
 TileScheduler::Outcome TileScheduler::Complete(uint64_t lease_id, int tile_index,
                                                Clock::time_point) {
   if (tile_index < 0 || size_t(tile_index) >= tiles_.size() || lease_id == 0 ||

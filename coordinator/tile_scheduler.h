@@ -29,6 +29,10 @@ class TileScheduler {
   // every unfinished tile is leased and current.
   std::optional<Lease> Acquire(const std::string& worker, Clock::time_point now);
 
+  // Extends the lease by the lease time from `now`; false when it is no
+  // longer the tile's current lease (or the tile is finished).
+  bool Renew(uint64_t lease_id, int tile_index, Clock::time_point now);
+
   enum class Outcome {
     kAccepted,   // the first result of the tile: keep it
     kDuplicate,  // the tile is already finished: drop this one

@@ -42,6 +42,9 @@ bdlc_test(tile_scheduler_test SOURCES coordinator/tile_scheduler_test.cc LIBS bd
 bdlc_test(workers_test SOURCES coordinator/workers_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json)
 add_dependencies(workers_test bdlc bdlc-worker)
+bdlc_test(worker_faults_test SOURCES coordinator/worker_faults_test.cc support/bdlc_process.cc
+          LIBS nlohmann_json::nlohmann_json LABELS slow)
+add_dependencies(worker_faults_test bdlc bdlc-worker)
 bdlc_test(hard_lighting_test SOURCES coordinator/hard_lighting_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(hard_lighting_test bdlc)

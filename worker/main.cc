@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -73,7 +75,7 @@ class Worker {
       }
       const bdlc::wire::TileRect& r = lease.tile();
       bdlc::Tile tile{int(r.index()), int(r.x0()), int(r.y0()), int(r.x1()), int(r.y1())};
-      bdlc::TileResult result = bdlc::RenderTile(*frame->integrator, tile);
+      bdlc::TileResult result = RenderRenewing(*frame, tile, join.worker_id(), lease);
       bdlc::wire::TileResult msg;
       msg.set_worker_id(join.worker_id());
       msg.set_lease_id(lease.lease_id());
@@ -100,6 +102,38 @@ class Worker {
 
  private:
   void Authorize(grpc::ClientContext* c) const { c->AddMetadata("authorization", "Bearer " + token_); }
+
+  // Renders the tile while a second thread renews its lease every third of
+  // the lease time.
+  bdlc::TileResult RenderRenewing(const bdlc::RenderFrame& frame, const bdlc::Tile& tile,
+                                  const std::string& worker_id, const bdlc::wire::LeaseReply& lease) {
+    std::mutex mu;
+    std::condition_variable cv;
+    bool finished = false;
+    auto period = std::chrono::milliseconds(std::max<uint32_t>(lease.lease_seconds(), 1) * 1000 / 3);
+    std::thread renewer([&] {
+      std::unique_lock<std::mutex> lock(mu);
+      while (!cv.wait_for(lock, period, [&] { return finished; })) {
+        grpc::ClientContext ctx;
+        Authorize(&ctx);
+        ctx.set_deadline(std::chrono::system_clock::now() + period);
+        bdlc::wire::RenewRequest req;
+        req.set_worker_id(worker_id);
+        req.set_lease_id(lease.lease_id());
+        req.set_tile_index(lease.tile().index());
+        bdlc::wire::RenewReply reply;
+        stub_->Renew(&ctx, req, &reply);
+      }
+    });
+    bdlc::TileResult result = bdlc::RenderTile(*frame.integrator, tile);
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      finished = true;
+    }
+    cv.notify_all();
+    renewer.join();
+    return result;
+  }
 
   // Calls `rpc` until it succeeds, backing off from 100 ms to 2 s, for at
   // most give_up_seconds; an answer that is not UNAVAILABLE ends at once.

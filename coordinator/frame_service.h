@@ -11,12 +11,10 @@
 
 #include "coordinator/tile_scheduler.h"
 #include "proto/bdlc.grpc.pb.h"
+#include "proto/wire_version.h"
 #include "renderer/image/image.h"
 
 namespace bdlc {
-
-constexpr uint32_t kWireProtocol = 1;
-constexpr const char* kBuildVersion = "0.1.0";
 
 struct FrameServiceStats {
   size_t joined = 0, accepted = 0, duplicates = 0, rejected = 0, reissued = 0;

@@ -17,5 +17,5 @@ add_custom_command(
   COMMENT "protoc bdlc.proto")
 add_library(bdlc_proto ${gen_srcs})
 add_library(bdlc::proto ALIAS bdlc_proto)
-target_include_directories(bdlc_proto PUBLIC ${gen_dir})
+target_include_directories(bdlc_proto PUBLIC ${gen_dir} ${PROJECT_SOURCE_DIR})
 target_link_libraries(bdlc_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)

@@ -20,8 +20,8 @@
 #include <spdlog/spdlog.h>
 #include <tbb/global_control.h>
 
-#include "coordinator/frame_service.h"
 #include "proto/bdlc.grpc.pb.h"
+#include "proto/wire_version.h"
 #include "renderer/core/error.h"
 #include "renderer/frame/frame_data.h"
 #include "renderer/frame/scene_bundle.h"

@@ -170,7 +170,15 @@ int RunRender(const RenderCommandOptions& o) {
   if (!o.stats_path.empty()) {
     unsigned hw = std::thread::hardware_concurrency();
     double pixels = double(w) * h;
-    double cuts = lightcuts ? double(lightcuts->cuts()) : 0;
+    // Lightcut work: counted by this process's integrator, or by the workers'.
+    CutCounters cut;
+    if (distributed) {
+      cut = distributed->stats.cut;
+    } else if (lightcuts) {
+      cut = {lightcuts->cuts(), lightcuts->cut_total(), lightcuts->cut_max(),
+             lightcuts->cuts_at_max(), lightcuts->pairs(), lightcuts->sensor_points()};
+    }
+    double cuts = double(cut.cuts);
     nlohmann::json j = {
         {"method", integrator->name()},
         {"scene", o.scene.empty() ? "builtin" : o.scene},
@@ -198,12 +206,12 @@ int RunRender(const RenderCommandOptions& o) {
         {"light_paths", frame ? frame->vpls.paths : 0},
         {"light_vertices", frame ? frame->vpls.vertices : 0},
         {"eye_paths_per_pixel", frame ? settings.eye_paths : pt.spp},
-        {"vps_per_pixel", lightcuts ? double(lightcuts->sensor_points()) / pixels : 0.0},
+        {"vps_per_pixel", double(cut.sensor_points) / pixels},
         {"cut_size",
-         {{"mean", cuts > 0 ? double(lightcuts->cut_total()) / cuts : 0.0},
-          {"max", lightcuts ? lightcuts->cut_max() : 0},
-          {"at_max_cut", lightcuts ? lightcuts->cuts_at_max() : 0}}},
-        {"pairs_evaluated", lightcuts ? lightcuts->pairs() : 0},
+         {{"mean", cuts > 0 ? double(cut.cut_total) / cuts : 0.0},
+          {"max", cut.cut_max},
+          {"at_max_cut", cut.cuts_at_max}}},
+        {"pairs_evaluated", cut.pairs},
         {"rays", stats.counters.rays + stats.counters.shadow_rays},
         {"closest_hit_rays", stats.counters.rays},
         {"shadow_rays", stats.counters.shadow_rays},

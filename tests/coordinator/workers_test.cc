@@ -24,6 +24,7 @@ class Workers : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Workers, AnyNumberOfWorkersRendersTheInProcessImageBitForBit) {
   fs::path d = test::TempDir(std::string("workers_") + GetParam().name);
+  nlohmann::json work0;  // the in-process render's work counts
   auto render = [&](int workers) {
     std::string exr = (d / fmt::format("w{}.exr", workers)).string();
     std::string stats = (d / "stats.json").string();
@@ -37,6 +38,14 @@ TEST_P(Workers, AnyNumberOfWorkersRendersTheInProcessImageBitForBit) {
     nlohmann::json j = nlohmann::json::parse(in);
     EXPECT_EQ(j["workers"], workers);
     EXPECT_EQ(j["nonfinite_pixels"], 0);
+    // The work is the same too, wherever it was done: rays, cuts, pairs.
+    nlohmann::json work = {j["rays"], j["camera_samples"], j["cut_size"], j["pairs_evaluated"],
+                           j["vps_per_pixel"]};
+    if (workers == 0) {
+      work0 = work;
+    } else {
+      EXPECT_EQ(work, work0) << workers << " workers";
+    }
     return ReadExr(exr);
   };
   Image reference = render(0);

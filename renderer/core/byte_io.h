@@ -28,6 +28,11 @@ class ByteWriter {
   void Put(const Vec3& v) { Put(v.x), Put(v.y), Put(v.z); }
   void Put(const Color& c) { Put(c.r), Put(c.g), Put(c.b); }
   void Put(const Vec2& v) { Put(v.x), Put(v.y); }
+  // An 8-byte magic naming the format, then its version.
+  void PutHeader(const char (&magic)[8], uint32_t version) {
+    out.append(magic, 8);
+    Put(version);
+  }
   void PutString(const std::string& s) {
     Put(uint64_t(s.size()));
     out += s;
@@ -69,6 +74,14 @@ class ByteReader {
     const char* p = s_.data() + pos_;
     pos_ += n;
     return p;
+  }
+  // Checks what PutHeader wrote: the magic, and exactly this version.
+  void ExpectHeader(const char (&magic)[8], uint32_t version) {
+    if (end_ - pos_ < 8 || std::memcmp(s_.data() + pos_, magic, 8) != 0)
+      ThrowInputError(what_, "not bdlc {}", what_);
+    pos_ += 8;
+    uint32_t v = Get<uint32_t>();
+    if (v != version) ThrowInputError(what_, "version {} but this build reads {}", v, version);
   }
   size_t pos() const { return pos_; }
   bool done() const { return pos_ == end_; }

@@ -30,8 +30,7 @@ FrameData MakeFrameData(const SceneBundle& bundle, const RenderFrame& frame) {
 
 std::string SerializeFrameData(const FrameData& d) {
   ByteWriter w;
-  w.out.append(kMagic, sizeof kMagic);
-  w.Put(kVersion);
+  w.PutHeader(kMagic, kVersion);
   w.PutString(SerializeSceneBundle(d.scene));
   w.Put(uint64_t(d.settings.size()));
   for (const auto& [k, v] : d.settings) {
@@ -48,11 +47,7 @@ std::string SerializeFrameData(const FrameData& d) {
 
 FrameData DeserializeFrameData(const std::string& bytes) {
   ByteReader r(bytes, "frame data");
-  if (bytes.size() < sizeof kMagic || std::memcmp(r.Take(sizeof kMagic), kMagic, sizeof kMagic) != 0)
-    ThrowInputError("frame data", "not bdlc frame data");
-  uint32_t version = r.Get<uint32_t>();
-  if (version != kVersion)
-    ThrowInputError("frame data", "version {} but this build reads {}", version, kVersion);
+  r.ExpectHeader(kMagic, kVersion);
   FrameData d;
   d.scene = DeserializeSceneBundle(r.GetString());
   for (uint64_t n = r.Get<uint64_t>(), i = 0; i < n; ++i) {

@@ -79,8 +79,7 @@ SceneBundle BundleScene(const std::string& xml, const SceneLoadOptions& options)
 
 std::string SerializeSceneBundle(const SceneBundle& b) {
   ByteWriter w;
-  w.out.append(kMagic, sizeof kMagic);
-  w.Put(kVersion);
+  w.PutHeader(kMagic, kVersion);
   w.PutString(b.main);
   w.Put(uint64_t(b.defines.size()));
   for (const auto& [k, v] : b.defines) {
@@ -98,11 +97,7 @@ std::string SerializeSceneBundle(const SceneBundle& b) {
 
 SceneBundle DeserializeSceneBundle(const std::string& data) {
   ByteReader r(data, "scene bundle");
-  if (data.size() < sizeof kMagic || std::memcmp(r.Take(sizeof kMagic), kMagic, sizeof kMagic) != 0)
-    ThrowInputError("scene bundle", "not a scene bundle");
-  uint32_t version = r.Get<uint32_t>();
-  if (version != kVersion)
-    ThrowInputError("scene bundle", "version {} but this build reads {}", version, kVersion);
+  r.ExpectHeader(kMagic, kVersion);
   SceneBundle b;
   b.main = r.GetString();
   for (uint64_t n = r.Get<uint64_t>(), i = 0; i < n; ++i) {

@@ -160,14 +160,10 @@ grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResu
     for (int x = t.x0; x < t.x1; ++x) image_.at(x, y) = px[i++];
   ++stats_.accepted;
   const wire::TileCounters& c = req->counters();
-  stats_.counters += RenderCounters{c.camera_samples(), c.rays(), c.shadow_rays(), c.nonfinite_samples()};
-  CutCounters& k = stats_.cut;
-  k.cuts += c.cuts();
-  k.cut_total += c.cut_total();
-  k.cut_max = std::max<uint64_t>(k.cut_max, c.cut_max());
-  k.cuts_at_max += c.cuts_at_max();
-  k.pairs += c.pairs();
-  k.sensor_points += c.sensor_points();
+  stats_.counters += RenderCounters{c.camera_samples(), c.rays(),        c.shadow_rays(),
+                                    c.nonfinite_samples(), c.cuts(),   c.cut_total(),
+                                    c.cut_max(),       c.cuts_at_max(), c.pairs(),
+                                    c.sensor_points()};
   reply->set_accepted(true);
   if (scheduler_.Done()) done_cv_.notify_all();
   return grpc::Status::OK;

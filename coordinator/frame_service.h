@@ -16,15 +16,9 @@
 
 namespace bdlc {
 
-// Lightcut work, summed over accepted tiles (the workers' integrators count it).
-struct CutCounters {
-  uint64_t cuts = 0, cut_total = 0, cut_max = 0, cuts_at_max = 0, pairs = 0, sensor_points = 0;
-};
-
 struct FrameServiceStats {
   size_t joined = 0, accepted = 0, duplicates = 0, rejected = 0, reissued = 0;
   RenderCounters counters;
-  CutCounters cut;
 };
 
 class FrameService final : public wire::Coordinator::Service {

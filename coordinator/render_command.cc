@@ -92,7 +92,6 @@ int RunRender(const RenderCommandOptions& o) {
   uint64_t seed = rf->seed;
   int max_depth = rf->max_depth;
   const Integrator* integrator = rf->integrator.get();
-  const VplLightcuts* lightcuts = rf->lightcuts;
   const PathTracerSettings& pt = rf->pt;
   nlohmann::json settings_json = {{"max_depth", max_depth}, {"seed", seed},
                                   {"tile_size", settings.tile_size}};
@@ -170,14 +169,7 @@ int RunRender(const RenderCommandOptions& o) {
   if (!o.stats_path.empty()) {
     unsigned hw = std::thread::hardware_concurrency();
     double pixels = double(w) * h;
-    // Lightcut work: counted by this process's integrator, or by the workers'.
-    CutCounters cut;
-    if (distributed) {
-      cut = distributed->stats.cut;
-    } else if (lightcuts) {
-      cut = {lightcuts->cuts(), lightcuts->cut_total(), lightcuts->cut_max(),
-             lightcuts->cuts_at_max(), lightcuts->pairs(), lightcuts->sensor_points()};
-    }
+    const RenderCounters& cut = stats.counters;
     double cuts = double(cut.cuts);
     nlohmann::json j = {
         {"method", integrator->name()},

@@ -75,11 +75,6 @@ class Worker {
       }
       const bdlc::wire::TileRect& r = lease.tile();
       bdlc::Tile tile{int(r.index()), int(r.x0()), int(r.y0()), int(r.x1()), int(r.y1())};
-      // One tile at a time: the integrator's counters grow by this tile's work.
-      const bdlc::VplLightcuts* lc = frame->lightcuts;
-      uint64_t cuts0 = lc ? lc->cuts() : 0, total0 = lc ? lc->cut_total() : 0,
-               max0 = lc ? lc->cuts_at_max() : 0, pairs0 = lc ? lc->pairs() : 0,
-               vps0 = lc ? lc->sensor_points() : 0;
       bdlc::TileResult result = RenderRenewing(*frame, tile, join.worker_id(), lease);
       bdlc::wire::TileResult msg;
       msg.set_worker_id(join.worker_id());
@@ -92,18 +87,17 @@ class Worker {
         std::memcpy(px->data() + 12 * i, v, 12);
       }
       bdlc::wire::TileCounters* c = msg.mutable_counters();
-      c->set_camera_samples(result.counters.camera_samples);
-      c->set_rays(result.counters.rays);
-      c->set_shadow_rays(result.counters.shadow_rays);
-      c->set_nonfinite_samples(result.counters.nonfinite_samples);
-      if (lc) {
-        c->set_cuts(lc->cuts() - cuts0);
-        c->set_cut_total(lc->cut_total() - total0);
-        c->set_cut_max(lc->cut_max());  // the worker's largest so far: a bound of this tile's
-        c->set_cuts_at_max(lc->cuts_at_max() - max0);
-        c->set_pairs(lc->pairs() - pairs0);
-        c->set_sensor_points(lc->sensor_points() - vps0);
-      }
+      const bdlc::RenderCounters& k = result.counters;
+      c->set_camera_samples(k.camera_samples);
+      c->set_rays(k.rays);
+      c->set_shadow_rays(k.shadow_rays);
+      c->set_nonfinite_samples(k.nonfinite_samples);
+      c->set_cuts(k.cuts);
+      c->set_cut_total(k.cut_total);
+      c->set_cut_max(k.cut_max);
+      c->set_cuts_at_max(k.cuts_at_max);
+      c->set_pairs(k.pairs);
+      c->set_sensor_points(k.sensor_points);
       msg.set_seconds(result.seconds);
       bdlc::wire::SubmitReply ack;
       grpc::ClientContext ctx;

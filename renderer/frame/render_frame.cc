@@ -43,9 +43,7 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
     // hundredth of mid-grey.
     ls.floor = 0.01f * f.vpl->adaptation;
     ls.multidimensional = settings.cut == "pixel";
-    auto lc = std::make_unique<VplLightcuts>(*scene, f.vpl->vpls, f.vpl->tree, ls);
-    f.lightcuts = lc.get();
-    f.integrator = std::move(lc);
+    f.integrator = std::make_unique<VplLightcuts>(*scene, f.vpl->vpls, f.vpl->tree, ls);
   }
   f.scene = std::move(scene);
   return frame;

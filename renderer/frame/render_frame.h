@@ -27,7 +27,6 @@ struct RenderFrame {
   PathTracerSettings pt;           // method pt
   std::optional<VplFrame> vpl;     // method vpl: VPLs, tree, L_a, C_clamp
   std::unique_ptr<Integrator> integrator;
-  const VplLightcuts* lightcuts = nullptr;  // the integrator, for method vpl
 
   RenderFrame() = default;
   RenderFrame(const RenderFrame&) = delete;

@@ -1,5 +1,7 @@
 #include "renderer/integrators/vpl_lightcuts.h"
 
+#include <algorithm>
+
 #include "renderer/core/rng.h"
 #include "renderer/integrators/camera_sample.h"
 #include "renderer/vpl/eye_path.h"
@@ -36,7 +38,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
                               }
                               uint64_t before = st.cut_size;
                               Color c = SolveLightcut(scene_, vpls_, tree_, v, lc, &st);
-                              RecordCut(st.cut_size - before);
+                              RecordCut(st.cut_size - before, counters);
                               return c;
                             });
     if (!Le.IsFinite()) ++counters->nonfinite_samples;
@@ -47,23 +49,21 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
     MultidimSettings md{s_.error, s_.max_cut, r.c_clamp, r.c_d, s_.floor, s_.representatives};
     uint64_t before = st.cut_size;
     Color c = SolveMultidimensional(scene_, vpls_, tree_, vps, eye, gather, md, &st);
-    RecordCut(st.cut_size - before);
+    RecordCut(st.cut_size - before, counters);
     if (!c.IsFinite()) ++counters->nonfinite_samples;
     L += c;
   }
   counters->shadow_rays += st.shadow_rays;
-  pairs_.fetch_add(st.pairs, std::memory_order_relaxed);
-  vps_.fetch_add(made, std::memory_order_relaxed);
+  counters->pairs += st.pairs;
+  counters->sensor_points += made;
   return L;
 }
 
-void VplLightcuts::RecordCut(uint64_t size) const {
-  cut_total_.fetch_add(size, std::memory_order_relaxed);
-  cuts_.fetch_add(1, std::memory_order_relaxed);
-  if (size >= uint64_t(s_.max_cut)) at_max_.fetch_add(1, std::memory_order_relaxed);
-  uint64_t prev = cut_max_.load(std::memory_order_relaxed);
-  while (size > prev && !cut_max_.compare_exchange_weak(prev, size)) {
-  }
+void VplLightcuts::RecordCut(uint64_t size, RenderCounters* counters) const {
+  counters->cut_total += size;
+  ++counters->cuts;
+  if (size >= uint64_t(s_.max_cut)) ++counters->cuts_at_max;
+  counters->cut_max = std::max(counters->cut_max, size);
 }
 
 }  // namespace bdlc

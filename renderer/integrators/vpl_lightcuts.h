@@ -4,7 +4,6 @@
 // path i uses the light tree's representative set i mod 64.
 #pragma once
 
-#include <atomic>
 
 #include "renderer/integrators/integrator.h"
 #include "renderer/integrators/vpl_exhaustive.h"
@@ -32,22 +31,15 @@ class VplLightcuts final : public Integrator {
   std::string name() const override { return "vpl"; }
   Color RenderPixel(int x, int y, RenderCounters* counters) const override;
 
-  // Cuts: one per pixel (multidimensional) or per VPS; their sizes in pairs.
-  uint64_t cut_total() const { return cut_total_.load(); }
-  uint64_t cut_max() const { return cut_max_.load(); }
-  uint64_t cuts() const { return cuts_.load(); }
-  uint64_t cuts_at_max() const { return at_max_.load(); }  // stopped by max_cut
-  uint64_t pairs() const { return pairs_.load(); }
-  uint64_t sensor_points() const { return vps_.load(); }  // VPSs made
+  // Counts its cuts, pairs and VPSs into the pixel's RenderCounters.
 
  private:
-  void RecordCut(uint64_t size) const;
+  void RecordCut(uint64_t size, RenderCounters* counters) const;
 
   const Scene& scene_;
   const VplSet& vpls_;
   const LightTree& tree_;
   VplLightcutSettings s_;
-  mutable std::atomic<uint64_t> cut_total_{0}, cut_max_{0}, cuts_{0}, pairs_{0}, vps_{0}, at_max_{0};
 };
 
 }  // namespace bdlc

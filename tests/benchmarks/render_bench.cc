@@ -174,11 +174,12 @@ void RunSolve(benchmark::State& state, const Scene& scene, int eye_paths, bool m
   for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
     VplLightcuts lc(scene, frame.vpls, frame.tree, ls);
-    Image img = RenderImage(lc, scene.camera().width(), scene.camera().height(), 16, 0, nullptr);
+    ImageRenderStats stats;
+    Image img = RenderImage(lc, scene.camera().width(), scene.camera().height(), 16, 0, &stats);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     benchmark::DoNotOptimize(img.pixels.data());
-    pairs += lc.pairs();
-    cut = lc.cut_total() / std::max<uint64_t>(1, lc.cuts());
+    pairs += stats.counters.pairs;
+    cut = stats.counters.cut_total / std::max<uint64_t>(1, stats.counters.cuts);
   }
   double pair_rate = double(pairs) / seconds;
   double shadow_rate = ShadowRaysPerSecondToVpls(scene, frame.vpls);

@@ -207,8 +207,9 @@ CutAccuracy MultidimensionalAgainstExhaustive(float error) {
   VplLightcutSettings ls{.render = r, .error = error, .max_cut = 20000};
   ls.multidimensional = true;
   VplLightcuts cuts(*f.scene, f.vpls, f.tree, ls);
+  ImageRenderStats stats;
   Image a = RenderImage(exact, 24, 24, 8, 0, nullptr);
-  Image b = RenderImage(cuts, 24, 24, 8, 0, nullptr);
+  Image b = RenderImage(cuts, 24, 24, 8, 0, &stats);
   std::vector<float> rel;
   for (size_t i = 0; i < a.pixels.size(); ++i)
     rel.push_back(std::abs(a.pixels[i].Max() - b.pixels[i].Max()) / std::max(a.pixels[i].Max(), 1e-6f));
@@ -218,8 +219,8 @@ CutAccuracy MultidimensionalAgainstExhaustive(float error) {
   c.median = rel[rel.size() / 2];
   c.p99 = rel[rel.size() * 99 / 100];
   c.energy = CompareImages(b, a).energy_ratio;
-  c.pairs = cuts.pairs();
-  c.cuts = cuts.cuts();
+  c.pairs = stats.counters.pairs;
+  c.cuts = stats.counters.cuts;
   ::testing::Test::RecordProperty("fraction_within_error", std::to_string(c.within));
   ::testing::Test::RecordProperty("relative_error_median", std::to_string(c.median));
   ::testing::Test::RecordProperty("relative_error_p99", std::to_string(c.p99));
@@ -266,10 +267,12 @@ TEST(Lightcuts, MultidimensionalCutWorkIsBoundedAndScalesWithTheError) {
     VplLightcutSettings ls{.render = r, .error = error, .max_cut = 20000};
     ls.multidimensional = true;
     VplLightcuts cuts(*f.scene, f.vpls, f.tree, ls);
-    RenderImage(cuts, 24, 24, 8, 0, nullptr);
-    EXPECT_LE(cuts.cuts_at_max(), at_max_limit) << error;
-    EXPECT_LT(double(cuts.cut_total()) / double(cuts.cuts()), mean_cut_limit) << error;
-    return double(cuts.pairs()) / (24 * 24);
+    ImageRenderStats stats;
+    RenderImage(cuts, 24, 24, 8, 0, &stats);
+    const RenderCounters& c = stats.counters;
+    EXPECT_LE(c.cuts_at_max, at_max_limit) << error;
+    EXPECT_LT(double(c.cut_total) / double(c.cuts), mean_cut_limit) << error;
+    return double(c.pairs) / (24 * 24);
   };
   // At 0.5 % the mean cut is 1252 and one pixel of 576 reaches max_cut.
   double coarse = run(0.02f, 800, 0), fine = run(0.005f, 2000, 2);
@@ -285,8 +288,9 @@ TEST(Lightcuts, MatchExhaustiveSumWithinTheErrorForNearlyAllPixels) {
   VplExhaustive exact(*f.scene, f.vpls, r);
   VplLightcuts cuts(*f.scene, f.vpls, f.tree,
                     {.render = r, .error = 0.02f, .max_cut = 20000, .multidimensional = false});
+  ImageRenderStats stats;
   Image a = RenderImage(exact, 24, 24, 8, 0, nullptr);
-  Image b = RenderImage(cuts, 24, 24, 8, 0, nullptr);
+  Image b = RenderImage(cuts, 24, 24, 8, 0, &stats);
   int within = 0;
   for (size_t i = 0; i < a.pixels.size(); ++i) {
     float ea = a.pixels[i].Max(), eb = b.pixels[i].Max();
@@ -306,7 +310,7 @@ TEST(Lightcuts, MatchExhaustiveSumWithinTheErrorForNearlyAllPixels) {
   EXPECT_LE(rel[rel.size() * 99 / 100], 0.04);
   ImageMetrics m = CompareImages(b, a);
   EXPECT_NEAR(m.energy_ratio, 1.0, 0.01);
-  double mean_cut = double(cuts.cut_total()) / double(cuts.cuts());
+  double mean_cut = double(stats.counters.cut_total) / double(stats.counters.cuts);
   RecordProperty("mean_cut", std::to_string(mean_cut));
   EXPECT_LT(mean_cut, 0.5 * f.vpls.vpls.size()) << "the cut must be much smaller than the VPL count";
 }

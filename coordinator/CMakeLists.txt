@@ -6,12 +6,16 @@ add_library(bdlc_coordinator
   tile_scheduler.cc
   frame_service.cc
   local_workers.cc
-  local_render.cc
+  frame_assembly.cc
+  journal.cc
+  serve_frame.cc
+  interrupt_signals.cc
+  private_dir.cc
 )
 add_library(bdlc::coordinator ALIAS bdlc_coordinator)
 target_link_libraries(bdlc_coordinator
   PUBLIC bdlc::renderer bdlc::proto
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 add_executable(bdlc main.cc)
 target_link_libraries(bdlc PRIVATE bdlc::coordinator CLI11::CLI11 spdlog::spdlog)

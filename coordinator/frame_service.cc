@@ -22,18 +22,20 @@ bool ConstantTimeEqual(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-FrameService::FrameService(std::string token, std::string frame_data, int width, int height,
-                           std::vector<Tile> tiles, std::chrono::seconds lease_time)
+FrameService::FrameService(std::string token, std::string frame_data, FrameAssembly* assembly,
+                           std::chrono::seconds lease_time)
     : token_(std::move(token)),
       frame_data_(std::move(frame_data)),
       frame_sha256_(Sha256Hex(frame_data_)),
-      width_(width),
-      height_(height),
       lease_time_(lease_time),
-      scheduler_(std::move(tiles), lease_time),
-      image_(width, height) {}
+      assembly_(assembly),
+      scheduler_(assembly->tiles(), lease_time) {
+  for (const Tile& t : assembly->tiles())
+    if (assembly->Has(t.index)) scheduler_.Finish(t.index);
+}
 
 bool FrameService::Authorized(grpc::ServerContext* ctx) const {
+  if (token_.empty()) return true;  // a loopback coordinator started without a token
   auto it = ctx->client_metadata().find("authorization");
   if (it == ctx->client_metadata().end()) return false;
   return ConstantTimeEqual(std::string(it->second.data(), it->second.size()), "Bearer " + token_);
@@ -128,15 +130,17 @@ grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResu
     return reject(grpc::StatusCode::INVALID_ARGUMENT,
                   "expected " + std::to_string(n * 12) + " pixel bytes, got " +
                       std::to_string(req->pixels().size()));
-  std::vector<Color> px(n);
+  TileResult result;
+  result.tile = t;
+  result.pixels.resize(n);
   for (size_t i = 0; i < n; ++i) {
     float v[3];
     std::memcpy(v, req->pixels().data() + 12 * i, 12);
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
       return reject(grpc::StatusCode::INVALID_ARGUMENT, "non-finite pixel " + std::to_string(i));
-    px[i] = Color(v[0], v[1], v[2]);
+    result.pixels[i] = Color(v[0], v[1], v[2]);
   }
-  switch (scheduler_.Complete(req->lease_id(), index, TileScheduler::Clock::now())) {
+  switch (scheduler_.Check(req->lease_id(), index)) {
     case TileScheduler::Outcome::kUnknown:
       return reject(grpc::StatusCode::FAILED_PRECONDITION, "no such lease");
     case TileScheduler::Outcome::kStale:
@@ -144,10 +148,11 @@ grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResu
     case TileScheduler::Outcome::kDuplicate: {
       // Rendering is deterministic: a second result must equal the first.
       ++stats_.duplicates;
+      const Image& image = assembly_->image();
       size_t i = 0;
       for (int y = t.y0; y < t.y1; ++y)
         for (int x = t.x0; x < t.x1; ++x)
-          if (!(image_.at(x, y) == px[i++]))
+          if (!(image.at(x, y) == result.pixels[i++]))
             spdlog::error("tile {}: a duplicate result differs from the accepted one", index);
       reply->set_accepted(false);
       return grpc::Status::OK;
@@ -155,15 +160,24 @@ grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResu
     case TileScheduler::Outcome::kAccepted:
       break;
   }
-  size_t i = 0;
-  for (int y = t.y0; y < t.y1; ++y)
-    for (int x = t.x0; x < t.x1; ++x) image_.at(x, y) = px[i++];
-  ++stats_.accepted;
   const wire::TileCounters& c = req->counters();
-  stats_.counters += RenderCounters{c.camera_samples(), c.rays(),        c.shadow_rays(),
-                                    c.nonfinite_samples(), c.cuts(),   c.cut_total(),
-                                    c.cut_max(),       c.cuts_at_max(), c.pairs(),
-                                    c.sensor_points()};
+  result.counters = RenderCounters{c.camera_samples(), c.rays(),        c.shadow_rays(),
+                                   c.nonfinite_samples(), c.cuts(),   c.cut_total(),
+                                   c.cut_max(),       c.cuts_at_max(), c.pairs(),
+                                   c.sensor_points()};
+  result.seconds = req->seconds();
+  try {
+    assembly_->Add(result);  // journalled before it is acknowledged
+  } catch (const std::runtime_error& e) {
+    // A journal that cannot be written ends the frame: acknowledging tiles
+    // that a resume would not find loses them.
+    spdlog::error("tile {}: {}", index, e.what());
+    failure_ = e.what();
+    done_cv_.notify_all();
+    return grpc::Status(grpc::StatusCode::INTERNAL, e.what());
+  }
+  scheduler_.Complete(req->lease_id(), index, TileScheduler::Clock::now());
+  ++stats_.accepted;
   reply->set_accepted(true);
   if (scheduler_.Done()) done_cv_.notify_all();
   return grpc::Status::OK;
@@ -171,12 +185,13 @@ grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResu
 
 bool FrameService::WaitDone(std::chrono::steady_clock::duration timeout) {
   std::unique_lock<std::mutex> lock(mu_);
-  return done_cv_.wait_for(lock, timeout, [&] { return scheduler_.Done(); });
+  return done_cv_.wait_for(lock, timeout, [&] { return scheduler_.Done() || !failure_.empty(); }) &&
+         failure_.empty();
 }
 
-Image FrameService::TakeImage() {
+std::string FrameService::failure() {
   std::lock_guard<std::mutex> lock(mu_);
-  return image_;
+  return failure_;
 }
 
 FrameServiceStats FrameService::stats() {

@@ -1,6 +1,7 @@
 // The coordinator's side of the wire for one frame: joins, the frame data,
 // tile leases and results (proto/bdlc.proto), over a TileScheduler. The
-// accepted tiles are assembled into the image.
+// accepted tiles go to a FrameAssembly (and so to its journal) before they
+// are acknowledged.
 #pragma once
 
 #include <chrono>
@@ -9,22 +10,23 @@
 #include <string>
 #include <vector>
 
+#include "coordinator/frame_assembly.h"
 #include "coordinator/tile_scheduler.h"
 #include "proto/bdlc.grpc.pb.h"
 #include "proto/wire_version.h"
-#include "renderer/image/image.h"
 
 namespace bdlc {
 
 struct FrameServiceStats {
   size_t joined = 0, accepted = 0, duplicates = 0, rejected = 0, reissued = 0;
-  RenderCounters counters;
 };
 
 class FrameService final : public wire::Coordinator::Service {
  public:
-  FrameService(std::string token, std::string frame_data, int width, int height,
-               std::vector<Tile> tiles, std::chrono::seconds lease_time);
+  // Leases the tiles `assembly` is missing; `assembly` must outlive the
+  // service and is only touched under its lock (see Locked).
+  FrameService(std::string token, std::string frame_data, FrameAssembly* assembly,
+               std::chrono::seconds lease_time);
 
   grpc::Status Join(grpc::ServerContext* ctx, const wire::JoinRequest* req,
                     wire::JoinReply* reply) override;
@@ -39,20 +41,28 @@ class FrameService final : public wire::Coordinator::Service {
 
   // Blocks until every tile is finished or `timeout` passes; true when done.
   bool WaitDone(std::chrono::steady_clock::duration timeout);
-  Image TakeImage();
+  // Runs `f(assembly)` under the service's lock (for progress and previews).
+  template <typename F>
+  auto Locked(F f) {
+    std::lock_guard<std::mutex> lock(mu_);
+    return f(static_cast<const FrameAssembly&>(*assembly_));
+  }
   FrameServiceStats stats();
+  // Why the frame cannot finish (a tile could not be journalled); empty
+  // while it can.
+  std::string failure();
 
  private:
   bool Authorized(grpc::ServerContext* ctx) const;
 
   const std::string token_, frame_data_, frame_sha256_;
-  const int width_, height_;
   const std::chrono::seconds lease_time_;
   std::mutex mu_;
   std::condition_variable done_cv_;
+  FrameAssembly* assembly_;
   TileScheduler scheduler_;
-  Image image_;
   FrameServiceStats stats_;
+  std::string failure_;
 };
 
 }  // namespace bdlc

@@ -29,7 +29,8 @@ LocalWorkers::LocalWorkers(int n, const std::string& address, const std::string&
   for (int i = 0; i < n; ++i) {
     std::vector<std::string> args = {exe, "--coordinator", address, "--token-file", token_file,
                                      "--threads", std::to_string(threads), "--cache", cache_dir,
-                                     "--name", "local-" + std::to_string(i)};
+                                     "--name", "local-" + std::to_string(i),
+                                     "--parent-pid", std::to_string(getpid())};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

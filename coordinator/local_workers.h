@@ -16,7 +16,8 @@ std::string WorkerExecutable();
 class LocalWorkers {
  public:
   // Starts `n` workers of `threads` threads each (0: all) against
-  // `address`, reading the token from `token_file`.
+  // `address`, reading the token from `token_file`. They exit when this
+  // process does, however it ends (--parent-pid).
   LocalWorkers(int n, const std::string& address, const std::string& token_file, int threads,
                const std::string& cache_dir);
   // Terminates (SIGTERM) the workers still running and reaps them.

@@ -1,4 +1,4 @@
-// The `bdlc` command line: render, compare.
+// The `bdlc` command line: render, coordinator, compare.
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
@@ -8,6 +8,8 @@
 
 #include "coordinator/compare_command.h"
 #include "coordinator/render_command.h"
+#include "coordinator/serve_frame.h"
+#include "proto/token_file.h"
 #include "renderer/core/error.h"
 
 int main(int argc, char** argv) {
@@ -21,31 +23,49 @@ int main(int argc, char** argv) {
 
   bdlc::RenderCommandOptions r;
   std::vector<std::string> defines;
+  // The options that decide the frame, shared by `render` and `coordinator`.
+  auto frame_options = [&](CLI::App* c) {
+    c->add_option("scene", r.scene, "Mitsuba XML scene file");
+    c->add_option("-c,--config", r.configs, "YAML settings file (repeatable)");
+    c->add_option("--set", r.sets, "setting override key=value (repeatable)");
+    c->add_option("-D,--define", defines, "scene parameter name=value for $name (repeatable)");
+    c->add_option("-o,--output", r.output, "output OpenEXR file")->capture_default_str();
+    c->add_option("--method", r.method, "rendering method: pt, vpl");
+    c->add_option("--vpls", r.vpls, "vpl: number of VPLs (default 1000000)");
+    c->add_option("--eye-paths", r.eye_paths, "vpl: eye paths per pixel (default 64)");
+    c->add_option("--error", r.error, "vpl: lightcut error threshold (default 0.02)");
+    c->add_option("--max-cut", r.max_cut, "vpl: maximum cut size (default 20000)");
+    c->add_option("--res", r.resolution, "image size WIDTHxHEIGHT");
+    c->add_option("--spp", r.spp, "samples per pixel");
+    c->add_option("--max-depth", r.max_depth, "maximum path depth (-1: unbounded)");
+    c->add_option("--seed", r.seed, "frame seed");
+    c->add_option("--stats", r.stats_path, "write statistics as JSON to this file");
+    c->add_flag("--png", r.png, "also write a tone-mapped PNG preview beside the EXR");
+    c->add_flag("--lenient", r.lenient, "warn about and skip unsupported scene elements");
+    c->add_option("--journal", r.journal,
+                  "append every finished tile to DIR/tiles.journal (fsync'd), to resume from");
+    c->add_flag("--resume", r.resume, "continue the render journalled in --journal DIR");
+    c->add_option("--lease-seconds", r.lease_seconds,
+                  "with workers: seconds a worker holds a tile without renewing it")
+        ->check(CLI::Range(1, 86400))
+        ->capture_default_str();
+  };
   CLI::App* render = app.add_subcommand("render", "render a scene (default: the built-in one)");
-  render->add_option("scene", r.scene, "Mitsuba XML scene file");
-  render->add_option("-c,--config", r.configs, "YAML settings file (repeatable)");
-  render->add_option("--set", r.sets, "setting override key=value (repeatable)");
-  render->add_option("-D,--define", defines, "scene parameter name=value for $name (repeatable)");
-  render->add_option("-o,--output", r.output, "output OpenEXR file")->capture_default_str();
-  render->add_option("--method", r.method, "rendering method: pt, vpl");
-  render->add_option("--vpls", r.vpls, "vpl: number of VPLs (default 1000000)");
-  render->add_option("--eye-paths", r.eye_paths, "vpl: eye paths per pixel (default 64)");
-  render->add_option("--error", r.error, "vpl: lightcut error threshold (default 0.02)");
-  render->add_option("--max-cut", r.max_cut, "vpl: maximum cut size (default 20000)");
-  render->add_option("--res", r.resolution, "image size WIDTHxHEIGHT");
-  render->add_option("--spp", r.spp, "samples per pixel");
-  render->add_option("--max-depth", r.max_depth, "maximum path depth (-1: unbounded)");
+  frame_options(render);
   render->add_option("--threads", r.threads, "render threads (0: all; with --workers: each worker's)");
   render->add_option("--workers", r.workers, "render through N local bdlc-worker processes (0: in-process)")
       ->check(CLI::Range(0, 256));
-  render->add_option("--lease-seconds", r.lease_seconds,
-                     "with --workers: seconds a worker holds a tile without renewing it")
-      ->check(CLI::Range(1, 86400))
+
+  std::string token_file;
+  CLI::App* coordinator = app.add_subcommand(
+      "coordinator", "build a frame's shared data and serve its tiles to bdlc-worker processes");
+  frame_options(coordinator);
+  coordinator->add_option("--listen", r.listen, "HOST:PORT to serve on (port 0: any free one)")
       ->capture_default_str();
-  render->add_option("--seed", r.seed, "frame seed");
-  render->add_option("--stats", r.stats_path, "write statistics as JSON to this file");
-  render->add_flag("--png", r.png, "also write a tone-mapped PNG preview beside the EXR");
-  render->add_flag("--lenient", r.lenient, "warn about and skip unsupported scene elements");
+  coordinator->add_option("--token-file", token_file,
+                          "file holding the token workers must present (needed off loopback)");
+  coordinator->add_option("--address-file", r.address_file,
+                          "write the HOST:PORT listened on to this file once serving");
 
   std::string image, reference;
   bool json = false;
@@ -67,11 +87,19 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("[%T.%e] [%^%l%$] %v");
 
   try {
-    if (*render) {
+    if (*render || *coordinator) {
       for (const std::string& d : defines) {
         size_t eq = d.find('=');
         if (eq == std::string::npos || eq == 0) throw bdlc::UsageError("-D " + d, "expected name=value");
         r.defines[d.substr(0, eq)] = d.substr(eq + 1);
+      }
+      if (*coordinator) {
+        r.serve = true;
+        if (!token_file.empty()) r.token = bdlc::ReadTokenFile(token_file);
+        if (r.token.empty() && !bdlc::IsLoopbackAddress(r.listen))
+          throw bdlc::UsageError("--listen " + r.listen,
+                                 "serving beyond loopback needs --token-file: anyone who can "
+                                 "reach the port could submit tiles");
       }
       return bdlc::RunRender(r);
     }

@@ -9,8 +9,13 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
-#include "coordinator/local_render.h"
+#include "coordinator/frame_assembly.h"
+#include "coordinator/interrupt_signals.h"
+#include "coordinator/journal.h"
+#include "coordinator/private_dir.h"
 #include "coordinator/progress_bar.h"
+#include "coordinator/serve_frame.h"
+#include "proto/wire_version.h"
 #include "renderer/core/error.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/metrics.h"
@@ -65,6 +70,22 @@ RenderSettings ResolveSettings(const RenderCommandOptions& o) {
   return s;
 }
 
+// What makes a render the same job as the one that wrote a journal:
+// everything that decides its pixels, and nothing that does not (threads,
+// workers, output names).
+JobIdentity IdentityOf(const std::string& scene_digest, const RenderSettings& settings,
+                       const RenderFrame& frame, int width, int height) {
+  JobIdentity job;
+  job.fields = {{"build", std::string(kBuildVersion)}, {"scene", scene_digest}};
+  for (const auto& [key, value] : settings.Pairs())
+    if (key != "threads" && key != "seed" && key != "width" && key != "height")
+      job.fields.emplace_back("settings." + key, value);
+  job.fields.emplace_back("seed", std::to_string(frame.seed));
+  job.fields.emplace_back("max_depth", std::to_string(frame.max_depth));
+  job.fields.emplace_back("size", std::to_string(width) + "x" + std::to_string(height));
+  return job;
+}
+
 std::string DescribeOutput(const std::string& exr) {
   std::filesystem::path p(exr);
   return p.replace_extension(".png").string();
@@ -115,34 +136,95 @@ int RunRender(const RenderCommandOptions& o) {
 
   int w = scene->camera().width(), h = scene->camera().height();
   spdlog::info("{}: {}x{}, max depth {}, seed {}", integrator->name(), w, h, max_depth, seed);
-  ProgressBar bar;
-  ImageRenderStats stats;
-  Image image;
-  std::optional<DistributedRender> distributed;
-  if (o.workers > 0) {
-    // The frame's shared data, built once: workers repeat neither the VPL
-    // pass nor the tree, and read no file of the scene themselves.
-    auto b0 = std::chrono::steady_clock::now();
-    SceneBundle bundle = o.scene.empty() ? SceneBundle{}
-                                         : BundleScene(o.scene, SceneLoadOptions{o.defines, o.lenient});
-    std::string data = SerializeFrameData(MakeFrameData(bundle, *rf));
-    spdlog::info("frame data: {:.1f} MB (scene {:.1f} MB) in {:.2f} s", data.size() * 1e-6,
-                 bundle.bytes() * 1e-6,
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count());
-    distributed = RenderWithLocalWorkers(data, w, h, settings.tile_size, o.workers, settings.threads,
-                                         o.lease_seconds);
-    image = std::move(distributed->image);
-    stats.counters = distributed->stats.counters;
-    stats.tiles = distributed->tiles;
-    stats.seconds = distributed->seconds;
-    if (distributed->workers_ok != o.workers)
-      spdlog::warn("{} of {} workers exited with an error", o.workers - distributed->workers_ok, o.workers);
-  } else {
-    image = RenderImage(*integrator, w, h, settings.tile_size, settings.threads, &stats,
-                        [&](size_t done, size_t total, const RenderCounters& c) {
-                          bar.Update(done, total, c.rays + c.shadow_rays);
-                        });
+  bool distributed = o.workers > 0 || o.serve;
+  // The scene's files and their digests: what workers rebuild the scene
+  // from, and part of the job's identity in a journal.
+  SceneBundle bundle;
+  if (!o.scene.empty() && (distributed || !o.journal.empty()))
+    bundle = BundleScene(o.scene, SceneLoadOptions{o.defines, o.lenient});
+
+  std::vector<Tile> tiles = MakeTiles(w, h, settings.tile_size);
+  std::unique_ptr<Journal> journal;
+  Journal::Replay replay;
+  if (!o.journal.empty()) {
+    JobIdentity job = IdentityOf(o.scene.empty() ? "builtin" : bundle.Digest(), settings, *rf, w, h);
+    journal = o.resume ? Journal::Resume(o.journal, job, tiles, &replay) : Journal::Create(o.journal, job);
+  } else if (o.resume) {
+    throw UsageError("--resume", "needs --journal DIR: the journal to resume");
   }
+  FrameAssembly assembly(w, h, tiles, journal.get());
+  for (const TileResult& t : replay.tiles) assembly.Restore(t);
+  if (o.resume) {
+    spdlog::info("resuming from {}: {} of {} tiles finished", journal->path(), assembly.restored(),
+                 tiles.size());
+    if (!replay.stopped.empty())
+      spdlog::warn("journal {}: stopped at {}; its last {} bytes were dropped and those tiles are "
+                   "rendered again", journal->path(), replay.stopped, replay.dropped_bytes);
+  }
+
+  ProgressBar bar;
+  auto pixel_start = std::chrono::steady_clock::now();
+  std::optional<ServedFrame> served;
+  InterruptSignals signals;
+  try {
+    if (assembly.Done()) {
+      // Every tile came from the journal: nothing to serve or render.
+    } else if (distributed) {
+      // The frame's shared data, built once: workers repeat neither the VPL
+      // pass nor the tree, and read no file of the scene themselves.
+      auto b0 = std::chrono::steady_clock::now();
+      std::string data = SerializeFrameData(MakeFrameData(bundle, *rf));
+      spdlog::info("frame data: {:.1f} MB (scene {:.1f} MB) in {:.2f} s", data.size() * 1e-6,
+                   bundle.bytes() * 1e-6,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count());
+      ServeOptions so;
+      so.lease_seconds = o.lease_seconds;
+      so.progress = [&](const FrameAssembly& a) {
+        bar.Update(a.restored() + a.rendered(), a.tiles().size(), a.counters().rays + a.counters().shadow_rays);
+      };
+      so.interrupted = [&] { return signals.received() != 0; };
+      pixel_start = std::chrono::steady_clock::now();
+      if (o.serve) {
+        so.listen = o.listen;
+        so.token = o.token;
+        so.address_file = o.address_file;
+        served = ServeFrame(data, &assembly, so);
+      } else {
+        // Local workers: a fresh token in a file only the user can read,
+        // never on a command line that `ps` shows.
+        PrivateDir dir;
+        so.token = RandomToken();
+        so.token_file = dir.Write("token", so.token + "\n");
+        so.cache_dir = dir.path() + "/cache";
+        so.local_workers = o.workers;
+        so.threads = settings.threads;
+        served = ServeFrame(data, &assembly, so);
+        if (served->workers_ok != o.workers)
+          spdlog::warn("{} of {} workers exited with an error", o.workers - served->workers_ok, o.workers);
+      }
+    } else {
+      RenderTiles(*integrator, assembly.Missing(), settings.threads, [&](TileResult&& r) {
+        if (signals.received()) throw Interrupted();
+        assembly.Add(r);
+        bar.Update(assembly.restored() + assembly.rendered(), tiles.size(),
+                   assembly.counters().rays + assembly.counters().shadow_rays);
+      });
+    }
+  } catch (const Interrupted&) {
+    bar.Finish();
+    if (journal)
+      spdlog::warn("interrupted: {} of {} tiles are in {}; run the same command with --resume to finish",
+                   assembly.restored() + assembly.rendered(), tiles.size(), journal->path());
+    else
+      spdlog::warn("interrupted: no journal, nothing kept (--journal DIR makes a render resumable)");
+    return kExitInterrupted;
+  }
+  ImageRenderStats stats;
+  stats.counters = assembly.counters();
+  stats.tiles = assembly.rendered();
+  stats.seconds = served ? served->seconds
+                         : std::chrono::duration<double>(std::chrono::steady_clock::now() - pixel_start).count();
+  const Image& image = assembly.image();
   bar.Finish();
   double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   size_t nonfinite = CountNonFinite(image);
@@ -218,14 +300,15 @@ int RunRender(const RenderCommandOptions& o) {
         {"mean_luminance", MeanLuminance(image)},
         {"threads", settings.threads > 0 ? unsigned(settings.threads) : hw},
         {"workers", o.workers},
-        {"results", distributed ? nlohmann::json{{"accepted", distributed->stats.accepted},
-                                                 {"duplicates", distributed->stats.duplicates},
-                                                 {"rejected", distributed->stats.rejected},
-                                                 {"workers_joined", distributed->stats.joined},
-                                                 {"workers_ok", distributed->workers_ok}}
-                                : nlohmann::json(nullptr)},
-        {"tiles", {{"total", stats.tiles}, {"rendered", stats.tiles}, {"from_journal", 0},
-                   {"requeued", distributed ? distributed->stats.reissued : 0}}},
+        {"results", served ? nlohmann::json{{"accepted", served->stats.accepted},
+                                            {"duplicates", served->stats.duplicates},
+                                            {"rejected", served->stats.rejected},
+                                            {"workers_joined", served->stats.joined},
+                                            {"workers_ok", served->workers_ok}}
+                           : nlohmann::json(nullptr)},
+        {"tiles", {{"total", tiles.size()}, {"rendered", assembly.rendered()},
+                   {"from_journal", assembly.restored()},
+                   {"requeued", served ? served->stats.reissued : 0}}},
     };
     std::string tmp = o.stats_path + ".part";
     {

@@ -25,6 +25,13 @@ struct RenderCommandOptions {
   bool lenient = false;
   int workers = 0;  // > 0: render through that many local bdlc-worker processes
   int lease_seconds = 30;  // with workers: a tile's lease without renewal
+  std::string journal;     // directory of the tile journal; empty: none
+  bool resume = false;     // continue the journal's render
+  // `bdlc coordinator`: serve the frame to workers that join from elsewhere.
+  bool serve = false;
+  std::string listen = "127.0.0.1:50051";
+  std::string token;         // read from --token-file; empty: no token (loopback only)
+  std::string address_file;  // where to write the address listened on
 };
 
 // Returns the process exit code; throws InputError for bad input.

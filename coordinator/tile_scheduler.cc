@@ -8,6 +8,7 @@ TileScheduler::TileScheduler(std::vector<Tile> tiles, Clock::duration lease_time
 std::optional<TileScheduler::Lease> TileScheduler::Acquire(const std::string&,
                                                            Clock::time_point now) {
   size_t pick = tiles_.size();
+  while (next_fresh_ < tiles_.size() && state_[next_fresh_].finished) ++next_fresh_;
   if (next_fresh_ < tiles_.size()) {
     pick = next_fresh_++;
   } else {
@@ -34,17 +35,30 @@ bool TileScheduler::Renew(uint64_t lease_id, int tile_index, Clock::time_point n
   return true;
 }
 
-TileScheduler::Outcome TileScheduler::Complete(uint64_t lease_id, int tile_index,
-                                               Clock::time_point) {
+void TileScheduler::Finish(int tile_index) {
+  State& s = state_.at(size_t(tile_index));
+  if (!s.finished) ++finished_;
+  s.finished = true;
+}
+
+TileScheduler::Outcome TileScheduler::Check(uint64_t lease_id, int tile_index) const {
   if (tile_index < 0 || size_t(tile_index) >= tiles_.size() || lease_id == 0 ||
       lease_id >= next_lease_)
     return Outcome::kUnknown;
-  State& s = state_[size_t(tile_index)];
+  const State& s = state_[size_t(tile_index)];
   if (s.finished) return Outcome::kDuplicate;
   if (s.lease != lease_id) return Outcome::kStale;
-  s.finished = true;
-  ++finished_;
   return Outcome::kAccepted;
+}
+
+TileScheduler::Outcome TileScheduler::Complete(uint64_t lease_id, int tile_index,
+                                               Clock::time_point) {
+  Outcome o = Check(lease_id, tile_index);
+  if (o == Outcome::kAccepted) {
+    state_[size_t(tile_index)].finished = true;
+    ++finished_;
+  }
+  return o;
 }
 
 }  // namespace bdlc

@@ -33,12 +33,17 @@ class TileScheduler {
   // longer the tile's current lease (or the tile is finished).
   bool Renew(uint64_t lease_id, int tile_index, Clock::time_point now);
 
+  // A tile finished before leasing began (replayed from a journal).
+  void Finish(int tile_index);
+
   enum class Outcome {
     kAccepted,   // the first result of the tile: keep it
     kDuplicate,  // the tile is already finished: drop this one
     kStale,      // the lease was given to another worker since: refuse
     kUnknown,    // no such lease or tile: refuse
   };
+  // What Complete would answer, changing nothing.
+  Outcome Check(uint64_t lease_id, int tile_index) const;
   Outcome Complete(uint64_t lease_id, int tile_index, Clock::time_point now);
 
   bool Done() const { return finished_ == tiles_.size(); }

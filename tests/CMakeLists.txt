@@ -39,12 +39,16 @@ bdlc_test(cli_test SOURCES coordinator/cli_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test bdlc)
 bdlc_test(tile_scheduler_test SOURCES coordinator/tile_scheduler_test.cc LIBS bdlc::coordinator)
+bdlc_test(journal_test SOURCES coordinator/journal_test.cc LIBS bdlc::coordinator)
 bdlc_test(workers_test SOURCES coordinator/workers_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json)
 add_dependencies(workers_test bdlc bdlc-worker)
 bdlc_test(worker_faults_test SOURCES coordinator/worker_faults_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(worker_faults_test bdlc bdlc-worker)
+bdlc_test(resume_test SOURCES coordinator/resume_test.cc support/bdlc_process.cc
+          LIBS nlohmann_json::nlohmann_json LABELS slow)
+add_dependencies(resume_test bdlc bdlc-worker)
 bdlc_test(hard_lighting_test SOURCES coordinator/hard_lighting_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(hard_lighting_test bdlc)

@@ -2,7 +2,10 @@
 // then leases tiles, renders them with all its threads and submits them
 // until the frame is done (exit 0). Needs no shared filesystem: the scene
 // arrives as a bundle and is cached under --cache by content.
+#include <sys/prctl.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <chrono>
 #include <condition_variable>
@@ -21,6 +24,7 @@
 #include <tbb/global_control.h>
 
 #include "proto/bdlc.grpc.pb.h"
+#include "proto/token_file.h"
 #include "proto/wire_version.h"
 #include "renderer/core/error.h"
 #include "renderer/frame/frame_data.h"
@@ -35,6 +39,7 @@ struct Options {
   std::string coordinator, token_file, cache, name;
   int threads = 0;
   int give_up_seconds = 30;
+  int parent_pid = 0;
 };
 
 class Worker {
@@ -108,7 +113,9 @@ class Worker {
   }
 
  private:
-  void Authorize(grpc::ClientContext* c) const { c->AddMetadata("authorization", "Bearer " + token_); }
+  void Authorize(grpc::ClientContext* c) const {
+    if (!token_.empty()) c->AddMetadata("authorization", "Bearer " + token_);
+  }
 
   // Renders the tile while a second thread renews its lease every third of
   // the lease time.
@@ -203,28 +210,31 @@ int main(int argc, char** argv) {
   o.cache = "/tmp/bdlc-cache-" + std::to_string(getuid());
   std::string log_level = "warn";
   app.add_option("--coordinator", o.coordinator, "coordinator address HOST:PORT")->required();
-  app.add_option("--token-file", o.token_file, "file holding the frame's token")->required();
+  app.add_option("--token-file", o.token_file, "file holding the frame's token (none: a loopback coordinator without one)");
   app.add_option("--threads", o.threads, "render threads (0: all)");
   app.add_option("--cache", o.cache, "cache of scene files, by content")->capture_default_str();
   app.add_option("--name", o.name, "name in the coordinator's logs")->capture_default_str();
   app.add_option("--give-up", o.give_up_seconds, "seconds to keep retrying an unreachable coordinator")
       ->capture_default_str();
+  app.add_option("--parent-pid", o.parent_pid,
+                 "exit when this process (the parent that started the worker) exits");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  if (o.parent_pid > 0) {
+    // A worker of `bdlc render --workers N` dies with it, even by SIGKILL,
+    // instead of retrying against a coordinator that is gone.
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != o.parent_pid) return 1;  // the parent died before prctl
+  }
   spdlog::set_default_logger(spdlog::stderr_color_mt("bdlc-worker"));
   spdlog::set_level(spdlog::level::from_str(log_level));
   spdlog::set_pattern("[%T.%e] [worker " + o.name + "] [%^%l%$] %v");
   try {
-    std::ifstream in(o.token_file);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string token = ss.str();
-    while (!token.empty() && (token.back() == '\n' || token.back() == '\r')) token.pop_back();
-    if (!in || token.empty()) throw bdlc::InputError(o.token_file, "cannot read the token");
+    std::string token = o.token_file.empty() ? "" : bdlc::ReadTokenFile(o.token_file);
     return Worker(o, token).Run();
   } catch (const bdlc::InputError& e) {
     std::fprintf(stderr, "bdlc-worker: error: %s\n", e.what());

@@ -1,10 +1,17 @@
 #include "tests/support/bdlc_process.h"
 
+#include <spawn.h>
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+extern char** environ;
 
 namespace bdlc::test {
+namespace fs = std::filesystem;
 
 CommandResult Bdlc(const std::string& args) {
   std::string cmd = std::string(BDLC_BINARY) + " " + args + " 2>&1";
@@ -16,6 +23,43 @@ CommandResult Bdlc(const std::string& args) {
   while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
   int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+pid_t Spawn(const std::string& command) {
+  std::vector<std::string> args = {"/bin/sh", "-c", "exec " + command};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, "/bin/sh", nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  return pid;
+}
+
+int WaitExit(pid_t pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<pid_t> Children(pid_t parent, const std::string& name) {
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    std::string pid = e.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "stat");
+    std::string line;
+    if (!std::getline(in, line)) continue;
+    // pid (comm) state ppid ...: comm may hold spaces, so split at the last ')'.
+    size_t open = line.find('('), close = line.rfind(')');
+    if (open == std::string::npos || close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));
+    char state;
+    pid_t ppid;
+    rest >> state >> ppid;
+    if (ppid == parent && line.substr(open + 1, close - open - 1) == name.substr(0, 15))
+      out.push_back(pid_t(std::stol(pid)));
+  }
+  return out;
 }
 
 }  // namespace bdlc::test

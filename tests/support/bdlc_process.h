@@ -1,7 +1,10 @@
 // The `bdlc` executable run as a user runs it, for end-to-end tests.
 #pragma once
 
+#include <sys/types.h>
+
 #include <string>
+#include <vector>
 
 #include "tests/support/temp_dir.h"  // users of Bdlc() write files
 
@@ -14,5 +17,14 @@ struct CommandResult {
 
 // Runs `bdlc ARGS` through the shell and waits for it.
 CommandResult Bdlc(const std::string& args);
+
+// Starts `command` (a shell command line, exec'd so the pid is the
+// program's own) in the background.
+pid_t Spawn(const std::string& command);
+// Waits for `pid`; its exit code, or -1 when a signal ended it.
+int WaitExit(pid_t pid);
+
+// The children of `parent` whose command name is `name` (from /proc).
+std::vector<pid_t> Children(pid_t parent, const std::string& name);
 
 }  // namespace bdlc::test

@@ -1,0 +1,86 @@
+#include "coordinator/serve_frame.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <random>
+
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <spdlog/spdlog.h>
+
+#include "coordinator/local_workers.h"
+#include "renderer/core/error.h"
+
+namespace bdlc {
+
+std::string RandomToken() {
+  std::random_device rd;
+  std::string t;
+  static const char* kHex = "0123456789abcdef";
+  for (int i = 0; i < 64; ++i) t += kHex[rd() & 15];
+  return t;
+}
+
+bool IsLoopbackAddress(const std::string& address) {
+  std::string host = address.substr(0, address.rfind(':'));
+  return host == "localhost" || host == "[::1]" || host.rfind("127.", 0) == 0;
+}
+
+ServedFrame ServeFrame(const std::string& frame_data, FrameAssembly* assembly, const ServeOptions& o) {
+  auto start = std::chrono::steady_clock::now();
+  FrameService service(o.token, frame_data, assembly, std::chrono::seconds(o.lease_seconds));
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort(o.listen, grpc::InsecureServerCredentials(), &port);
+  builder.RegisterService(&service);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  if (!server || port == 0) ThrowInputError("--listen " + o.listen, "cannot listen on this address");
+  std::string address = o.listen.substr(0, o.listen.rfind(':')) + ":" + std::to_string(port);
+  size_t missing = service.Locked([](const FrameAssembly& a) { return a.Missing().size(); });
+  spdlog::info("coordinator on {}: {} tiles to render", address, missing);
+  if (!o.address_file.empty()) {
+    // Written whole, then renamed: a reader never sees half an address.
+    std::string part = o.address_file + ".part";
+    std::ofstream(part) << address << "\n";
+    std::filesystem::rename(part, o.address_file);
+  }
+
+  ServedFrame r;
+  {
+    std::optional<LocalWorkers> pool;
+    if (o.local_workers > 0)
+      pool.emplace(o.local_workers, address, o.token_file, o.threads, o.cache_dir);
+    while (!service.WaitDone(std::chrono::milliseconds(200))) {
+      if (o.progress) service.Locked([&](const FrameAssembly& a) { o.progress(a); return 0; });
+      if (std::string why = service.failure(); !why.empty()) {
+        server->Shutdown();
+        throw std::runtime_error(why);
+      }
+      if (o.interrupted && o.interrupted()) {
+        server->Shutdown();
+        throw Interrupted();
+      }
+      if (pool) {
+        // A frame of this machine's workers: if they all exit and tiles
+        // remain, nothing will finish them.
+        pool->Wait(std::chrono::milliseconds(0));
+        if (pool->AllExited() && !service.WaitDone({})) {
+          server->Shutdown();
+          throw std::runtime_error("every worker exited before the frame was done");
+        }
+      }
+    }
+    if (o.progress) service.Locked([&](const FrameAssembly& a) { o.progress(a); return 0; });
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // Workers ask for a lease once more, hear DONE and exit.
+    if (pool) r.workers_ok = pool->Wait(std::chrono::seconds(30));
+  }
+  server->Shutdown();
+  r.stats = service.stats();
+  return r;
+}
+
+}  // namespace bdlc

@@ -41,20 +41,30 @@ bool FrameService::Authorized(grpc::ServerContext* ctx) const {
   return ConstantTimeEqual(std::string(it->second.data(), it->second.size()), "Bearer " + token_);
 }
 
+grpc::Status FrameService::Refuse(const std::string& cause, grpc::StatusCode code,
+                                  const std::string& why) {
+  ++stats_.rejected_by[cause];
+  return {code, why};
+}
+
 grpc::Status FrameService::Join(grpc::ServerContext* ctx, const wire::JoinRequest* req,
                                 wire::JoinReply* reply) {
-  if (!Authorized(ctx)) return {grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token"};
-  if (req->build().protocol() != kWireProtocol || req->build().version() != kBuildVersion) {
-    reply->set_accepted(false);
-    reply->set_reason("this coordinator is bdlc " + std::string(kBuildVersion) + ", protocol " +
-                      std::to_string(kWireProtocol));
-    return {grpc::StatusCode::FAILED_PRECONDITION, reply->reason()};
-  }
   std::lock_guard<std::mutex> lock(mu_);
+  if (!Authorized(ctx)) return Refuse("unauthenticated", grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token");
+  if (req->build().protocol() != kWireProtocol || req->build().version() != kBuildVersion) {
+    spdlog::warn("worker {} refused: bdlc {} protocol {}", req->worker_name(), req->build().version(),
+                 req->build().protocol());
+    return Refuse("build", grpc::StatusCode::FAILED_PRECONDITION,
+                  "this coordinator is bdlc " + std::string(kBuildVersion) + ", protocol " +
+                      std::to_string(kWireProtocol) + "; the worker is bdlc " + req->build().version() +
+                      ", protocol " + std::to_string(req->build().protocol()));
+  }
   ++stats_.joined;
   reply->set_accepted(true);
   reply->set_frame_id(frame_sha256_.substr(0, 16));
   reply->set_worker_id(req->worker_name() + "#" + std::to_string(stats_.joined));
+  worker_index_[reply->worker_id()] = stats_.workers.size();
+  stats_.workers.push_back({reply->worker_id()});
   reply->set_frame_sha256(frame_sha256_);
   reply->set_frame_bytes(frame_data_.size());
   spdlog::debug("worker {} joined ({} threads)", reply->worker_id(), req->threads());
@@ -63,7 +73,10 @@ grpc::Status FrameService::Join(grpc::ServerContext* ctx, const wire::JoinReques
 
 grpc::Status FrameService::FetchFrame(grpc::ServerContext* ctx, const wire::FetchRequest* req,
                                       grpc::ServerWriter<wire::FrameChunk>* out) {
-  if (!Authorized(ctx)) return {grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token"};
+  if (!Authorized(ctx)) {
+    std::lock_guard<std::mutex> lock(mu_);
+    return Refuse("unauthenticated", grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token");
+  }
   if (req->frame_sha256() != frame_sha256_)
     return {grpc::StatusCode::NOT_FOUND, "no frame data with that SHA-256"};
   if (req->offset() > frame_data_.size())
@@ -79,10 +92,17 @@ grpc::Status FrameService::FetchFrame(grpc::ServerContext* ctx, const wire::Fetc
 
 grpc::Status FrameService::Lease(grpc::ServerContext* ctx, const wire::LeaseRequest* req,
                                  wire::LeaseReply* reply) {
-  if (!Authorized(ctx)) return {grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token"};
   std::lock_guard<std::mutex> lock(mu_);
+  if (!Authorized(ctx)) return Refuse("unauthenticated", grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token");
+  auto w = worker_index_.find(req->worker_id());
+  if (w == worker_index_.end())
+    return Refuse("unknown_worker", grpc::StatusCode::FAILED_PRECONDITION, "unknown worker: Join first");
+  if (stats_.workers[w->second].blocked)
+    return Refuse("blocked", grpc::StatusCode::PERMISSION_DENIED,
+                  "dropped from leasing after " + std::to_string(kMaxRejections) + " rejected results");
   if (scheduler_.Done()) {
     reply->set_status(wire::LeaseReply::DONE);
+    stats_.workers[w->second].told_done = true;
     return grpc::Status::OK;
   }
   auto lease = scheduler_.Acquire(req->worker_id(), TileScheduler::Clock::now());
@@ -103,31 +123,42 @@ grpc::Status FrameService::Lease(grpc::ServerContext* ctx, const wire::LeaseRequ
 
 grpc::Status FrameService::Renew(grpc::ServerContext* ctx, const wire::RenewRequest* req,
                                  wire::RenewReply* reply) {
-  if (!Authorized(ctx)) return {grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token"};
   std::lock_guard<std::mutex> lock(mu_);
-  reply->set_held(scheduler_.Renew(req->lease_id(), int(req->tile_index()), TileScheduler::Clock::now()));
+  if (!Authorized(ctx)) return Refuse("unauthenticated", grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token");
+  reply->set_held(scheduler_.Renew(req->lease_id(), int(req->tile_index()), req->worker_id(),
+                                   TileScheduler::Clock::now()));
   return grpc::Status::OK;
 }
 
 grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResult* req,
                                   wire::SubmitReply* reply) {
-  if (!Authorized(ctx)) return {grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token"};
   std::lock_guard<std::mutex> lock(mu_);
-  auto reject = [&](grpc::StatusCode code, const std::string& why) {
+  if (!Authorized(ctx)) return Refuse("unauthenticated", grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token");
+  auto w = worker_index_.find(req->worker_id());
+  if (w == worker_index_.end())
+    return Refuse("unknown_worker", grpc::StatusCode::FAILED_PRECONDITION, "unknown worker: Join first");
+  WorkerStats& worker = stats_.workers[w->second];
+  // A refused result: nothing of it is kept; its sender is one step
+  // nearer the blocklist.
+  auto reject_as = [&](const std::string& cause, grpc::StatusCode code, const std::string& why) {
     ++stats_.rejected;
+    if (++worker.rejected >= kMaxRejections && !worker.blocked) {
+      worker.blocked = true;
+      spdlog::warn("worker {} dropped from leasing after {} rejected results", worker.id, kMaxRejections);
+    }
     spdlog::warn("tile {} from {}: rejected: {}", req->tile().index(), req->worker_id(), why);
-    return grpc::Status(code, why);
+    return Refuse(cause, code, why);
   };
   int index = int(req->tile().index());
   if (index < 0 || size_t(index) >= scheduler_.total())
-    return reject(grpc::StatusCode::INVALID_ARGUMENT, "no such tile");
+    return reject_as("wrong_tile", grpc::StatusCode::INVALID_ARGUMENT, "no such tile");
   const Tile& t = scheduler_.tile(index);
   if (int(req->tile().x0()) != t.x0 || int(req->tile().y0()) != t.y0 ||
       int(req->tile().x1()) != t.x1 || int(req->tile().y1()) != t.y1)
-    return reject(grpc::StatusCode::INVALID_ARGUMENT, "tile rectangle differs from the frame's");
+    return reject_as("wrong_tile", grpc::StatusCode::INVALID_ARGUMENT, "tile rectangle differs from the frame's");
   size_t n = size_t(t.width()) * t.height();
   if (req->pixels().size() != n * 12)
-    return reject(grpc::StatusCode::INVALID_ARGUMENT,
+ return reject_as("wrong_size", grpc::StatusCode::INVALID_ARGUMENT,
                   "expected " + std::to_string(n * 12) + " pixel bytes, got " +
                       std::to_string(req->pixels().size()));
   TileResult result;
@@ -137,15 +168,18 @@ grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResu
     float v[3];
     std::memcpy(v, req->pixels().data() + 12 * i, 12);
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-      return reject(grpc::StatusCode::INVALID_ARGUMENT, "non-finite pixel " + std::to_string(i));
+      return reject_as("nonfinite", grpc::StatusCode::INVALID_ARGUMENT, "non-finite pixel " + std::to_string(i));
     result.pixels[i] = Color(v[0], v[1], v[2]);
   }
-  switch (scheduler_.Check(req->lease_id(), index)) {
+  switch (scheduler_.Check(req->lease_id(), index, req->worker_id())) {
     case TileScheduler::Outcome::kUnknown:
-      return reject(grpc::StatusCode::FAILED_PRECONDITION, "no such lease");
+      return reject_as("unknown_lease", grpc::StatusCode::FAILED_PRECONDITION, "no such lease");
     case TileScheduler::Outcome::kStale:
-      return reject(grpc::StatusCode::FAILED_PRECONDITION, "the lease expired and was re-issued");
+      return reject_as("stale_lease", grpc::StatusCode::FAILED_PRECONDITION,
+                       "the lease expired and was re-issued");
     case TileScheduler::Outcome::kDuplicate: {
+      worker.told_done = scheduler_.Done();
+      reply->set_frame_done(worker.told_done);
       // Rendering is deterministic: a second result must equal the first.
       ++stats_.duplicates;
       const Image& image = assembly_->image();
@@ -176,9 +210,13 @@ grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResu
     done_cv_.notify_all();
     return grpc::Status(grpc::StatusCode::INTERNAL, e.what());
   }
-  scheduler_.Complete(req->lease_id(), index, TileScheduler::Clock::now());
+  scheduler_.Complete(req->lease_id(), index, req->worker_id(), TileScheduler::Clock::now());
   ++stats_.accepted;
+  ++worker.tiles;
+  worker.seconds += req->seconds();
   reply->set_accepted(true);
+  worker.told_done = scheduler_.Done();
+  reply->set_frame_done(worker.told_done);
   if (scheduler_.Done()) done_cv_.notify_all();
   return grpc::Status::OK;
 }
@@ -187,6 +225,13 @@ bool FrameService::WaitDone(std::chrono::steady_clock::duration timeout) {
   std::unique_lock<std::mutex> lock(mu_);
   return done_cv_.wait_for(lock, timeout, [&] { return scheduler_.Done() || !failure_.empty(); }) &&
          failure_.empty();
+}
+
+bool FrameService::AllWorkersToldDone() {
+  std::lock_guard<std::mutex> lock(mu_);
+  for (const WorkerStats& w : stats_.workers)
+    if (!w.told_done && !w.blocked) return false;
+  return true;
 }
 
 std::string FrameService::failure() {

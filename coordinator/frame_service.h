@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <map>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -17,9 +18,25 @@
 
 namespace bdlc {
 
+// One joined worker, as the stats report it.
+struct WorkerStats {
+  std::string id;
+  size_t tiles = 0;         // results accepted
+  double seconds = 0;       // rendering them, as the worker measured
+  size_t rejected = 0;      // results refused
+  bool blocked = false;     // dropped from leasing after kMaxRejections
+  bool told_done = false;   // heard that the frame is done
+};
+
 struct FrameServiceStats {
   size_t joined = 0, accepted = 0, duplicates = 0, rejected = 0, reissued = 0;
+  std::map<std::string, size_t> rejected_by;  // cause → calls refused
+  std::vector<WorkerStats> workers;           // in joining order
 };
+
+// A worker whose results are refused this often gets no more leases
+// (Flamenco's blocklist): a broken build or machine cannot churn forever.
+inline constexpr size_t kMaxRejections = 3;
 
 class FrameService final : public wire::Coordinator::Service {
  public:
@@ -48,12 +65,17 @@ class FrameService final : public wire::Coordinator::Service {
     return f(static_cast<const FrameAssembly&>(*assembly_));
   }
   FrameServiceStats stats();
+  // Whether every joined worker that may still lease has heard that the
+  // frame is done (so stopping the server now strands none of them).
+  bool AllWorkersToldDone();
   // Why the frame cannot finish (a tile could not be journalled); empty
   // while it can.
   std::string failure();
 
  private:
   bool Authorized(grpc::ServerContext* ctx) const;
+  // Counts a refused call under `cause` and makes its status. Holds mu_.
+  grpc::Status Refuse(const std::string& cause, grpc::StatusCode code, const std::string& why);
 
   const std::string token_, frame_data_, frame_sha256_;
   const std::chrono::seconds lease_time_;
@@ -62,6 +84,7 @@ class FrameService final : public wire::Coordinator::Service {
   FrameAssembly* assembly_;
   TileScheduler scheduler_;
   FrameServiceStats stats_;
+  std::map<std::string, size_t> worker_index_;  // id → stats_.workers
   std::string failure_;
 };
 

@@ -86,6 +86,14 @@ JobIdentity IdentityOf(const std::string& scene_digest, const RenderSettings& se
   return job;
 }
 
+nlohmann::json WorkersJson(const std::vector<WorkerStats>& workers) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const WorkerStats& w : workers)
+    a.push_back({{"id", w.id}, {"tiles", w.tiles}, {"seconds", w.seconds},
+                 {"rejected", w.rejected}, {"blocked", w.blocked}});
+  return a;
+}
+
 std::string DescribeOutput(const std::string& exr) {
   std::filesystem::path p(exr);
   return p.replace_extension(".png").string();
@@ -303,9 +311,11 @@ int RunRender(const RenderCommandOptions& o) {
         {"results", served ? nlohmann::json{{"accepted", served->stats.accepted},
                                             {"duplicates", served->stats.duplicates},
                                             {"rejected", served->stats.rejected},
+                                            {"rejected_by", served->stats.rejected_by},
                                             {"workers_joined", served->stats.joined},
                                             {"workers_ok", served->workers_ok}}
                            : nlohmann::json(nullptr)},
+        {"per_worker", served ? WorkersJson(served->stats.workers) : nlohmann::json(nullptr)},
         {"tiles", {{"total", tiles.size()}, {"rendered", assembly.rendered()},
                    {"from_journal", assembly.restored()},
                    {"requeued", served ? served->stats.reissued : 0}}},

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <optional>
 #include <random>
+#include <thread>
 
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
@@ -75,7 +76,12 @@ ServedFrame ServeFrame(const std::string& frame_data, FrameAssembly* assembly, c
     }
     if (o.progress) service.Locked([&](const FrameAssembly& a) { o.progress(a); return 0; });
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    // Workers ask for a lease once more, hear DONE and exit.
+    // Every worker hears that the frame is done (in its last Submit's
+    // reply, or from its next Lease) before the server stops; one that has
+    // gone silent is not waited for long.
+    auto grace = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (!service.AllWorkersToldDone() && std::chrono::steady_clock::now() < grace)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (pool) r.workers_ok = pool->Wait(std::chrono::seconds(30));
   }
   server->Shutdown();

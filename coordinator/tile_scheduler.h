@@ -31,7 +31,7 @@ class TileScheduler {
 
   // Extends the lease by the lease time from `now`; false when it is no
   // longer the tile's current lease (or the tile is finished).
-  bool Renew(uint64_t lease_id, int tile_index, Clock::time_point now);
+  bool Renew(uint64_t lease_id, int tile_index, const std::string& worker, Clock::time_point now);
 
   // A tile finished before leasing began (replayed from a journal).
   void Finish(int tile_index);
@@ -40,11 +40,11 @@ class TileScheduler {
     kAccepted,   // the first result of the tile: keep it
     kDuplicate,  // the tile is already finished: drop this one
     kStale,      // the lease was given to another worker since: refuse
-    kUnknown,    // no such lease or tile: refuse
+    kUnknown,    // no such lease or tile, or `worker` never held it: refuse
   };
   // What Complete would answer, changing nothing.
-  Outcome Check(uint64_t lease_id, int tile_index) const;
-  Outcome Complete(uint64_t lease_id, int tile_index, Clock::time_point now);
+  Outcome Check(uint64_t lease_id, int tile_index, const std::string& worker) const;
+  Outcome Complete(uint64_t lease_id, int tile_index, const std::string& worker, Clock::time_point now);
 
   bool Done() const { return finished_ == tiles_.size(); }
   size_t finished() const { return finished_; }
@@ -55,6 +55,7 @@ class TileScheduler {
  private:
   struct State {
     uint64_t lease = 0;  // current lease id, 0: never leased
+    std::string holder;  // the worker the current lease went to
     Clock::time_point expires;
     bool finished = false;
   };

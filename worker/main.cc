@@ -109,6 +109,7 @@ class Worker {
       Authorize(&ctx);
       grpc::Status s = stub_->Submit(&ctx, msg, &ack);
       if (!s.ok()) spdlog::warn("tile {}: {}", r.index(), s.error_message());
+      if (s.ok() && ack.frame_done()) return 0;
     }
   }
 

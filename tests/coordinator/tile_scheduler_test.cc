@@ -16,7 +16,7 @@ TEST(TileScheduler, LeasesEveryTileOnceThenWaitsThenFinishes) {
   while (auto l = s.Acquire("a", t0)) leases.push_back(*l);
   ASSERT_EQ(leases.size(), 8u);
   EXPECT_FALSE(s.Acquire("b", t0 + 5s)) << "all leased and current: nothing to give";
-  for (const auto& l : leases) EXPECT_EQ(s.Complete(l.id, l.tile.index, t0 + 1s), Outcome::kAccepted);
+  for (const auto& l : leases) EXPECT_EQ(s.Complete(l.id, l.tile.index, "a", t0 + 1s), Outcome::kAccepted);
   EXPECT_TRUE(s.Done());
   EXPECT_EQ(s.reissued(), 0u);
   EXPECT_FALSE(s.Acquire("a", t0 + 1h)) << "finished tiles are never leased again";
@@ -34,11 +34,11 @@ TEST(TileScheduler, AnExpiredLeaseIsReissuedAndItsLateResultFencedOff) {
   EXPECT_NE(second->id, first->id);
   EXPECT_EQ(s.reissued(), 1u);
   // The hung worker wakes up: it no longer holds the tile.
-  EXPECT_EQ(s.Complete(first->id, 0, t0 + 12s), Outcome::kStale);
-  EXPECT_EQ(s.Complete(second->id, 0, t0 + 13s), Outcome::kAccepted);
+  EXPECT_EQ(s.Complete(first->id, 0, "hung", t0 + 12s), Outcome::kStale);
+  EXPECT_EQ(s.Complete(second->id, 0, "other", t0 + 13s), Outcome::kAccepted);
   // A result after the tile is finished is a duplicate, whichever lease.
-  EXPECT_EQ(s.Complete(first->id, 0, t0 + 14s), Outcome::kDuplicate);
-  EXPECT_EQ(s.Complete(second->id, 0, t0 + 14s), Outcome::kDuplicate);
+  EXPECT_EQ(s.Complete(first->id, 0, "hung", t0 + 14s), Outcome::kDuplicate);
+  EXPECT_EQ(s.Complete(second->id, 0, "other", t0 + 14s), Outcome::kDuplicate);
   EXPECT_EQ(s.finished(), 1u);
 }
 
@@ -47,12 +47,36 @@ TEST(TileScheduler, UnknownLeasesAndTilesAreRefused) {
   auto t0 = TileScheduler::Clock::now();
   auto l = s.Acquire("a", t0);
   ASSERT_TRUE(l);
-  EXPECT_EQ(s.Complete(0, l->tile.index, t0), Outcome::kUnknown);
-  EXPECT_EQ(s.Complete(l->id + 100, l->tile.index, t0), Outcome::kUnknown);
-  EXPECT_EQ(s.Complete(l->id, 7, t0), Outcome::kUnknown);
-  EXPECT_EQ(s.Complete(l->id, -1, t0), Outcome::kUnknown);
-  EXPECT_EQ(s.Complete(l->id, 1, t0), Outcome::kStale) << "a lease of another tile";
+  EXPECT_EQ(s.Complete(0, l->tile.index, "a", t0), Outcome::kUnknown);
+  EXPECT_EQ(s.Complete(l->id + 100, l->tile.index, "a", t0), Outcome::kUnknown);
+  EXPECT_EQ(s.Complete(l->id, 7, "a", t0), Outcome::kUnknown);
+  EXPECT_EQ(s.Complete(l->id, -1, "a", t0), Outcome::kUnknown);
+  EXPECT_EQ(s.Complete(l->id, 1, "a", t0), Outcome::kStale) << "a lease of another tile";
   EXPECT_EQ(s.finished(), 0u);
+}
+
+TEST(TileScheduler, OnlyTheLeaseHolderMaySubmitOrRenew) {
+  TileScheduler s(MakeTiles(16, 16, 16), 10s);
+  auto t0 = TileScheduler::Clock::now();
+  auto l = s.Acquire("a", t0);
+  ASSERT_TRUE(l);
+  EXPECT_FALSE(s.Renew(l->id, 0, "b", t0 + 1s));
+  EXPECT_EQ(s.Complete(l->id, 0, "b", t0 + 1s), Outcome::kUnknown) << "b never held the lease";
+  EXPECT_TRUE(s.Renew(l->id, 0, "a", t0 + 1s));
+  EXPECT_EQ(s.Complete(l->id, 0, "a", t0 + 2s), Outcome::kAccepted);
+}
+
+TEST(TileScheduler, TilesFinishedBeforehandAreNeverLeased) {
+  TileScheduler s(MakeTiles(48, 16, 16), 10s);  // three tiles
+  s.Finish(0);
+  s.Finish(2);
+  auto t0 = TileScheduler::Clock::now();
+  auto l = s.Acquire("a", t0);
+  ASSERT_TRUE(l);
+  EXPECT_EQ(l->tile.index, 1);
+  EXPECT_FALSE(s.Acquire("b", t0 + 5s)) << "only tile 1 was missing, and it is leased";
+  EXPECT_EQ(s.Complete(l->id, 1, "a", t0 + 1s), Outcome::kAccepted);
+  EXPECT_TRUE(s.Done());
 }
 
 }  // namespace

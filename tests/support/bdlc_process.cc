@@ -13,8 +13,14 @@ extern char** environ;
 namespace bdlc::test {
 namespace fs = std::filesystem;
 
-CommandResult Bdlc(const std::string& args) {
-  std::string cmd = std::string(BDLC_BINARY) + " " + args + " 2>&1";
+CommandResult Bdlc(const std::string& args) { return Run(std::string(BDLC_BINARY) + " " + args); }
+
+std::string WorkerBinary() {
+  return (fs::path(BDLC_BINARY).parent_path().parent_path() / "worker" / "bdlc-worker").string();
+}
+
+CommandResult Run(const std::string& command) {
+  std::string cmd = command + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return {-1, "popen failed: " + cmd};
   std::string out;

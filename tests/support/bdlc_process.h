@@ -17,6 +17,10 @@ struct CommandResult {
 
 // Runs `bdlc ARGS` through the shell and waits for it.
 CommandResult Bdlc(const std::string& args);
+// Runs a shell command line and waits for it.
+CommandResult Run(const std::string& command);
+// The bdlc-worker executable of this build.
+std::string WorkerBinary();
 
 // Starts `command` (a shell command line, exec'd so the pid is the
 // program's own) in the background.

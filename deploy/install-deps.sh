@@ -17,6 +17,8 @@ packages=(
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # cluster submission, tested on a private single-node Slurm (deploy/slurm/)
+  munge slurmctld slurmd slurm-client
 )
 # The fuzz target is built with clang's libFuzzer; optional for a plain build.
 if [[ "${BDLC_WITH_FUZZ:-1}" == 1 ]]; then

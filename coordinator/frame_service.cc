@@ -5,28 +5,15 @@
 
 #include <spdlog/spdlog.h>
 
-#include "renderer/frame/scene_bundle.h"
+#include "proto/bearer_token.h"
+
 
 namespace bdlc {
-namespace {
 
-constexpr size_t kChunk = 1 << 20;  // the stream's chunk size: 1 MiB
-
-// Equal without an early exit: the time taken tells nothing of the token.
-bool ConstantTimeEqual(const std::string& a, const std::string& b) {
-  unsigned char diff = a.size() != b.size();
-  for (size_t i = 0; i < std::max(a.size(), b.size()); ++i)
-    diff |= (i < a.size() ? a[i] : 0) ^ (i < b.size() ? b[i] : 0);
-  return diff == 0;
-}
-
-}  // namespace
-
-FrameService::FrameService(std::string token, std::string frame_data, FrameAssembly* assembly,
+FrameService::FrameService(std::string token, const FrameChunks& frame, FrameAssembly* assembly,
                            std::chrono::seconds lease_time)
     : token_(std::move(token)),
-      frame_data_(std::move(frame_data)),
-      frame_sha256_(Sha256Hex(frame_data_)),
+      frame_(frame),
       lease_time_(lease_time),
       assembly_(assembly),
       scheduler_(assembly->tiles(), lease_time) {
@@ -34,12 +21,7 @@ FrameService::FrameService(std::string token, std::string frame_data, FrameAssem
     if (assembly->Has(t.index)) scheduler_.Finish(t.index);
 }
 
-bool FrameService::Authorized(grpc::ServerContext* ctx) const {
-  if (token_.empty()) return true;  // a loopback coordinator started without a token
-  auto it = ctx->client_metadata().find("authorization");
-  if (it == ctx->client_metadata().end()) return false;
-  return ConstantTimeEqual(std::string(it->second.data(), it->second.size()), "Bearer " + token_);
-}
+bool FrameService::Authorized(grpc::ServerContext* ctx) const { return HasBearerToken(*ctx, token_); }
 
 grpc::Status FrameService::Refuse(const std::string& cause, grpc::StatusCode code,
                                   const std::string& why) {
@@ -61,12 +43,14 @@ grpc::Status FrameService::Join(grpc::ServerContext* ctx, const wire::JoinReques
   }
   ++stats_.joined;
   reply->set_accepted(true);
-  reply->set_frame_id(frame_sha256_.substr(0, 16));
+  reply->set_frame_id(frame_.sha256().substr(0, 16));
   reply->set_worker_id(req->worker_name() + "#" + std::to_string(stats_.joined));
   worker_index_[reply->worker_id()] = stats_.workers.size();
   stats_.workers.push_back({reply->worker_id()});
-  reply->set_frame_sha256(frame_sha256_);
-  reply->set_frame_bytes(frame_data_.size());
+  reply->set_frame_sha256(frame_.sha256());
+  reply->set_frame_bytes(frame_.raw().size());
+  reply->set_frame_sent_bytes(frame_.sent_bytes());
+  reply->set_chunk_bytes(FrameChunks::kChunkBytes);
   spdlog::debug("worker {} joined ({} threads)", reply->worker_id(), req->threads());
   return grpc::Status::OK;
 }
@@ -77,17 +61,17 @@ grpc::Status FrameService::FetchFrame(grpc::ServerContext* ctx, const wire::Fetc
     std::lock_guard<std::mutex> lock(mu_);
     return Refuse("unauthenticated", grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token");
   }
-  if (req->frame_sha256() != frame_sha256_)
-    return {grpc::StatusCode::NOT_FOUND, "no frame data with that SHA-256"};
-  if (req->offset() > frame_data_.size())
-    return {grpc::StatusCode::OUT_OF_RANGE, "offset beyond the frame data"};
-  for (size_t at = req->offset(); at < frame_data_.size(); at += kChunk) {
-    wire::FrameChunk c;
-    c.set_offset(at);
-    c.set_data(frame_data_.substr(at, kChunk));
-    if (!out->Write(c)) return {grpc::StatusCode::CANCELLED, "the worker went away"};
-  }
-  return grpc::Status::OK;
+  auto start = std::chrono::steady_clock::now();
+  uint64_t sent = 0;
+  grpc::Status status = frame_.Stream(*req, out, &sent);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::lock_guard<std::mutex> lock(mu_);
+  BroadcastStats& b = stats_.broadcast;
+  b.fetches += status.ok();
+  b.sent_bytes += sent;
+  b.raw_bytes += status.ok() ? frame_.raw().size() - req->offset() : 0;
+  b.seconds += seconds;
+  return status;
 }
 
 grpc::Status FrameService::Lease(grpc::ServerContext* ctx, const wire::LeaseRequest* req,

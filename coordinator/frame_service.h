@@ -14,6 +14,7 @@
 #include "coordinator/frame_assembly.h"
 #include "coordinator/tile_scheduler.h"
 #include "proto/bdlc.grpc.pb.h"
+#include "proto/frame_transfer.h"
 #include "proto/wire_version.h"
 
 namespace bdlc {
@@ -28,8 +29,17 @@ struct WorkerStats {
   bool told_done = false;   // heard that the frame is done
 };
 
+// The frame data's broadcast from this coordinator (peers' is not counted).
+struct BroadcastStats {
+  size_t fetches = 0;        // FetchFrame streams finished
+  uint64_t raw_bytes = 0;    // frame data delivered, uncompressed
+  uint64_t sent_bytes = 0;   // what went over the wire
+  double seconds = 0;        // summed over the streams
+};
+
 struct FrameServiceStats {
   size_t joined = 0, accepted = 0, duplicates = 0, rejected = 0, reissued = 0;
+  BroadcastStats broadcast;
   std::map<std::string, size_t> rejected_by;  // cause → calls refused
   std::vector<WorkerStats> workers;           // in joining order
 };
@@ -42,7 +52,7 @@ class FrameService final : public wire::Coordinator::Service {
  public:
   // Leases the tiles `assembly` is missing; `assembly` must outlive the
   // service and is only touched under its lock (see Locked).
-  FrameService(std::string token, std::string frame_data, FrameAssembly* assembly,
+  FrameService(std::string token, const FrameChunks& frame, FrameAssembly* assembly,
                std::chrono::seconds lease_time);
 
   grpc::Status Join(grpc::ServerContext* ctx, const wire::JoinRequest* req,
@@ -77,7 +87,8 @@ class FrameService final : public wire::Coordinator::Service {
   // Counts a refused call under `cause` and makes its status. Holds mu_.
   grpc::Status Refuse(const std::string& cause, grpc::StatusCode code, const std::string& why);
 
-  const std::string token_, frame_data_, frame_sha256_;
+  const std::string token_;
+  const FrameChunks& frame_;
   const std::chrono::seconds lease_time_;
   std::mutex mu_;
   std::condition_variable done_cv_;

@@ -275,7 +275,20 @@ int RunRender(const RenderCommandOptions& o) {
           {"tree_build", frame ? frame->tree_seconds : 0.0},
           {"prepass", frame ? frame->prepass_seconds : 0.0},
           {"pixel_pass", stats.seconds},
-          {"broadcast", 0.0}}},
+          // Compressing the frame data once, plus the mean fetch of a worker.
+          {"broadcast", served ? served->compress_seconds +
+                                     (served->stats.broadcast.fetches
+                                          ? served->stats.broadcast.seconds / double(served->stats.broadcast.fetches)
+                                          : 0.0)
+                               : 0.0}}},
+        {"broadcast", served ? nlohmann::json{{"frame_bytes", served->frame_bytes},
+                                              {"frame_compressed_bytes", served->frame_sent_bytes},
+                                              {"compress_seconds", served->compress_seconds},
+                                              {"fetches", served->stats.broadcast.fetches},
+                                              {"raw_bytes", served->stats.broadcast.raw_bytes},
+                                              {"sent_bytes", served->stats.broadcast.sent_bytes},
+                                              {"fetch_seconds", served->stats.broadcast.seconds}}
+                             : nlohmann::json(nullptr)},
         {"vpls", frame ? frame->vpls.vpls.size() : 0},
         {"clamp", frame ? nlohmann::json{{"adaptation_luminance", frame->adaptation},
                                          {"adaptation_source", frame->adaptation_source},

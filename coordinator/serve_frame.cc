@@ -31,7 +31,11 @@ bool IsLoopbackAddress(const std::string& address) {
 
 ServedFrame ServeFrame(const std::string& frame_data, FrameAssembly* assembly, const ServeOptions& o) {
   auto start = std::chrono::steady_clock::now();
-  FrameService service(o.token, frame_data, assembly, std::chrono::seconds(o.lease_seconds));
+  FrameChunks chunks(frame_data);  // compressed once for every worker
+  double compress_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  spdlog::info("frame data: {:.1f} MB, {:.1f} MB compressed in {:.2f} s", chunks.raw().size() * 1e-6,
+               chunks.sent_bytes() * 1e-6, compress_seconds);
+  FrameService service(o.token, chunks, assembly, std::chrono::seconds(o.lease_seconds));
   grpc::EnableDefaultHealthCheckService(true);
   grpc::ServerBuilder builder;
   int port = 0;
@@ -86,6 +90,9 @@ ServedFrame ServeFrame(const std::string& frame_data, FrameAssembly* assembly, c
   }
   server->Shutdown();
   r.stats = service.stats();
+  r.frame_bytes = chunks.raw().size();
+  r.frame_sent_bytes = chunks.sent_bytes();
+  r.compress_seconds = compress_seconds;
   return r;
 }
 

@@ -34,6 +34,8 @@ struct ServedFrame {
   FrameServiceStats stats;
   int workers_ok = 0;   // local workers that exited 0
   double seconds = 0;   // from the server's start to the last tile
+  uint64_t frame_bytes = 0, frame_sent_bytes = 0;  // the frame data, raw and compressed
+  double compress_seconds = 0;
 };
 
 // Thrown by ServeFrame when `interrupted` said so: every accepted tile is

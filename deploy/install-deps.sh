@@ -11,6 +11,8 @@ packages=(
   libtinyobjloader-dev libpugixml-dev libstb-dev libpcg-cpp-dev
   # content digests (SHA-256) of the frame's shared data
   libssl-dev
+  # compression of the frame data on the wire
+  libzstd-dev
   # logs, config, command line, JSON
   libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   # wire

@@ -2,6 +2,7 @@
 # of processes, sockets or the wire.
 add_library(bdlc_renderer
   core/transform.cc
+  core/sha256.cc
   sampling/distribution.cc
   textures/texture.cc
   materials/fresnel.cc

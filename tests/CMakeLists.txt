@@ -52,6 +52,9 @@ add_dependencies(resume_test bdlc bdlc-worker)
 bdlc_test(wire_faults_test SOURCES coordinator/wire_faults_test.cc support/bdlc_process.cc
           LIBS bdlc::proto nlohmann_json::nlohmann_json)
 add_dependencies(wire_faults_test bdlc bdlc-worker)
+bdlc_test(frame_broadcast_test SOURCES coordinator/frame_broadcast_test.cc support/bdlc_process.cc
+          LIBS nlohmann_json::nlohmann_json)
+add_dependencies(frame_broadcast_test bdlc bdlc-worker)
 bdlc_test(slurm_test SOURCES deploy/slurm_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(slurm_test bdlc bdlc-worker)

@@ -30,6 +30,8 @@
 #include "renderer/frame/frame_data.h"
 #include "renderer/frame/scene_bundle.h"
 #include "renderer/render/tile.h"
+#include "worker/frame_source.h"
+#include "worker/peer_server.h"
 
 namespace {
 
@@ -40,13 +42,19 @@ struct Options {
   int threads = 0;
   int give_up_seconds = 30;
   int parent_pid = 0;
+  std::string peer;         // fetch the frame data from this worker first
+  std::string serve_peers;  // serve the frame data to other workers here
+  std::string peer_address_file;  // where to write the address served on
 };
 
 class Worker {
  public:
   Worker(const Options& o, std::string token)
       : o_(o), token_(std::move(token)),
-        stub_(Coordinator::NewStub(grpc::CreateChannel(o.coordinator, grpc::InsecureChannelCredentials()))) {}
+        stub_(Coordinator::NewStub(grpc::CreateChannel(o.coordinator, grpc::InsecureChannelCredentials()))) {
+    if (!o.peer.empty())
+      peer_ = Coordinator::NewStub(grpc::CreateChannel(o.peer, grpc::InsecureChannelCredentials()));
+  }
 
   int Run() {
     bdlc::wire::JoinReply join;
@@ -59,10 +67,29 @@ class Worker {
           return stub_->Join(c, req, &join);
         }))
       return 1;
-    std::string data = Fetch(join);
-    if (data.empty()) return 1;
+    auto fetch_start = std::chrono::steady_clock::now();
+    bdlc::FrameSources sources{o_.cache, stub_.get(), o_.coordinator, peer_.get(), o_.peer,
+                               [this](grpc::ClientContext* c) { Authorize(c); }};
+    bdlc::ObtainedFrame obtained = bdlc::ObtainFrame(sources, join);
+    if (!obtained.chunks) {
+      spdlog::error("no frame data: {}", obtained.error);
+      return 1;
+    }
+    spdlog::info("frame data from {}: {:.1f} MB ({:.1f} MB over the wire) in {:.2f} s", obtained.from,
+                 join.frame_bytes() * 1e-6, obtained.received_bytes * 1e-6,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - fetch_start).count());
+    std::unique_ptr<bdlc::PeerServer> peers;
+    if (!o_.serve_peers.empty()) {
+      peers = std::make_unique<bdlc::PeerServer>(o_.serve_peers, token_, *obtained.chunks);
+      spdlog::info("serving the frame data to peers on {}", peers->address());
+      if (!o_.peer_address_file.empty()) {
+        std::string part = o_.peer_address_file + ".part";
+        std::ofstream(part) << peers->address() << "\n";
+        std::rename(part.c_str(), o_.peer_address_file.c_str());
+      }
+    }
     std::unique_ptr<bdlc::RenderFrame> frame =
-        bdlc::LoadFrame(bdlc::DeserializeFrameData(data), o_.cache);
+        bdlc::LoadFrame(bdlc::DeserializeFrameData(obtained.chunks->raw()), o_.cache);
     std::optional<tbb::global_control> limit;
     if (o_.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(o_.threads));
     for (;;) {
@@ -170,34 +197,9 @@ class Worker {
     }
   }
 
-  // The frame data, resumed by offset after a broken stream, checked by SHA-256.
-  std::string Fetch(const bdlc::wire::JoinReply& join) {
-    std::string data;
-    for (int attempt = 0; attempt < 5 && data.size() < join.frame_bytes(); ++attempt) {
-      grpc::ClientContext ctx;
-      Authorize(&ctx);
-      bdlc::wire::FetchRequest req;
-      req.set_frame_sha256(join.frame_sha256());
-      req.set_offset(data.size());
-      auto reader = stub_->FetchFrame(&ctx, req);
-      bdlc::wire::FrameChunk chunk;
-      while (reader->Read(&chunk)) {
-        if (chunk.offset() != data.size()) break;
-        data += chunk.data();
-      }
-      reader->Finish();
-    }
-    if (data.size() != join.frame_bytes() || bdlc::Sha256Hex(data) != join.frame_sha256()) {
-      spdlog::error("frame data from {}: {} of {} bytes, or its SHA-256 differs", o_.coordinator,
-                    data.size(), join.frame_bytes());
-      return {};
-    }
-    return data;
-  }
-
   Options o_;
   std::string token_;
-  std::unique_ptr<Coordinator::Stub> stub_;
+  std::unique_ptr<Coordinator::Stub> stub_, peer_;
 };
 
 }  // namespace
@@ -217,6 +219,10 @@ int main(int argc, char** argv) {
   app.add_option("--name", o.name, "name in the coordinator's logs")->capture_default_str();
   app.add_option("--give-up", o.give_up_seconds, "seconds to keep retrying an unreachable coordinator")
       ->capture_default_str();
+  app.add_option("--peer", o.peer, "fetch the frame data from this worker (HOST:PORT) before the coordinator");
+  app.add_option("--serve-peers", o.serve_peers,
+                 "serve the frame data to other workers on HOST:PORT (port 0: any)");
+  app.add_option("--peer-address-file", o.peer_address_file, "write the address served to peers here");
   app.add_option("--parent-pid", o.parent_pid,
                  "exit when this process (the parent that started the worker) exits");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");

@@ -1,6 +1,5 @@
 #include "renderer/frame/scene_bundle.h"
 
-#include <openssl/evp.h>
 
 #include <algorithm>
 #include <cstring>
@@ -11,6 +10,7 @@
 
 #include "renderer/core/byte_io.h"
 #include "renderer/core/error.h"
+#include "renderer/core/sha256.h"
 
 namespace bdlc {
 namespace fs = std::filesystem;
@@ -28,20 +28,6 @@ std::string ReadFile(const std::string& path) {
 }
 
 }  // namespace
-
-std::string Sha256Hex(const std::string& bytes) {
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  if (!EVP_Digest(bytes.data(), bytes.size(), md, &len, EVP_sha256(), nullptr))
-    throw std::runtime_error("SHA-256 failed");
-  static const char* kHex = "0123456789abcdef";
-  std::string hex;
-  for (unsigned i = 0; i < len; ++i) {
-    hex += kHex[md[i] >> 4];
-    hex += kHex[md[i] & 15];
-  }
-  return hex;
-}
 
 std::string SceneBundle::Digest() const {
   std::string manifest = main + '\n';

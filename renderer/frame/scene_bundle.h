@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/core/sha256.h"  // Sha256Hex, for users of bundles
 #include "renderer/scene/loader/scene_loader.h"
 
 namespace bdlc {
@@ -44,8 +45,5 @@ SceneBundle DeserializeSceneBundle(const std::string& data);
 // present files are kept) and loads the scene from there.
 std::unique_ptr<Scene> LoadBundledScene(const SceneBundle& bundle, const std::string& cache_dir,
                                         bool lenient = false);
-
-// Hex SHA-256 of `bytes`.
-std::string Sha256Hex(const std::string& bytes);
 
 }  // namespace bdlc

@@ -64,6 +64,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   coordinator->add_option("--token-file", token_file,
                           "file holding the token workers must present (needed off loopback)");
+  coordinator->add_option("--tls-cert", r.tls.cert, "serve TLS with this PEM certificate chain");
+  coordinator->add_option("--tls-key", r.tls.key, "the PEM private key of --tls-cert");
+  coordinator->add_option("--tls-client-ca", r.tls.ca,
+                          "mutual TLS: require worker certificates signed by this PEM CA");
   coordinator->add_option("--address-file", r.address_file,
                           "write the HOST:PORT listened on to this file once serving");
 

@@ -195,6 +195,7 @@ int RunRender(const RenderCommandOptions& o) {
       if (o.serve) {
         so.listen = o.listen;
         so.token = o.token;
+        so.tls = o.tls;
         so.address_file = o.address_file;
         served = ServeFrame(data, &assembly, so);
       } else {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "proto/tls.h"
+
 namespace bdlc {
 
 struct RenderCommandOptions {
@@ -32,6 +34,7 @@ struct RenderCommandOptions {
   std::string listen = "127.0.0.1:50051";
   std::string token;         // read from --token-file; empty: no token (loopback only)
   std::string address_file;  // where to write the address listened on
+  TlsFiles tls;              // --tls-cert, --tls-key, --tls-client-ca
 };
 
 // Returns the process exit code; throws InputError for bad input.

@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "coordinator/local_workers.h"
+#include "proto/tls.h"
 #include "renderer/core/error.h"
 
 namespace bdlc {
@@ -39,7 +40,7 @@ ServedFrame ServeFrame(const std::string& frame_data, FrameAssembly* assembly, c
   grpc::EnableDefaultHealthCheckService(true);
   grpc::ServerBuilder builder;
   int port = 0;
-  builder.AddListeningPort(o.listen, grpc::InsecureServerCredentials(), &port);
+  builder.AddListeningPort(o.listen, MakeServerCredentials(o.tls), &port);
   builder.RegisterService(&service);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (!server || port == 0) ThrowInputError("--listen " + o.listen, "cannot listen on this address");

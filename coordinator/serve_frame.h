@@ -9,12 +9,14 @@
 
 #include "coordinator/frame_assembly.h"
 #include "coordinator/frame_service.h"
+#include "proto/tls.h"
 
 namespace bdlc {
 
 struct ServeOptions {
   std::string listen = "127.0.0.1:0";  // HOST:PORT; port 0 picks a free one
   std::string token;                   // every call must carry it
+  TlsFiles tls;                        // none: plaintext
   std::string token_file;              // where local workers read it
   int local_workers = 0;               // bdlc-worker processes to start on loopback
   int threads = 0;                     // each local worker's (0: all)

@@ -15,7 +15,7 @@ add_custom_command(
           ${proto_src}
   DEPENDS ${proto_src}
   COMMENT "protoc bdlc.proto")
-add_library(bdlc_proto ${gen_srcs} token_file.cc bearer_token.cc frame_transfer.cc)
+add_library(bdlc_proto ${gen_srcs} token_file.cc bearer_token.cc frame_transfer.cc tls.cc)
 add_library(bdlc::proto ALIAS bdlc_proto)
 target_include_directories(bdlc_proto PUBLIC ${gen_dir} ${PROJECT_SOURCE_DIR})
 target_link_libraries(bdlc_proto PUBLIC protobuf::libprotobuf gRPC::grpc++ bdlc::renderer

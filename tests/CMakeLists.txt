@@ -55,6 +55,8 @@ add_dependencies(wire_faults_test bdlc bdlc-worker)
 bdlc_test(frame_broadcast_test SOURCES coordinator/frame_broadcast_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json)
 add_dependencies(frame_broadcast_test bdlc bdlc-worker)
+bdlc_test(tls_test SOURCES coordinator/tls_test.cc support/bdlc_process.cc)
+add_dependencies(tls_test bdlc bdlc-worker)
 bdlc_test(slurm_test SOURCES deploy/slurm_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(slurm_test bdlc bdlc-worker)

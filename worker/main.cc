@@ -24,6 +24,7 @@
 #include <tbb/global_control.h>
 
 #include "proto/bdlc.grpc.pb.h"
+#include "proto/tls.h"
 #include "proto/token_file.h"
 #include "proto/wire_version.h"
 #include "renderer/core/error.h"
@@ -45,15 +46,16 @@ struct Options {
   std::string peer;         // fetch the frame data from this worker first
   std::string serve_peers;  // serve the frame data to other workers here
   std::string peer_address_file;  // where to write the address served on
+  bdlc::TlsFiles tls;       // --tls-ca, --tls-cert, --tls-key
 };
 
 class Worker {
  public:
   Worker(const Options& o, std::string token)
       : o_(o), token_(std::move(token)),
-        stub_(Coordinator::NewStub(grpc::CreateChannel(o.coordinator, grpc::InsecureChannelCredentials()))) {
+        stub_(Coordinator::NewStub(grpc::CreateChannel(o.coordinator, bdlc::MakeChannelCredentials(o.tls)))) {
     if (!o.peer.empty())
-      peer_ = Coordinator::NewStub(grpc::CreateChannel(o.peer, grpc::InsecureChannelCredentials()));
+      peer_ = Coordinator::NewStub(grpc::CreateChannel(o.peer, bdlc::MakeChannelCredentials(o.tls)));
   }
 
   int Run() {
@@ -80,7 +82,7 @@ class Worker {
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - fetch_start).count());
     std::unique_ptr<bdlc::PeerServer> peers;
     if (!o_.serve_peers.empty()) {
-      peers = std::make_unique<bdlc::PeerServer>(o_.serve_peers, token_, *obtained.chunks);
+      peers = std::make_unique<bdlc::PeerServer>(o_.serve_peers, token_, *obtained.chunks, o_.tls);
       spdlog::info("serving the frame data to peers on {}", peers->address());
       if (!o_.peer_address_file.empty()) {
         std::string part = o_.peer_address_file + ".part";
@@ -223,6 +225,9 @@ int main(int argc, char** argv) {
   app.add_option("--serve-peers", o.serve_peers,
                  "serve the frame data to other workers on HOST:PORT (port 0: any)");
   app.add_option("--peer-address-file", o.peer_address_file, "write the address served to peers here");
+  app.add_option("--tls-ca", o.tls.ca, "TLS: trust the coordinator (and peers) signed by this PEM CA");
+  app.add_option("--tls-cert", o.tls.cert, "TLS: this worker's PEM certificate (mutual TLS, serving peers)");
+  app.add_option("--tls-key", o.tls.key, "TLS: the PEM private key of --tls-cert");
   app.add_option("--parent-pid", o.parent_pid,
                  "exit when this process (the parent that started the worker) exits");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");
@@ -243,6 +248,9 @@ int main(int argc, char** argv) {
   try {
     std::string token = o.token_file.empty() ? "" : bdlc::ReadTokenFile(o.token_file);
     return Worker(o, token).Run();
+  } catch (const bdlc::UsageError& e) {
+    std::fprintf(stderr, "bdlc-worker: usage error: %s\n", e.what());
+    return 2;
   } catch (const bdlc::InputError& e) {
     std::fprintf(stderr, "bdlc-worker: error: %s\n", e.what());
     return 1;

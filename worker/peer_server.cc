@@ -29,11 +29,12 @@ class PeerServer::Service final : public wire::Coordinator::Service {
   const FrameChunks& frame_;
 };
 
-PeerServer::PeerServer(const std::string& listen, std::string token, const FrameChunks& frame)
+PeerServer::PeerServer(const std::string& listen, std::string token, const FrameChunks& frame,
+                       const TlsFiles& tls)
     : service_(std::make_unique<Service>(std::move(token), frame)) {
   grpc::ServerBuilder builder;
   int port = 0;
-  builder.AddListeningPort(listen, grpc::InsecureServerCredentials(), &port);
+  builder.AddListeningPort(listen, MakeServerCredentials(TlsFiles{{}, tls.cert, tls.key}), &port);
   builder.RegisterService(service_.get());
   server_ = builder.BuildAndStart();
   if (!server_ || port == 0) throw std::runtime_error("cannot listen on " + listen + " for peers");

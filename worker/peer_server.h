@@ -9,13 +9,15 @@
 #include <grpcpp/grpcpp.h>
 
 #include "proto/frame_transfer.h"
+#include "proto/tls.h"
 
 namespace bdlc {
 
 class PeerServer {
  public:
   // Listens on `listen` (HOST:PORT, port 0: any); throws runtime_error when it cannot.
-  PeerServer(const std::string& listen, std::string token, const FrameChunks& frame);
+  // TLS when `tls` has a certificate and key.
+  PeerServer(const std::string& listen, std::string token, const FrameChunks& frame, const TlsFiles& tls);
   ~PeerServer();
   const std::string& address() const { return address_; }
   uint64_t sent_bytes() const;

@@ -60,6 +60,8 @@ add_dependencies(tls_test bdlc bdlc-worker)
 bdlc_test(slurm_test SOURCES deploy/slurm_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(slurm_test bdlc bdlc-worker)
+bdlc_test(k8s_manifests_test SOURCES deploy/k8s_manifests_test.cc support/bdlc_process.cc
+          LIBS yaml-cpp bdlc::proto)
 bdlc_test(hard_lighting_test SOURCES coordinator/hard_lighting_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(hard_lighting_test bdlc)

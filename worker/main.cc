@@ -58,58 +58,94 @@ class Worker {
       peer_ = Coordinator::NewStub(grpc::CreateChannel(o.peer, bdlc::MakeChannelCredentials(o.tls)));
   }
 
+  // Joins, renders until the frame is done; joins again when the
+  // coordinator restarted (it resumes its journal and knows no one).
   int Run() {
-    bdlc::wire::JoinReply join;
-    if (!Retry("join", [&](grpc::ClientContext* c) {
-          bdlc::wire::JoinRequest req;
-          req.mutable_build()->set_version(bdlc::kBuildVersion);
-          req.mutable_build()->set_protocol(bdlc::kWireProtocol);
-          req.set_worker_name(o_.name);
-          req.set_threads(uint32_t(o_.threads));
-          return stub_->Join(c, req, &join);
-        }))
-      return 1;
+    for (;;) {
+      bdlc::wire::JoinReply join;
+      if (!Join(&join) || !Prepare(join)) return 1;
+      switch (RenderLeases(join)) {
+        case Outcome::kDone:
+          return 0;
+        case Outcome::kFailed:
+          return 1;
+        case Outcome::kRejoin:
+          spdlog::warn("the coordinator no longer knows this worker (it restarted?): joining again");
+          break;
+      }
+    }
+  }
+
+ private:
+  enum class Outcome { kDone, kFailed, kRejoin };
+
+  bool Join(bdlc::wire::JoinReply* join) {
+    return Retry("join", [&](grpc::ClientContext* c) {
+      bdlc::wire::JoinRequest req;
+      req.mutable_build()->set_version(bdlc::kBuildVersion);
+      req.mutable_build()->set_protocol(bdlc::kWireProtocol);
+      req.set_worker_name(o_.name);
+      req.set_threads(uint32_t(o_.threads));
+      return stub_->Join(c, req, join);
+    });
+  }
+
+  // The frame `join` names, loaded unless it is the one already held.
+  bool Prepare(const bdlc::wire::JoinReply& join) {
+    if (frame_ && join.frame_sha256() == frame_sha256_) return true;
     auto fetch_start = std::chrono::steady_clock::now();
     bdlc::FrameSources sources{o_.cache, stub_.get(), o_.coordinator, peer_.get(), o_.peer,
                                [this](grpc::ClientContext* c) { Authorize(c); }};
     bdlc::ObtainedFrame obtained = bdlc::ObtainFrame(sources, join);
     if (!obtained.chunks) {
       spdlog::error("no frame data: {}", obtained.error);
-      return 1;
+      return false;
     }
     spdlog::info("frame data from {}: {:.1f} MB ({:.1f} MB over the wire) in {:.2f} s", obtained.from,
                  join.frame_bytes() * 1e-6, obtained.received_bytes * 1e-6,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - fetch_start).count());
-    std::unique_ptr<bdlc::PeerServer> peers;
+    peers_.reset();
+    chunks_ = std::move(obtained.chunks);
     if (!o_.serve_peers.empty()) {
-      peers = std::make_unique<bdlc::PeerServer>(o_.serve_peers, token_, *obtained.chunks, o_.tls);
-      spdlog::info("serving the frame data to peers on {}", peers->address());
+      peers_ = std::make_unique<bdlc::PeerServer>(o_.serve_peers, token_, *chunks_, o_.tls);
+      spdlog::info("serving the frame data to peers on {}", peers_->address());
       if (!o_.peer_address_file.empty()) {
         std::string part = o_.peer_address_file + ".part";
-        std::ofstream(part) << peers->address() << "\n";
+        std::ofstream(part) << peers_->address() << "\n";
         std::rename(part.c_str(), o_.peer_address_file.c_str());
       }
     }
-    std::unique_ptr<bdlc::RenderFrame> frame =
-        bdlc::LoadFrame(bdlc::DeserializeFrameData(obtained.chunks->raw()), o_.cache);
+    frame_ = bdlc::LoadFrame(bdlc::DeserializeFrameData(chunks_->raw()), o_.cache);
+    frame_sha256_ = join.frame_sha256();
+    return true;
+  }
+
+  static bool Forgotten(const grpc::Status& s) {
+    return s.error_code() == grpc::StatusCode::FAILED_PRECONDITION &&
+           s.error_message().find("unknown worker") != std::string::npos;
+  }
+
+  Outcome RenderLeases(const bdlc::wire::JoinReply& join) {
     std::optional<tbb::global_control> limit;
     if (o_.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(o_.threads));
     for (;;) {
       bdlc::wire::LeaseReply lease;
+      grpc::Status refused;
       if (!Retry("lease", [&](grpc::ClientContext* c) {
             bdlc::wire::LeaseRequest req;
             req.set_worker_id(join.worker_id());
-            return stub_->Lease(c, req, &lease);
+            refused = stub_->Lease(c, req, &lease);
+            return refused;
           }))
-        return 1;
-      if (lease.status() == bdlc::wire::LeaseReply::DONE) return 0;
+        return Forgotten(refused) ? Outcome::kRejoin : Outcome::kFailed;
+      if (lease.status() == bdlc::wire::LeaseReply::DONE) return Outcome::kDone;
       if (lease.status() == bdlc::wire::LeaseReply::WAIT) {
         std::this_thread::sleep_for(std::chrono::milliseconds(lease.retry_ms()));
         continue;
       }
       const bdlc::wire::TileRect& r = lease.tile();
       bdlc::Tile tile{int(r.index()), int(r.x0()), int(r.y0()), int(r.x1()), int(r.y1())};
-      bdlc::TileResult result = RenderRenewing(*frame, tile, join.worker_id(), lease);
+      bdlc::TileResult result = RenderRenewing(*frame_, tile, join.worker_id(), lease);
       bdlc::wire::TileResult msg;
       msg.set_worker_id(join.worker_id());
       msg.set_lease_id(lease.lease_id());
@@ -137,12 +173,12 @@ class Worker {
       grpc::ClientContext ctx;
       Authorize(&ctx);
       grpc::Status s = stub_->Submit(&ctx, msg, &ack);
+      if (Forgotten(s)) return Outcome::kRejoin;
       if (!s.ok()) spdlog::warn("tile {}: {}", r.index(), s.error_message());
-      if (s.ok() && ack.frame_done()) return 0;
+      if (s.ok() && ack.frame_done()) return Outcome::kDone;
     }
   }
 
- private:
   void Authorize(grpc::ClientContext* c) const {
     if (!token_.empty()) c->AddMetadata("authorization", "Bearer " + token_);
   }
@@ -191,7 +227,7 @@ class Worker {
       grpc::Status s = rpc(&ctx);
       if (s.ok()) return true;
       if (s.error_code() != grpc::StatusCode::UNAVAILABLE || std::chrono::steady_clock::now() > deadline) {
-        spdlog::error("{}: coordinator {}: {}", what, o_.coordinator, s.error_message());
+        if (!Forgotten(s)) spdlog::error("{}: coordinator {}: {}", what, o_.coordinator, s.error_message());
         return false;
       }
       std::this_thread::sleep_for(backoff);
@@ -202,6 +238,10 @@ class Worker {
   Options o_;
   std::string token_;
   std::unique_ptr<Coordinator::Stub> stub_, peer_;
+  std::unique_ptr<bdlc::FrameChunks> chunks_;
+  std::unique_ptr<bdlc::PeerServer> peers_;
+  std::unique_ptr<bdlc::RenderFrame> frame_;
+  std::string frame_sha256_;
 };
 
 }  // namespace

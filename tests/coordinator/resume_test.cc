@@ -4,7 +4,11 @@
 // renders only the missing tiles and its image is the uninterrupted one,
 // bit for bit. A torn or corrupt journal keeps its good tiles; another
 // job's journal is refused.
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -83,6 +87,48 @@ TEST_P(KilledRender, ResumesRenderingOnlyTheMissingTilesToTheSameImage) {
   EXPECT_EQ(j["camera_samples"].get<uint64_t>(), uint64_t(rendered) * 16 * 16 * 1024)
       << "only the missing tiles were rendered";
 
+  test::CommandResult ref = test::Bdlc(std::string("render ") + kArgs + " --log-level error -o " +
+                                       (d / "ref.exr").string());
+  ASSERT_EQ(ref.exit_code, 0) << ref.output;
+  ExpectSamePixels(d / "out.exr", d / "ref.exr");
+  fs::remove_all(d);
+}
+
+// A free loopback port, for a coordinator restarted on the same address.
+int FreePort() {
+  int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t n = sizeof a;
+  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
+  close(fd);
+  return ntohs(a.sin_port);
+}
+
+TEST(KilledCoordinator, ARemoteWorkerRejoinsTheRestartedCoordinatorAndTheFrameCompletes) {
+  fs::path d = test::TempDir("resume_remote");
+  std::string journal = (d / "journal").string(), address = "127.0.0.1:" + std::to_string(FreePort());
+  std::string coordinator = std::string(BDLC_BINARY) + " coordinator " + kArgs + " --listen " + address +
+                            " --log-level error --journal " + journal + " -o " + (d / "out.exr").string();
+  pid_t first = test::Spawn(coordinator);
+  pid_t worker = test::Spawn(test::WorkerBinary() + " --coordinator " + address +
+                             " --threads 1 --give-up 60 --log-level error");
+  fs::path file = fs::path(journal) / "tiles.journal";
+  std::error_code ec;
+  for (int i = 0; i < 2000 && !(fs::file_size(file, ec) > 4 * kRecordBytes && !ec); ++i)
+    std::this_thread::sleep_for(5ms);
+  kill(first, SIGKILL);
+  EXPECT_EQ(test::WaitExit(first), -1);
+  ASSERT_LT(fs::file_size(file), 15 * kRecordBytes) << "the frame finished before the kill";
+  std::this_thread::sleep_for(500ms);  // the worker is left retrying
+  pid_t second = test::Spawn(coordinator + " --resume --stats " + (d / "stats.json").string());
+  EXPECT_EQ(test::WaitExit(second), 0);
+  EXPECT_EQ(test::WaitExit(worker), 0) << "the worker joined again and finished";
+  nlohmann::json j = ReadJson(d / "stats.json");
+  EXPECT_GE(j["tiles"]["from_journal"].get<int>(), 4) << j.dump();
+  EXPECT_EQ(j["results"]["workers_joined"], 1);
   test::CommandResult ref = test::Bdlc(std::string("render ") + kArgs + " --log-level error -o " +
                                        (d / "ref.exr").string());
   ASSERT_EQ(ref.exit_code, 0) << ref.output;

@@ -11,6 +11,7 @@ add_library(bdlc_coordinator
   serve_frame.cc
   interrupt_signals.cc
   private_dir.cc
+  preview.cc
 )
 add_library(bdlc::coordinator ALIAS bdlc_coordinator)
 target_link_libraries(bdlc_coordinator

@@ -47,6 +47,7 @@ grpc::Status FrameService::Join(grpc::ServerContext* ctx, const wire::JoinReques
   reply->set_worker_id(req->worker_name() + "#" + std::to_string(stats_.joined));
   worker_index_[reply->worker_id()] = stats_.workers.size();
   stats_.workers.push_back({reply->worker_id()});
+  stats_.workers.back().last_call = std::chrono::steady_clock::now();
   reply->set_frame_sha256(frame_.sha256());
   reply->set_frame_bytes(frame_.raw().size());
   reply->set_frame_sent_bytes(frame_.sent_bytes());
@@ -81,6 +82,7 @@ grpc::Status FrameService::Lease(grpc::ServerContext* ctx, const wire::LeaseRequ
   auto w = worker_index_.find(req->worker_id());
   if (w == worker_index_.end())
     return Refuse("unknown_worker", grpc::StatusCode::FAILED_PRECONDITION, "unknown worker: Join first");
+  stats_.workers[w->second].last_call = std::chrono::steady_clock::now();
   if (stats_.workers[w->second].blocked)
     return Refuse("blocked", grpc::StatusCode::PERMISSION_DENIED,
                   "dropped from leasing after " + std::to_string(kMaxRejections) + " rejected results");
@@ -109,6 +111,8 @@ grpc::Status FrameService::Renew(grpc::ServerContext* ctx, const wire::RenewRequ
                                  wire::RenewReply* reply) {
   std::lock_guard<std::mutex> lock(mu_);
   if (!Authorized(ctx)) return Refuse("unauthenticated", grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token");
+  if (auto w = worker_index_.find(req->worker_id()); w != worker_index_.end())
+    stats_.workers[w->second].last_call = std::chrono::steady_clock::now();
   reply->set_held(scheduler_.Renew(req->lease_id(), int(req->tile_index()), req->worker_id(),
                                    TileScheduler::Clock::now()));
   return grpc::Status::OK;
@@ -122,6 +126,7 @@ grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResu
   if (w == worker_index_.end())
     return Refuse("unknown_worker", grpc::StatusCode::FAILED_PRECONDITION, "unknown worker: Join first");
   WorkerStats& worker = stats_.workers[w->second];
+  worker.last_call = std::chrono::steady_clock::now();
   // A refused result: nothing of it is kept; its sender is one step
   // nearer the blocklist.
   auto reject_as = [&](const std::string& cause, grpc::StatusCode code, const std::string& why) {
@@ -209,6 +214,14 @@ bool FrameService::WaitDone(std::chrono::steady_clock::duration timeout) {
   std::unique_lock<std::mutex> lock(mu_);
   return done_cv_.wait_for(lock, timeout, [&] { return scheduler_.Done() || !failure_.empty(); }) &&
          failure_.empty();
+}
+
+size_t FrameService::ActiveWorkers(std::chrono::steady_clock::duration window) {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto since = std::chrono::steady_clock::now() - window;
+  size_t n = 0;
+  for (const WorkerStats& w : stats_.workers) n += !w.told_done && !w.blocked && w.last_call >= since;
+  return n;
 }
 
 bool FrameService::AllWorkersToldDone() {

@@ -27,6 +27,7 @@ struct WorkerStats {
   size_t rejected = 0;      // results refused
   bool blocked = false;     // dropped from leasing after kMaxRejections
   bool told_done = false;   // heard that the frame is done
+  std::chrono::steady_clock::time_point last_call;  // its latest lease, renewal or result
 };
 
 // The frame data's broadcast from this coordinator (peers' is not counted).
@@ -74,6 +75,8 @@ class FrameService final : public wire::Coordinator::Service {
     std::lock_guard<std::mutex> lock(mu_);
     return f(static_cast<const FrameAssembly&>(*assembly_));
   }
+  // Workers that called within `window` and have not heard the frame is done.
+  size_t ActiveWorkers(std::chrono::steady_clock::duration window);
   FrameServiceStats stats();
   // Whether every joined worker that may still lease has heard that the
   // frame is done (so stopping the server now strands none of them).

@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
     c->add_option("--journal", r.journal,
                   "append every finished tile to DIR/tiles.journal (fsync'd), to resume from");
     c->add_flag("--resume", r.resume, "continue the render journalled in --journal DIR");
+    c->add_option("--preview", r.preview,
+                  "while rendering, write the finished tiles to this .exr or .png every 3 s");
     c->add_option("--lease-seconds", r.lease_seconds,
                   "with workers: seconds a worker holds a tile without renewing it")
         ->check(CLI::Range(1, 86400))

@@ -1,5 +1,6 @@
-// A one-line progress display for terminals: tiles, ray throughput, ETA.
-// Silent when stderr is not a terminal, so logs and CI output stay clean.
+// Progress: on a terminal a one-line bar (tiles, workers, ray throughput,
+// ETA), redrawn ten times a second; otherwise a log line every 10 s, so
+// logs and CI output stay readable.
 #pragma once
 
 #include <chrono>
@@ -10,12 +11,15 @@ namespace bdlc {
 
 class ProgressBar {
  public:
-  ProgressBar();  // enabled iff stderr is a terminal
-  void Update(size_t done, size_t total, uint64_t rays);
+  ProgressBar();  // a bar iff stderr is a terminal
+  // `done` of `total` tiles, `restored` of them from a journal (the ETA
+  // counts this run's pace only); `rays` traced by this run; `workers`
+  // active, or -1 for an in-process render.
+  void Update(size_t done, size_t total, uint64_t rays, int workers = -1, size_t restored = 0);
   void Finish();
 
  private:
-  bool enabled_;
+  bool terminal_;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

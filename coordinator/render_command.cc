@@ -13,6 +13,7 @@
 #include "coordinator/interrupt_signals.h"
 #include "coordinator/journal.h"
 #include "coordinator/private_dir.h"
+#include "coordinator/preview.h"
 #include "coordinator/progress_bar.h"
 #include "coordinator/serve_frame.h"
 #include "proto/wire_version.h"
@@ -171,6 +172,7 @@ int RunRender(const RenderCommandOptions& o) {
   }
 
   ProgressBar bar;
+  Preview preview(o.preview);
   auto pixel_start = std::chrono::steady_clock::now();
   std::optional<ServedFrame> served;
   InterruptSignals signals;
@@ -187,8 +189,10 @@ int RunRender(const RenderCommandOptions& o) {
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - b0).count());
       ServeOptions so;
       so.lease_seconds = o.lease_seconds;
-      so.progress = [&](const FrameAssembly& a) {
-        bar.Update(a.restored() + a.rendered(), a.tiles().size(), a.counters().rays + a.counters().shadow_rays);
+      so.progress = [&](const FrameAssembly& a, size_t active) {
+        bar.Update(a.restored() + a.rendered(), a.tiles().size(), a.counters().rays + a.counters().shadow_rays,
+                   int(active), a.restored());
+        preview.Offer(a.image());
       };
       so.interrupted = [&] { return signals.received() != 0; };
       pixel_start = std::chrono::steady_clock::now();
@@ -216,7 +220,8 @@ int RunRender(const RenderCommandOptions& o) {
         if (signals.received()) throw Interrupted();
         assembly.Add(r);
         bar.Update(assembly.restored() + assembly.rendered(), tiles.size(),
-                   assembly.counters().rays + assembly.counters().shadow_rays);
+                   assembly.counters().rays + assembly.counters().shadow_rays, -1, assembly.restored());
+        preview.Offer(assembly.image());
       });
     }
   } catch (const Interrupted&) {

@@ -28,6 +28,7 @@ struct RenderCommandOptions {
   int workers = 0;  // > 0: render through that many local bdlc-worker processes
   int lease_seconds = 30;  // with workers: a tile's lease without renewal
   std::string journal;     // directory of the tile journal; empty: none
+  std::string preview;     // refreshed image of the finished tiles; empty: none
   bool resume = false;     // continue the journal's render
   // `bdlc coordinator`: serve the frame to workers that join from elsewhere.
   bool serve = false;

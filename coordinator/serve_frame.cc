@@ -54,13 +54,20 @@ ServedFrame ServeFrame(const std::string& frame_data, FrameAssembly* assembly, c
     std::filesystem::rename(part, o.address_file);
   }
 
+  auto Report = [&] {
+    size_t active = service.ActiveWorkers(std::chrono::seconds(o.lease_seconds));
+    service.Locked([&](const FrameAssembly& a) {
+      o.progress(a, active);
+      return 0;
+    });
+  };
   ServedFrame r;
   {
     std::optional<LocalWorkers> pool;
     if (o.local_workers > 0)
       pool.emplace(o.local_workers, address, o.token_file, o.threads, o.cache_dir);
     while (!service.WaitDone(std::chrono::milliseconds(200))) {
-      if (o.progress) service.Locked([&](const FrameAssembly& a) { o.progress(a); return 0; });
+      if (o.progress) Report();
       if (std::string why = service.failure(); !why.empty()) {
         server->Shutdown();
         throw std::runtime_error(why);
@@ -79,7 +86,7 @@ ServedFrame ServeFrame(const std::string& frame_data, FrameAssembly* assembly, c
         }
       }
     }
-    if (o.progress) service.Locked([&](const FrameAssembly& a) { o.progress(a); return 0; });
+    if (o.progress) Report();
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // Every worker hears that the frame is done (in its last Submit's
     // reply, or from its next Lease) before the server stops; one that has

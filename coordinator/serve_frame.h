@@ -26,8 +26,9 @@ struct ServeOptions {
   int lease_seconds = 30;
   std::string cache_dir;               // local workers' scene cache
   std::string address_file;            // if set: HOST:PORT listened on is written there
-  // Called every 200 ms with the assembly, under the service's lock.
-  std::function<void(const FrameAssembly&)> progress;
+  // Called every 200 ms with the assembly (under the service's lock) and
+  // the workers heard from within the lease time.
+  std::function<void(const FrameAssembly&, size_t active_workers)> progress;
   // Polled as often: true stops serving (Interrupted is thrown).
   std::function<bool()> interrupted;
 };

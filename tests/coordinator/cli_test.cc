@@ -46,6 +46,33 @@ TEST(Cli, RendersTheBuiltinSceneWithMetadataPngAndStats) {
   fs::remove_all(d);
 }
 
+TEST(Cli, APreviewHoldsTheTilesFinishedWhenItWasTaken) {
+  // Four tiles, rendered well within the 3 s between previews: the one
+  // preview is taken when the first tile is done, the rest of it black.
+  fs::path d = TempDir();
+  std::string exr = (d / "out.exr").string(), preview = (d / "preview.exr").string();
+  CommandResult r = Bdlc("render --res 32x32 --spp 4 --set tile_size=16 --threads 1 -o " + exr +
+                         " --preview " + preview);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  Image p = ReadExr(preview), full = ReadExr(exr);
+  ASSERT_EQ(p.width, 32);
+  int finished = 0, black = 0;
+  for (int ty = 0; ty < 2; ++ty)
+    for (int tx = 0; tx < 2; ++tx) {
+      bool same = true, dark = true;
+      for (int y = 16 * ty; y < 16 * ty + 16; ++y)
+        for (int x = 16 * tx; x < 16 * tx + 16; ++x) {
+          same = same && p.at(x, y) == full.at(x, y);
+          dark = dark && p.at(x, y) == Color();
+        }
+      finished += same && !dark;
+      black += dark;
+    }
+  EXPECT_EQ(finished, 1) << "the first tile, as rendered";
+  EXPECT_EQ(black, 3) << "the tiles not yet rendered";
+  fs::remove_all(d);
+}
+
 TEST(Cli, VplMethodWithThePaperConfigRendersAndReportsItsCuts) {
   fs::path d = TempDir();
   std::string exr = (d / "vpl.exr").string(), stats = (d / "vpl.json").string();

@@ -201,7 +201,7 @@ int RunRender(const RenderCommandOptions& o) {
         so.token = o.token;
         so.tls = o.tls;
         so.address_file = o.address_file;
-        served = ServeFrame(data, &assembly, so);
+        served = ServeFrame(std::move(data), &assembly, so);
       } else {
         // Local workers: a fresh token in a file only the user can read,
         // never on a command line that `ps` shows.
@@ -211,7 +211,7 @@ int RunRender(const RenderCommandOptions& o) {
         so.cache_dir = dir.path() + "/cache";
         so.local_workers = o.workers;
         so.threads = settings.threads;
-        served = ServeFrame(data, &assembly, so);
+        served = ServeFrame(std::move(data), &assembly, so);
         if (served->workers_ok != o.workers)
           spdlog::warn("{} of {} workers exited with an error", o.workers - served->workers_ok, o.workers);
       }

@@ -30,9 +30,9 @@ bool IsLoopbackAddress(const std::string& address) {
   return host == "localhost" || host == "[::1]" || host.rfind("127.", 0) == 0;
 }
 
-ServedFrame ServeFrame(const std::string& frame_data, FrameAssembly* assembly, const ServeOptions& o) {
+ServedFrame ServeFrame(std::string frame_data, FrameAssembly* assembly, const ServeOptions& o) {
   auto start = std::chrono::steady_clock::now();
-  FrameChunks chunks(frame_data);  // compressed once for every worker
+  FrameChunks chunks(std::move(frame_data));  // compressed once for every worker
   double compress_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   spdlog::info("frame data: {:.1f} MB, {:.1f} MB compressed in {:.2f} s", chunks.raw().size() * 1e-6,
                chunks.sent_bytes() * 1e-6, compress_seconds);

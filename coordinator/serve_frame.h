@@ -50,7 +50,7 @@ struct Interrupted : std::runtime_error {
 // Returns when the assembly is complete. Throws InputError when the address
 // cannot be listened on, runtime_error when local workers all exited early
 // or a tile could not be journalled.
-ServedFrame ServeFrame(const std::string& frame_data, FrameAssembly* assembly, const ServeOptions& options);
+ServedFrame ServeFrame(std::string frame_data, FrameAssembly* assembly, const ServeOptions& options);
 
 // 256 bits from the system's entropy source, as hex.
 std::string RandomToken();

@@ -1,6 +1,7 @@
 #include "worker/frame_source.h"
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 
@@ -64,8 +65,8 @@ ObtainedFrame ObtainFrame(const FrameSources& s, const wire::JoinReply& join) {
       o.error += (o.error.empty() ? "" : "; ") + what + ": " + f.error;
       return false;
     }
-    WriteCached(s.cache_dir, join.frame_sha256(), f.data);
     o.chunks = std::make_unique<FrameChunks>(std::move(f.data), join.frame_sha256(), std::move(f.zstd));
+    o.cache_writer = std::thread(WriteCached, s.cache_dir, join.frame_sha256(), std::cref(o.chunks->raw()));
     o.from = what;
     return true;
   };

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "proto/bdlc.grpc.pb.h"
 #include "proto/frame_transfer.h"
@@ -23,13 +24,17 @@ struct FrameSources {
 
 struct ObtainedFrame {
   std::unique_ptr<FrameChunks> chunks;  // null on failure
+  // Writing a download to the cache, off the path to the first tile: join
+  // it before `chunks` goes.
+  std::thread cache_writer;
   std::string from;                     // "cache", "peer ADDR", "coordinator ADDR"
   std::string error;                    // why every source failed
   uint64_t received_bytes = 0;          // over the wire
 };
 
 // The frame data `join` names, checked against its SHA-256. A download is
-// written to the cache (whole, then renamed) for the next start.
+// written to the cache (whole, then renamed) for the next start, by
+// `cache_writer`.
 ObtainedFrame ObtainFrame(const FrameSources& sources, const wire::JoinReply& join);
 
 }  // namespace bdlc

@@ -51,6 +51,9 @@ struct Options {
 
 class Worker {
  public:
+  ~Worker() {
+    if (cache_writer_.joinable()) cache_writer_.join();
+  }
   Worker(const Options& o, std::string token)
       : o_(o), token_(std::move(token)),
         stub_(Coordinator::NewStub(grpc::CreateChannel(o.coordinator, bdlc::MakeChannelCredentials(o.tls)))) {
@@ -105,7 +108,9 @@ class Worker {
                  join.frame_bytes() * 1e-6, obtained.received_bytes * 1e-6,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - fetch_start).count());
     peers_.reset();
+    if (cache_writer_.joinable()) cache_writer_.join();
     chunks_ = std::move(obtained.chunks);
+    cache_writer_ = std::move(obtained.cache_writer);
     if (!o_.serve_peers.empty()) {
       peers_ = std::make_unique<bdlc::PeerServer>(o_.serve_peers, token_, *chunks_, o_.tls);
       spdlog::info("serving the frame data to peers on {}", peers_->address());
@@ -115,8 +120,11 @@ class Worker {
         std::rename(part.c_str(), o_.peer_address_file.c_str());
       }
     }
-    frame_ = bdlc::LoadFrame(bdlc::DeserializeFrameData(chunks_->raw()), o_.cache);
+    auto load_start = std::chrono::steady_clock::now();
+    frame_ = bdlc::LoadFrame(std::string_view(chunks_->raw()), o_.cache);
     frame_sha256_ = join.frame_sha256();
+    spdlog::info("frame loaded in {:.2f} s",
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count());
     return true;
   }
 
@@ -239,6 +247,7 @@ class Worker {
   std::string token_;
   std::unique_ptr<Coordinator::Stub> stub_, peer_;
   std::unique_ptr<bdlc::FrameChunks> chunks_;
+  std::thread cache_writer_;  // of chunks_
   std::unique_ptr<bdlc::PeerServer> peers_;
   std::unique_ptr<bdlc::RenderFrame> frame_;
   std::string frame_sha256_;

@@ -6,7 +6,9 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <algorithm>
 #include <string>
+#include <string_view>
 #include <type_traits>
 
 #include "renderer/core/error.h"
@@ -42,9 +44,10 @@ class ByteWriter {
 
 class ByteReader {
  public:
-  ByteReader(const std::string& s, size_t end, std::string what)
-      : s_(s), end_(end), what_(std::move(what)) {}
-  ByteReader(const std::string& s, std::string what) : ByteReader(s, s.size(), std::move(what)) {}
+  // Reads `s`, which must outlive the reader, up to `end`.
+  ByteReader(std::string_view s, size_t end, std::string what)
+      : s_(s), end_(std::min(end, s.size())), what_(std::move(what)) {}
+  ByteReader(std::string_view s, std::string what) : ByteReader(s, s.size(), std::move(what)) {}
 
   template <typename T>
   T Get() {
@@ -64,10 +67,12 @@ class ByteReader {
     float x = Get<float>();
     return Vec2(x, Get<float>());
   }
-  std::string GetString() {
+  std::string GetString() { return std::string(GetStringView()); }
+  // The string in place: valid as long as the bytes read.
+  std::string_view GetStringView() {
     uint64_t n = Get<uint64_t>();
     if (n > end_ - pos_) ThrowInputError(what_, "truncated at byte {}", pos_);
-    return std::string(Take(size_t(n)), size_t(n));
+    return std::string_view(Take(size_t(n)), size_t(n));
   }
   const char* Take(size_t n) {
     if (n > end_ - pos_) ThrowInputError(what_, "truncated at byte {}", pos_);
@@ -87,7 +92,7 @@ class ByteReader {
   bool done() const { return pos_ == end_; }
 
  private:
-  const std::string& s_;
+  std::string_view s_;
   size_t end_, pos_ = 0;
   std::string what_;
 };

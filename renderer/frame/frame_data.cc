@@ -30,8 +30,10 @@ FrameData MakeFrameData(const SceneBundle& bundle, const RenderFrame& frame) {
 
 std::string SerializeFrameData(const FrameData& d) {
   ByteWriter w;
+  std::string scene = SerializeSceneBundle(d.scene);
+  w.out.reserve(scene.size() + d.light_data.size() + 4096);  // one copy of the light data, no regrowth
   w.PutHeader(kMagic, kVersion);
-  w.PutString(SerializeSceneBundle(d.scene));
+  w.PutString(scene);
   w.Put(uint64_t(d.settings.size()));
   for (const auto& [k, v] : d.settings) {
     w.PutString(k);
@@ -45,7 +47,10 @@ std::string SerializeFrameData(const FrameData& d) {
   return std::move(w.out);
 }
 
-FrameData DeserializeFrameData(const std::string& bytes) {
+namespace {
+
+// Everything but the light data, which `light` views in place.
+FrameData Parse(std::string_view bytes, std::string_view* light) {
   ByteReader r(bytes, "frame data");
   r.ExpectHeader(kMagic, kVersion);
   FrameData d;
@@ -54,7 +59,7 @@ FrameData DeserializeFrameData(const std::string& bytes) {
     std::string k = r.GetString();
     d.settings.emplace_back(k, r.GetString());
   }
-  d.light_data = r.GetString();
+  *light = r.GetStringView();
   d.adaptation = r.Get<float>();
   d.c_clamp = r.Get<float>();
   d.adaptation_source = r.GetString();
@@ -63,22 +68,41 @@ FrameData DeserializeFrameData(const std::string& bytes) {
   return d;
 }
 
-std::unique_ptr<RenderFrame> LoadFrame(const FrameData& d, const std::string& cache_dir) {
+std::unique_ptr<RenderFrame> Load(const FrameData& d, std::string_view light_data, const std::string& cache_dir) {
   RenderSettings s;
   for (const auto& [k, v] : d.settings) s.Set(k, v, "frame data");
   std::unique_ptr<Scene> scene =
       d.scene.main.empty() ? MakeBuiltinScene() : LoadBundledScene(d.scene, cache_dir);
   std::optional<VplFrame> vpl;
   if (s.method != "pt") {
-    if (d.light_data.empty()) ThrowInputError("frame data", "method {} without VPL data", s.method);
+    if (light_data.empty()) ThrowInputError("frame data", "method {} without VPL data", s.method);
     vpl.emplace();
-    DeserializeLightData(d.light_data, &vpl->vpls, &vpl->tree);
+    DeserializeLightData(light_data, &vpl->vpls, &vpl->tree);
     vpl->adaptation = d.adaptation;
     vpl->c_clamp = d.c_clamp;
     vpl->adaptation_source = d.adaptation_source;
     vpl->clamp_source = d.clamp_source;
   }
   return PrepareFrame(std::move(scene), s, std::move(vpl));
+}
+
+}  // namespace
+
+FrameData DeserializeFrameData(std::string_view bytes) {
+  std::string_view light;
+  FrameData d = Parse(bytes, &light);
+  d.light_data = std::string(light);
+  return d;
+}
+
+std::unique_ptr<RenderFrame> LoadFrame(const FrameData& d, const std::string& cache_dir) {
+  return Load(d, d.light_data, cache_dir);
+}
+
+std::unique_ptr<RenderFrame> LoadFrame(std::string_view bytes, const std::string& cache_dir) {
+  std::string_view light;
+  FrameData d = Parse(bytes, &light);
+  return Load(d, light, cache_dir);
 }
 
 }  // namespace bdlc

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -28,10 +29,12 @@ FrameData MakeFrameData(const SceneBundle& bundle, const RenderFrame& frame);
 
 // Versioned; Deserialize throws InputError on anything malformed.
 std::string SerializeFrameData(const FrameData& data);
-FrameData DeserializeFrameData(const std::string& bytes);
+FrameData DeserializeFrameData(std::string_view bytes);
 
 // A worker's frame: the scene rebuilt from the bundle (files cached in
 // `cache_dir`), the VPL data loaded, nothing recomputed.
 std::unique_ptr<RenderFrame> LoadFrame(const FrameData& data, const std::string& cache_dir);
+// The same from the serialized bytes, without copying the light data.
+std::unique_ptr<RenderFrame> LoadFrame(std::string_view frame_data, const std::string& cache_dir);
 
 }  // namespace bdlc

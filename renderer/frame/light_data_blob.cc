@@ -16,6 +16,12 @@ constexpr char kMagic[8] = {'B', 'D', 'L', 'C', 'V', 'P', 'L', 'S'};
 
 std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
   ByteWriter w;
+  // Sized once: growing a 10^8-byte string by doubling costs a copy and
+  // fresh pages per step.
+  size_t cells = 0;
+  for (const auto& m : tree.maps()) cells += m.raw_cells().size();
+  w.out.reserve(64 + set.vpls.size() * 64 + tree.nodes().size() * 96 + tree.maps().size() * 8 +
+                cells * 16);
   w.out.append(kMagic, sizeof kMagic);
   w.Put(kLightDataVersion);
   w.Put(uint64_t(set.vpls.size()));
@@ -48,7 +54,7 @@ std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
   return std::move(w.out);
 }
 
-void DeserializeLightData(const std::string& blob, VplSet* set, LightTree* tree) {
+void DeserializeLightData(std::string_view blob, VplSet* set, LightTree* tree) {
   if (blob.size() < sizeof kMagic + 4 || std::memcmp(blob.data(), kMagic, sizeof kMagic) != 0)
     ThrowInputError("light data", "not a bdlc light-data blob");
   size_t body = blob.size() - 4;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "renderer/lightcuts/light_tree.h"
 #include "renderer/vpl/vpl.h"
@@ -15,6 +16,6 @@ constexpr uint32_t kLightDataVersion = 7;
 
 std::string SerializeLightData(const VplSet& vpls, const LightTree& tree);
 // Throws InputError naming what is wrong (magic, version, size, checksum).
-void DeserializeLightData(const std::string& blob, VplSet* vpls, LightTree* tree);
+void DeserializeLightData(std::string_view blob, VplSet* vpls, LightTree* tree);
 
 }  // namespace bdlc

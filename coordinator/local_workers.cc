@@ -30,7 +30,10 @@ LocalWorkers::LocalWorkers(int n, const std::string& address, const std::string&
     std::vector<std::string> args = {exe, "--coordinator", address, "--token-file", token_file,
                                      "--threads", std::to_string(threads), "--cache", cache_dir,
                                      "--name", "local-" + std::to_string(i),
-                                     "--parent-pid", std::to_string(getpid())};
+                                     "--parent-pid", std::to_string(getpid()),
+                                     // Their cache goes with the render: writing the
+                                     // frame data there would only cost disk time.
+                                     "--no-frame-cache"};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

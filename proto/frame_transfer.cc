@@ -10,9 +10,10 @@
 namespace bdlc {
 namespace {
 
-// zstd's default level: about 3× faster than the broadcast it shrinks on
-// a 1 Gb/s link, so it pays off on any real network.
-constexpr int kLevel = 3;
+// zstd's fastest regular level: twice level 3's speed (zstd -b on this
+// machine) for 6 % more bytes (paper settings: 212.8 MB to 52.2 MB, level 3
+// 49.1 MB); compression is on the path to every worker's first tile.
+constexpr int kLevel = 1;
 
 }  // namespace
 

@@ -47,6 +47,7 @@ struct Options {
   std::string serve_peers;  // serve the frame data to other workers here
   std::string peer_address_file;  // where to write the address served on
   bdlc::TlsFiles tls;       // --tls-ca, --tls-cert, --tls-key
+  bool frame_cache = true;  // keep the frame data under --cache for a restart
 };
 
 class Worker {
@@ -97,7 +98,7 @@ class Worker {
   bool Prepare(const bdlc::wire::JoinReply& join) {
     if (frame_ && join.frame_sha256() == frame_sha256_) return true;
     auto fetch_start = std::chrono::steady_clock::now();
-    bdlc::FrameSources sources{o_.cache, stub_.get(), o_.coordinator, peer_.get(), o_.peer,
+    bdlc::FrameSources sources{o_.frame_cache ? o_.cache : std::string(), stub_.get(), o_.coordinator, peer_.get(), o_.peer,
                                [this](grpc::ClientContext* c) { Authorize(c); }};
     bdlc::ObtainedFrame obtained = bdlc::ObtainFrame(sources, join);
     if (!obtained.chunks) {
@@ -213,7 +214,7 @@ class Worker {
         stub_->Renew(&ctx, req, &reply);
       }
     });
-    bdlc::TileResult result = bdlc::RenderTile(*frame.integrator, tile);
+    bdlc::TileResult result = bdlc::RenderTileInParallel(*frame.integrator, tile);
     {
       std::lock_guard<std::mutex> lock(mu);
       finished = true;
@@ -277,6 +278,8 @@ int main(int argc, char** argv) {
   app.add_option("--tls-ca", o.tls.ca, "TLS: trust the coordinator (and peers) signed by this PEM CA");
   app.add_option("--tls-cert", o.tls.cert, "TLS: this worker's PEM certificate (mutual TLS, serving peers)");
   app.add_option("--tls-key", o.tls.key, "TLS: the PEM private key of --tls-cert");
+  app.add_flag("!--no-frame-cache", o.frame_cache,
+               "do not keep the frame data on disk (scene files are still cached)");
   app.add_option("--parent-pid", o.parent_pid,
                  "exit when this process (the parent that started the worker) exits");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off");

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace bdlc {
 
@@ -22,6 +26,25 @@ TileResult RenderTile(const Integrator& integrator, const Tile& tile) {
   size_t i = 0;
   for (int y = tile.y0; y < tile.y1; ++y)
     for (int x = tile.x0; x < tile.x1; ++x) r.pixels[i++] = integrator.RenderPixel(x, y, &r.counters);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+TileResult RenderTileInParallel(const Integrator& integrator, const Tile& tile) {
+  auto start = std::chrono::steady_clock::now();
+  TileResult r;
+  r.tile = tile;
+  int w = tile.width();
+  r.pixels.resize(size_t(w) * tile.height());
+  std::mutex mu;
+  // Counters are sums and a maximum: the order chunks finish in changes nothing.
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, r.pixels.size(), 16), [&](const tbb::blocked_range<size_t>& b) {
+    RenderCounters c;
+    for (size_t i = b.begin(); i < b.end(); ++i)
+      r.pixels[i] = integrator.RenderPixel(tile.x0 + int(i % size_t(w)), tile.y0 + int(i / size_t(w)), &c);
+    std::lock_guard<std::mutex> lock(mu);
+    r.counters += c;
+  });
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

@@ -27,5 +27,8 @@ std::vector<Tile> MakeTiles(int width, int height, int size);
 
 // Renders one tile: pure, depends only on the integrator and the tile.
 TileResult RenderTile(const Integrator& integrator, const Tile& tile);
+// The same, its pixels spread over the threads TBB may use (a worker
+// renders one tile at a time with all its cores). Same pixels and counters.
+TileResult RenderTileInParallel(const Integrator& integrator, const Tile& tile);
 
 }  // namespace bdlc

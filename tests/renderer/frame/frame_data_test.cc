@@ -59,6 +59,25 @@ TEST_P(FrameDataTest, AWorkerRendersTheCoordinatorsPixelsFromTheBytes) {
   fs::remove_all(cache);
 }
 
+TEST_P(FrameDataTest, LoadingInPlaceFromTheBytesIsTheSameFrame) {
+  fs::path cache = test::TempDir("frame_view_" + GetParam());
+  std::string xml = std::string(BDLC_SOURCE_DIR) + "/scenes/hard-lighting/spot-dark-room.xml";
+  std::unique_ptr<RenderFrame> coordinator = PrepareFrame(LoadScene(xml), Settings(GetParam()));
+  std::string bytes = SerializeFrameData(MakeFrameData(BundleScene(xml), *coordinator));
+  ExpectSamePixels(RenderAll(*LoadFrame(std::string_view(bytes), cache.string())), RenderAll(*coordinator));
+  fs::remove_all(cache);
+}
+
+TEST_P(FrameDataTest, ATileRenderedOnAllThreadsHasTheSamePixelsAndCounters) {
+  std::string xml = std::string(BDLC_SOURCE_DIR) + "/scenes/hard-lighting/spot-dark-room.xml";
+  std::unique_ptr<RenderFrame> f = PrepareFrame(LoadScene(xml), Settings(GetParam()));
+  Tile tile{3, 5, 4, 19, 17};  // 14 × 13: chunks of 16 pixels straddle rows
+  TileResult serial = RenderTile(*f->integrator, tile), parallel = RenderTileInParallel(*f->integrator, tile);
+  EXPECT_EQ(parallel.pixels, serial.pixels);
+  EXPECT_EQ(parallel.counters, serial.counters);
+  EXPECT_GT(serial.counters.camera_samples, 0u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, FrameDataTest, ::testing::Values("pt", "vpl"));
 
 TEST(FrameData, TheBuiltinSceneNeedsNoBundleAndCorruptionIsRefused) {

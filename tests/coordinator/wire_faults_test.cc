@@ -15,10 +15,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <limits>
 #include <random>
 #include <thread>
 
+#include <grpcpp/generic/generic_stub.h>
 #include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -208,6 +210,26 @@ TEST_F(WireFaults, EveryBadRequestIsRefusedAndTheFrameStillComesOutRight) {
   Image a = ReadExr((dir_ / "out.exr").string()), b = ReadExr((dir_ / "ref.exr").string());
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
   for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]) << "pixel " << i;
+}
+
+TEST_F(WireFaults, TheStandardHealthServiceSaysServing) {
+  // grpc.health.v1.Health/Check by name, without its generated stubs: the
+  // request (service "") is empty, the answer {status: SERVING} is 08 01.
+  grpc::GenericStub health(grpc::CreateChannel(address_, grpc::InsecureChannelCredentials()));
+  grpc::Slice nothing("");
+  grpc::ByteBuffer request(&nothing, 1), response;
+  std::promise<grpc::Status> done;
+  grpc::ClientContext ctx;
+  ctx.set_deadline(std::chrono::system_clock::now() + 20s);
+  health.UnaryCall(&ctx, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request, &response,
+                   [&](grpc::Status s) { done.set_value(s); });
+  grpc::Status status = done.get_future().get();
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  std::vector<grpc::Slice> slices;
+  ASSERT_TRUE(response.Dump(&slices).ok());
+  std::string bytes;
+  for (const grpc::Slice& sl : slices) bytes.append(reinterpret_cast<const char*>(sl.begin()), sl.size());
+  EXPECT_EQ(bytes, std::string("\x08\x01", 2)) << "SERVING";
 }
 
 TEST(WorkerStart, AWrongTokenEndsTheWorkerAtOnceWithTheReason) {

@@ -49,6 +49,7 @@ add_library(bdlc_renderer
   lightcuts/light_tree.cc
   vpl/vpl_pass.cc
   vpl/vpl_terms.cc
+  vpl/bidir_weights.cc
   frame/vpl_frame.cc
   frame/light_data_blob.cc
   frame/scene_bundle.cc

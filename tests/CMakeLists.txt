@@ -81,6 +81,7 @@ bdlc_test(reference_image_test SOURCES renderer/integrators/reference_image_test
 bdlc_test(light_test SOURCES renderer/lights/light_test.cc)
 bdlc_test(camera_test SOURCES renderer/camera/camera_test.cc)
 bdlc_test(vpl_test SOURCES renderer/vpl/vpl_test.cc)
+bdlc_test(bidir_weights_test SOURCES renderer/vpl/bidir_weights_test.cc)
 bdlc_test(vpl_frame_test SOURCES renderer/frame/vpl_frame_test.cc)
 bdlc_test(light_data_blob_test SOURCES renderer/frame/light_data_blob_test.cc)
 bdlc_test(scene_bundle_test SOURCES renderer/frame/scene_bundle_test.cc)

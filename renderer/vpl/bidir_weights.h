@@ -1,0 +1,79 @@
+// The weights of bidirectional lightcuts (ALGORITHM.md §4, §4b): how much
+// of a path each technique — a VPS at eye vertex v_j joined to a VPL at
+// v_{j+1} — takes, so that the weights along any path sum to at most one.
+//
+//   w_j = max(0, min(w^E_j, w^C_j, w^D_j, w^μ_j))                     (4)
+//   w^E_j = 1 − Σ_{i<j} w_i,  w^C_j = min(C_clamp / (M_j T_j D_{j+1}), 1),
+//   w^D_j = min(C_D / D_{j+1}, 1) (not for VPLs on emitters),  w^μ_j = μ_j − Σ_{i<j} w_i
+//   Θ_j = Σ_{i<j} sqrt(1/(π M_i)),  Γ_j = ∞ if Θ_j < sqrt(1/(π C_M)) else C_μ
+//   F_i = min(Γ_i/D_i, Γ_i/M_i, 1),  P_j = ∏_{i≤j} F_i,  μ_j = min(Γ_j/D_{j+1}, 1) P_j
+//
+// M and D are the material and directionality terms at the path's own
+// directions (vpl_terms.h), T = τ/d² of the segment. Delta vertices have
+// M = D = ∞ and follow the conventions of §3 (coded, not left to IEEE ∞/∞).
+// Weights are deterministic functions of the path: no pdfs, S or I.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+namespace bdlc {
+
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct WeightSettings {
+  double c_clamp = kInfinity;  // L_a / (800 I_avg)
+  double c_d = 1;              // diffuse-VPL constant
+  double c_mu = 1;             // Γ of an incoherent eye subpath (≤ c_d)
+  double c_m = 100;            // gloss sharp enough to trust recursive eye tracing
+  bool kollig_keller = false;  // bdlc-kk: μ ≡ 1 (∏(1 − w_i) never binds, §4)
+};
+
+// One vertex's share of Θ: sqrt(1/(π M)); 0 at a delta vertex (M = ∞), ∞ for M = 0.
+double ThetaStep(double m);
+// Γ from Θ.
+double Gamma(double theta, const WeightSettings& s);
+// F = min(Γ/D, Γ/M, 1), with a delta vertex's (D or M = ∞) factor 1 if Γ = ∞, else 0.
+double MuFactor(double gamma, double d, double m);
+// min(Γ / D_{j+1}, 1): the VPL's factor of μ_j.
+double VplFactor(double gamma, double d_next);
+
+// Eq. 4 for one segment: `sum_before` = Σ_{i<j} w_i, `mu` = μ_j.
+double SegmentWeight(double sum_before, double mu, double m, double t, double d_next,
+                     bool vpl_on_emitter, const WeightSettings& s);
+
+// What a VPS at v_j keeps of its eye path for its weights (§4b).
+struct VpsWeightState {
+  bool first = true;            // j = 1: no earlier segment
+  bool prev_delta = false;      // v_{j−1} is a delta vertex (its segment has weight 0)
+  double gamma_prev = kInfinity, gamma = kInfinity;  // Γ_{j−1}, Γ_j
+  double p_prev = 1;            // P_{j−1}
+  double sum_before_prev = 0;   // Σ_{i≤j−2} w_i
+  double m_prev = 0, t_prev = 0;  // M_{j−1} (at ψ_{j−1}), T_{j−1,j}
+  double theta = 0;             // Θ_j
+
+  // The state of the VPS at v_{j+1} when the eye path goes on from v_j
+  // along ψ_j, with M_j, D_j at ψ_j (∞ for a delta v_j) and T_{j,j+1};
+  // `w_prev` is the now fixed w_{j−1}.
+  VpsWeightState Next(double m, double d, double t, bool delta, double w_prev,
+                      const WeightSettings& s) const;
+};
+
+// The technique's weights for one pair: w_{j−1} recomputed with D_j, and w_j.
+struct PairWeights {
+  double w_prev = 0, w = 0;
+};
+// `m`, `d`: M_j and D_j at ψ_j (direction v_j → v_{j+1}); `d_next`: the
+// VPL's D_{j+1} toward v_j; `t`: T_{j,j+1}.
+PairWeights WeighPair(const VpsWeightState& vps, double m, double d, double d_next, double t,
+                      bool vpl_on_emitter, bool vpl_delta, const WeightSettings& s);
+
+// A whole path v_1 … v_ℓ (camera excluded), all in one loop: the reference
+// the techniques are tested against. `m`, `d`, `delta` per vertex (the last
+// is the light: only its d and `light_on_emitter` are used); `t[i]` = T of
+// the segment v_{i+1} → v_{i+2}. Returns w_1 … w_{ℓ−1}.
+std::vector<double> PathWeights(const std::vector<double>& m, const std::vector<double>& d,
+                                const std::vector<bool>& delta, const std::vector<double>& t,
+                                bool light_on_emitter, const WeightSettings& s);
+
+}  // namespace bdlc

@@ -1,0 +1,195 @@
+// The weights of ALGORITHM.md §4: its golden values (each recomputed by
+// hand before use), and its properties on 10^6 random paths — through each
+// technique's own code path (a VPS's stored state and one pair), checked
+// against the one-loop reference.
+#include "renderer/vpl/bidir_weights.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace bdlc {
+namespace {
+
+constexpr double kInf = kInfinity;
+
+// The techniques' weights of a path, each from its VPS's own state.
+std::vector<double> TechniqueWeights(const std::vector<double>& m, const std::vector<double>& d,
+                                     const std::vector<bool>& delta, const std::vector<double>& t,
+                                     bool light_on_emitter, const WeightSettings& s) {
+  size_t n = m.size();
+  std::vector<double> w(n - 1);
+  VpsWeightState vps;
+  for (size_t j = 0; j + 1 < n; ++j) {
+    bool last = j + 2 == n;
+    PairWeights p = WeighPair(vps, m[j], d[j], d[j + 1], t[j], light_on_emitter && last, delta[j + 1], s);
+    if (!delta[j]) w[j] = p.w;
+    if (j > 0) EXPECT_NEAR(p.w_prev, w[j - 1], 1e-12) << "the VPS recomputes its predecessor's weight";
+    vps = vps.Next(m[j], d[j], t[j], delta[j], j > 0 ? w[j - 1] : 0, s);
+  }
+  return w;
+}
+
+struct Golden {
+  const char* name;
+  std::vector<double> m, d;
+  std::vector<bool> delta;
+  std::vector<double> t;
+  double c_clamp;
+  std::vector<double> w;
+};
+
+TEST(BidirWeights, GoldenValuesOfTheAlgorithm) {
+  // C_D = C_μ = 1, C_M = 100, emitter D = 0.3 (the last vertex).
+  const Golden cases[] = {
+      {"A lambert, sharp gloss, light", {0.3, 300, 0}, {0.3, 300, 0.3}, {false, false, false}, {4, 0.25}, 1,
+       {1.0 / 360, 1.0 / 300 - 1.0 / 360}},
+      {"B sharp gloss, lambert, light", {300, 0.3, 0}, {300, 0.3, 0.3}, {false, false, false}, {4, 0.25}, 1,
+       {1.0 / 360, 1 - 1.0 / 360}},
+      {"E gloss, lambert, lambert, light", {300, 0.3, 0.3, 0}, {300, 0.3, 0.3, 0.3}, {false, false, false, false},
+       {4, 400, 0.25}, 1, {1.0 / 360, 1.0 / 36, 1 - 1.0 / 360 - 1.0 / 36}},
+      {"F lambert, gloss D 100 M 300, light", {0.3, 300, 0}, {0.3, 100, 0.3}, {false, false, false}, {4, 0.25}, 1e6,
+       {0.01, 0}},
+      {"G mirror, lambert, light", {kInf, 0.3, 0}, {kInf, 0.3, 0.3}, {true, false, false}, {1, 1}, 1e6, {0, 1}},
+      // Ours: ALGORITHM.md's table does not pin the square root in Γ's
+      // threshold (A-H give the same weights without it); this case does:
+      // Θ_2 = 0.0326 lies between 1/(100π) = 0.0032 and sqrt(1/(100π)) = 0.0564.
+      {"I sharp gloss, moderate gloss M D 3, light", {300, 3, 0}, {300, 3, 0.3}, {false, false, false}, {4, 0.25}, 1,
+       {1.0 / 3600, 1 - 1.0 / 3600}},
+      {"H lambert, mirror, lambert, light", {0.3, kInf, 0.3, 0}, {0.3, kInf, 0.3, 0.3}, {false, true, false, false},
+       {1, 1, 1}, 1e6, {0, 0, 0}},
+  };
+  for (const Golden& g : cases) {
+    WeightSettings s;
+    s.c_clamp = g.c_clamp;
+    std::vector<double> ref = PathWeights(g.m, g.d, g.delta, g.t, true, s);
+    std::vector<double> tech = TechniqueWeights(g.m, g.d, g.delta, g.t, true, s);
+    ASSERT_EQ(ref.size(), g.w.size()) << g.name;
+    for (size_t j = 0; j < g.w.size(); ++j) {
+      EXPECT_NEAR(ref[j], g.w[j], 1e-9) << g.name << ": w_" << j + 1;
+      EXPECT_NEAR(tech[j], g.w[j], 1e-9) << g.name << ": w_" << j + 1 << " through its technique";
+    }
+  }
+}
+
+TEST(BidirWeights, DeltaAndZeroConventions) {
+  EXPECT_EQ(ThetaStep(kInf), 0) << "a delta vertex adds nothing to Θ";
+  EXPECT_EQ(ThetaStep(0), kInf);
+  EXPECT_EQ(MuFactor(kInf, kInf, kInf), 1);
+  EXPECT_EQ(MuFactor(1, kInf, kInf), 0);
+  EXPECT_EQ(MuFactor(1, 0, 0), 1) << "D = 0 gives the factor 1";
+  EXPECT_EQ(VplFactor(kInf, 1e9), 1);
+  EXPECT_EQ(Gamma(0, WeightSettings{}), kInf) << "Γ_1 = ∞, so μ_1 = 1";
+  WeightSettings s;
+  EXPECT_EQ(SegmentWeight(0, 1, 1, 1, kInf, false, s), 0) << "a VPL on a delta vertex";
+  EXPECT_EQ(SegmentWeight(0, 1, kInf, 1, 1, false, s), 0) << "a VPS on a delta vertex";
+}
+
+// A random path: lengths 2-8, vertices Lambertian-like, glossy (M, D up to
+// 10^4), delta, or with M = 0; random T over eight decades.
+struct RandomPath {
+  std::vector<double> m, d, t;
+  std::vector<bool> delta;
+};
+RandomPath Draw(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  RandomPath p;
+  int n = 2 + int(u(rng) * 7);
+  for (int i = 0; i < n; ++i) {
+    double kind = u(rng);
+    bool delta = i + 1 < n && kind < 0.1;
+    double m = delta ? kInf : kind < 0.15 ? 0 : kind < 0.55 ? 0.1 + u(rng) * 0.3 : std::pow(10, u(rng) * 4);
+    double d = delta ? kInf : m == 0 ? 0 : m * std::pow(10, u(rng) * 2 - 1);
+    p.m.push_back(m), p.d.push_back(d), p.delta.push_back(delta);
+    if (i + 1 < n) p.t.push_back(std::pow(10, u(rng) * 8 - 4));
+  }
+  return p;
+}
+
+TEST(BidirWeights, PropertiesHoldOnAMillionRandomPaths) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  int energy_bound = 0, mu_ends = 0;
+  for (int k = 0; k < 1000000; ++k) {
+    RandomPath p = Draw(rng);
+    WeightSettings s;
+    s.c_clamp = std::pow(10, u(rng) * 8 - 4);
+    bool emitter = u(rng) < 0.5;
+    std::vector<double> w = TechniqueWeights(p.m, p.d, p.delta, p.t, emitter, s);
+    std::vector<double> ref = PathWeights(p.m, p.d, p.delta, p.t, emitter, s);
+    double sum = 0, theta = 0, mu_prev = 1, gamma_prev = kInf, prod = 1;
+    bool ended = false;
+    for (size_t j = 0; j < w.size(); ++j) {
+      ASSERT_NEAR(w[j], ref[j], 1e-12) << "path " << k << " w_" << j + 1;
+      ASSERT_GE(w[j], 0);
+      double gamma = Gamma(theta, s);
+      ASSERT_LE(gamma, gamma_prev) << "Γ is non-increasing";
+      double mu = p.delta[j] || p.delta[j + 1] ? -1 : VplFactor(gamma, p.d[j + 1]) * MuFactor(gamma, p.d[j], p.m[j]) * prod;
+      if (mu >= 0) {
+        ASSERT_LE(mu, mu_prev * (1 + 1e-12)) << "μ is non-increasing";
+        mu_prev = mu;
+      }
+      if (j == 0) ASSERT_TRUE(std::isinf(gamma)) << "Γ_1 = ∞: the first VPS is standard VPL";
+      // (to rounding: μ_p ≤ μ_j holds to an ulp, so μ_p − Σ may be 1e-20)
+      if (ended) ASSERT_LE(w[j], 1e-12) << "after a binding w^μ every later weight is 0";
+      if (w[j] > 0 && mu >= 0) {
+        ASSERT_LE(sum + w[j], mu * (1 + 1e-12) + 1e-15) << "Σ_{i≤j} w_i ≤ μ_j";
+        if (std::abs(w[j] - (mu - sum)) < 1e-15 && mu < 1) ended = true, ++mu_ends;
+      }
+      sum += w[j];
+      double step = ThetaStep(p.m[j]);
+      ASSERT_GE(step, 0) << "Θ is non-decreasing";
+      theta += step;
+      prod *= MuFactor(gamma, p.d[j], p.m[j]);
+      gamma_prev = gamma;
+    }
+    ASSERT_LE(sum, 1 + 1e-12) << "path " << k;
+    energy_bound += sum > 1 - 1e-12;
+  }
+  RecordProperty("paths_summing_to_one", energy_bound);
+  EXPECT_GT(energy_bound, 1000) << "w^E binds on many paths";
+  EXPECT_GT(mu_ends, 1000) << "w^μ ends many subpaths";
+}
+
+TEST(BidirWeights, KolligKellerIsBdlcWithMuOne) {
+  // ∏(1 − w_i) ≥ 1 − Σ w_i = w^E: the KK constraint never binds, so bdlc-kk's
+  // weights are bdlc's with μ ≡ 1.
+  std::mt19937_64 rng(3);
+  for (int k = 0; k < 100000; ++k) {
+    RandomPath p = Draw(rng);
+    WeightSettings kk;
+    kk.kollig_keller = true;
+    kk.c_clamp = 0.5;
+    WeightSettings mu_one = kk;
+    mu_one.kollig_keller = false;
+    mu_one.c_mu = kInf;  // Γ = ∞ at every vertex: μ ≡ 1
+    std::vector<double> a = PathWeights(p.m, p.d, p.delta, p.t, true, kk);
+    std::vector<double> b = PathWeights(p.m, p.d, p.delta, p.t, true, mu_one);
+    for (size_t j = 0; j < a.size(); ++j) {
+      double prod = 1;
+      for (size_t i = 0; i < j; ++i) prod *= 1 - a[i];
+      double sum = 0;
+      for (size_t i = 0; i < j; ++i) sum += a[i];
+      ASSERT_GE(prod, 1 - sum - 1e-12);
+      ASSERT_NEAR(a[j], b[j], 1e-12);
+    }
+  }
+}
+
+TEST(BidirWeights, LengthOneEyePathsAreStandardVpl) {
+  // w_1 = min(w^C, w^D) whatever follows: the weight of standard VPL rendering.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int k = 0; k < 100000; ++k) {
+    double m = std::pow(10, u(rng) * 6 - 3), d = std::pow(10, u(rng) * 6 - 3), t = std::pow(10, u(rng) * 6 - 3);
+    WeightSettings s;
+    s.c_clamp = std::pow(10, u(rng) * 6 - 3);
+    bool emitter = u(rng) < 0.5;
+    double expected = std::min(std::min(s.c_clamp / (m * t * d), 1.0), emitter ? 1.0 : std::min(1 / d, 1.0));
+    ASSERT_NEAR(WeighPair(VpsWeightState{}, m, 0.3, d, t, emitter, false, s).w, expected, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace bdlc

@@ -62,6 +62,20 @@ VpsWeightState VpsWeightState::Next(double m, double d, double t, bool delta, do
   return n;
 }
 
+bool VpsWeightState::Prunable(double d_max, const WeightSettings& s) const {
+  if (first) return false;
+  // bdlc-kk has no μ: as Γ = ∞ with the whole budget.
+  double gamma = s.kollig_keller ? kInfinity : gamma_prev, k = s.kollig_keller ? 1 : p_prev;
+  double spent = sum_before_prev;
+  if (k <= spent) return true;  // 1. the μ budget is spent
+  if (prev_delta) return false;  // w_{j−1} = 0 takes nothing
+  double a = m_prev * t_prev > 0 ? s.c_clamp / (m_prev * t_prev) : kInfinity;
+  if (std::isinf(gamma))  // 2. the earlier segment surely takes everything left
+    return std::min(a, s.c_d) / d_max >= 1 - spent;
+  if (d_max <= gamma) return k - spent <= std::min(a / d_max, 1.0);  // 3.
+  return gamma * (k - spent) <= a;                                   // 4.
+}
+
 PairWeights WeighPair(const VpsWeightState& v, double m, double d, double d_next, double t,
                       bool vpl_on_emitter, bool vpl_delta, const WeightSettings& s) {
   PairWeights p;

@@ -57,6 +57,13 @@ struct VpsWeightState {
   // `w_prev` is the now fixed w_{j−1}.
   VpsWeightState Next(double m, double d, double t, bool delta, double w_prev,
                       const WeightSettings& s) const;
+
+  // Whether every weight from this VPS on (its own and those of every VPS
+  // further along the eye path) is provably 0, whatever the direction to
+  // its VPLs: then neither the VPS nor the rest of the subpath is made.
+  // `d_max` bounds D_j over all directions (exact for a Lambertian v_j).
+  // ALGORITHM.md §4 "Pruning": w_{j−1} ≥ w^μ_{j−1} for every D_j ≤ d_max.
+  bool Prunable(double d_max, const WeightSettings& s) const;
 };
 
 // The technique's weights for one pair: w_{j−1} recomputed with D_j, and w_j.

@@ -191,5 +191,57 @@ TEST(BidirWeights, LengthOneEyePathsAreStandardVpl) {
   }
 }
 
+TEST(BidirWeights, PruningNeverDropsAPairOfNonZeroWeight) {
+  // Random eye-path prefixes up to a VPS at v_j; when Prunable says so,
+  // random directions (D_j ≤ d_max, with M_j) and random continuations
+  // give weight 0 to every later technique.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  int pruned = 0, tried = 0;
+  for (int k = 0; k < 200000; ++k) {
+    RandomPath p = Draw(rng);
+    if (p.m.size() < 3) continue;
+    WeightSettings s;
+    s.c_clamp = std::pow(10, u(rng) * 8 - 4);
+    s.kollig_keller = u(rng) < 0.2;
+    size_t j = 1 + size_t(u(rng) * double(p.m.size() - 2));  // the VPS at v_{j+1} (0-based j)
+    VpsWeightState vps;
+    std::vector<double> w;
+    for (size_t i = 0; i < j; ++i) {
+      PairWeights pw = WeighPair(vps, p.m[i], p.d[i], p.d[i + 1], p.t[i], false, p.delta[i + 1], s);
+      double w_prev = i > 0 ? w[i - 1] : 0;
+      w.push_back(p.delta[i] ? 0 : pw.w);
+      vps = vps.Next(p.m[i], p.d[i], p.t[i], p.delta[i], w_prev, s);
+    }
+    double d_max = std::pow(10, u(rng) * 4 - 2);
+    ++tried;
+    if (!vps.Prunable(d_max, s)) continue;
+    ++pruned;
+    for (int trial = 0; trial < 20; ++trial) {
+      // v_j's own direction: D_j ≤ d_max; then a VPL, or a longer continuation.
+      double dj = d_max * u(rng), mj = std::pow(10, u(rng) * 4 - 2);
+      double d_next = std::pow(10, u(rng) * 4 - 2), t = std::pow(10, u(rng) * 8 - 4);
+      PairWeights pw = WeighPair(vps, mj, dj, d_next, t, u(rng) < 0.5, false, s);
+      ASSERT_LE(pw.w, 1e-12) << "path " << k << ": a pruned VPS had weight " << pw.w;
+      VpsWeightState next = vps.Next(mj, dj, t, false, pw.w_prev, s);
+      PairWeights later = WeighPair(next, 0.3, 0.3, 0.3, 1, true, false, s);
+      ASSERT_LE(later.w, 1e-12) << "path " << k << ": a VPS after a pruned one had weight " << later.w;
+    }
+  }
+  RecordProperty("pruned_fraction", std::to_string(double(pruned) / tried));
+  EXPECT_GT(pruned, tried / 20) << "pruning that never prunes cannot fail this test";
+}
+
+TEST(BidirWeights, ADiffuseUnclampedFirstHitEndsTheEyePathAtOneVps) {
+  // ALGORITHM.md §4: case 2 prunes at v_2, exactly standard VPL rendering.
+  WeightSettings s;  // no clamp
+  VpsWeightState v1;
+  double m1 = 0.3, d1 = 0.3, t1 = 2;
+  VpsWeightState v2 = v1.Next(m1, d1, t1, false, 0, s);
+  EXPECT_TRUE(v2.Prunable(1 / 3.14159265358979, s)) << "Lambertian v_2: D_2 ≤ 1/π";
+  s.c_clamp = 1e-3;  // clamped: w_1 < 1, the VPS at v_2 may take some
+  EXPECT_FALSE(v2.Prunable(1 / 3.14159265358979, s));
+}
+
 }  // namespace
 }  // namespace bdlc

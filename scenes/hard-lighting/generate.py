@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the hard-lighting scene set: one Cornell-box room, six kinds of
+"""Writes the hard-lighting scene set: one Cornell-box room, seven kinds of
 light that standard VPL rendering finds hard. Run from anywhere; it rewrites
 the .obj and .xml files beside it (they are committed, so nobody needs it to
 render). Geometry: the Cornell box as measured by the Cornell Program of
@@ -168,6 +168,18 @@ def main():
         <rgb name="irradiance" value="10"/>
     </emitter>"""], front=True, green_window=window),
           camera=INSIDE_CAMERA)
+    scene("indirect-light.xml",
+          "The usual light turned to face the ceiling, 48.8 units below it: every surface "
+          "the camera sees is lit only indirectly (the camera sees the panel's black back).",
+          room(["""    <shape type="rectangle">
+        <transform name="to_world">
+            <scale x="65" y="52.5"/>
+            <rotate x="1" angle="-90"/>
+            <translate x="278" y="500" z="279.6"/>
+        </transform>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf>
+        <emitter type="area"><rgb name="radiance" value="18.387, 10.9873, 2.75357"/></emitter>
+    </shape>"""]))
     scene("env-only.xml",
           "The room without ceiling, lit only by a uniform sky (constant environment) "
           "through the open top and front.",

@@ -25,6 +25,8 @@ class FrameChunks {
   const std::string& raw() const { return raw_; }
   const std::string& sha256() const { return sha256_; }
   uint64_t sent_bytes() const { return sent_bytes_; }  // all chunks, compressed
+  size_t chunk_count() const { return zstd_.size(); }
+  const std::string& chunk(size_t i) const { return zstd_[i]; }  // compressed
 
   // Streams the chunks from req.offset on. `sent`: compressed bytes written.
   grpc::Status Stream(const wire::FetchRequest& req, grpc::ServerWriter<wire::FrameChunk>* out,

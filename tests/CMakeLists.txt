@@ -66,6 +66,7 @@ bdlc_test(hard_lighting_test SOURCES coordinator/hard_lighting_test.cc support/b
           LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(hard_lighting_test bdlc)
 bdlc_test(wire_test SOURCES proto/wire_test.cc LIBS bdlc::proto)
+bdlc_test(frame_transfer_test SOURCES proto/frame_transfer_test.cc LIBS bdlc::proto)
 
 if(BDLC_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -23,6 +23,14 @@ FrameService::FrameService(std::string token, const FrameChunks& frame, FrameAss
 
 bool FrameService::Authorized(grpc::ServerContext* ctx) const { return HasBearerToken(*ctx, token_); }
 
+WorkerStats* FrameService::Known(const std::string& id) {
+  auto w = worker_index_.find(id);
+  if (w == worker_index_.end()) return nullptr;
+  WorkerStats* worker = &stats_.workers[w->second];
+  worker->last_call = std::chrono::steady_clock::now();
+  return worker;
+}
+
 grpc::Status FrameService::Refuse(const std::string& cause, grpc::StatusCode code,
                                   const std::string& why) {
   ++stats_.rejected_by[cause];
@@ -79,16 +87,15 @@ grpc::Status FrameService::Lease(grpc::ServerContext* ctx, const wire::LeaseRequ
                                  wire::LeaseReply* reply) {
   std::lock_guard<std::mutex> lock(mu_);
   if (!Authorized(ctx)) return Refuse("unauthenticated", grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token");
-  auto w = worker_index_.find(req->worker_id());
-  if (w == worker_index_.end())
+  WorkerStats* worker = Known(req->worker_id());
+  if (!worker)
     return Refuse("unknown_worker", grpc::StatusCode::FAILED_PRECONDITION, "unknown worker: Join first");
-  stats_.workers[w->second].last_call = std::chrono::steady_clock::now();
-  if (stats_.workers[w->second].blocked)
+  if (worker->blocked)
     return Refuse("blocked", grpc::StatusCode::PERMISSION_DENIED,
                   "dropped from leasing after " + std::to_string(kMaxRejections) + " rejected results");
   if (scheduler_.Done()) {
     reply->set_status(wire::LeaseReply::DONE);
-    stats_.workers[w->second].told_done = true;
+    worker->told_done = true;
     return grpc::Status::OK;
   }
   auto lease = scheduler_.Acquire(req->worker_id(), TileScheduler::Clock::now());
@@ -111,8 +118,7 @@ grpc::Status FrameService::Renew(grpc::ServerContext* ctx, const wire::RenewRequ
                                  wire::RenewReply* reply) {
   std::lock_guard<std::mutex> lock(mu_);
   if (!Authorized(ctx)) return Refuse("unauthenticated", grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token");
-  if (auto w = worker_index_.find(req->worker_id()); w != worker_index_.end())
-    stats_.workers[w->second].last_call = std::chrono::steady_clock::now();
+  Known(req->worker_id());  // a renewal is a sign of life
   reply->set_held(scheduler_.Renew(req->lease_id(), int(req->tile_index()), req->worker_id(),
                                    TileScheduler::Clock::now()));
   return grpc::Status::OK;
@@ -122,11 +128,10 @@ grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResu
                                   wire::SubmitReply* reply) {
   std::lock_guard<std::mutex> lock(mu_);
   if (!Authorized(ctx)) return Refuse("unauthenticated", grpc::StatusCode::UNAUTHENTICATED, "missing or wrong token");
-  auto w = worker_index_.find(req->worker_id());
-  if (w == worker_index_.end())
+  WorkerStats* known = Known(req->worker_id());
+  if (!known)
     return Refuse("unknown_worker", grpc::StatusCode::FAILED_PRECONDITION, "unknown worker: Join first");
-  WorkerStats& worker = stats_.workers[w->second];
-  worker.last_call = std::chrono::steady_clock::now();
+  WorkerStats& worker = *known;
   // A refused result: nothing of it is kept; its sender is one step
   // nearer the blocklist.
   auto reject_as = [&](const std::string& cause, grpc::StatusCode code, const std::string& why) {

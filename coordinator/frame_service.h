@@ -87,6 +87,8 @@ class FrameService final : public wire::Coordinator::Service {
 
  private:
   bool Authorized(grpc::ServerContext* ctx) const;
+  // The joined worker `id`, its last call now; null if it never joined. Holds mu_.
+  WorkerStats* Known(const std::string& id);
   // Counts a refused call under `cause` and makes its status. Holds mu_.
   grpc::Status Refuse(const std::string& cause, grpc::StatusCode code, const std::string& why);
 

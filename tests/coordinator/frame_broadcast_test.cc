@@ -23,14 +23,6 @@ using namespace std::chrono_literals;
 // ~1 s on one thread: the serving worker is still at it when the second asks.
 constexpr const char* kFrame = "--method vpl --vpls 20000 --eye-paths 16 --res 48x48 --set tile_size=16 --seed 5";
 
-std::string WaitForLine(const fs::path& p) {
-  for (int i = 0; i < 3000 && !fs::exists(p); ++i) std::this_thread::sleep_for(10ms);
-  std::ifstream in(p);
-  std::string s;
-  std::getline(in, s);
-  return s;
-}
-
 class Broadcast : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -51,7 +43,7 @@ class Broadcast : public ::testing::Test {
                                " --listen 127.0.0.1:0 --log-level error --token-file " + token_ +
                                " --address-file " + (dir_ / "address").string() + " -o " +
                                (dir_ / (name + ".exr")).string() + " --stats " + (dir_ / (name + ".json")).string());
-    return WaitForLine(dir_ / "address");
+    return test::WaitForLine((dir_ / "address").string());
   }
   std::string Worker(const std::string& address, const std::string& extra) {
     return test::WorkerBinary() + " --coordinator " + address + " --token-file " + token_ + " --threads 1 " + extra;
@@ -101,7 +93,7 @@ TEST_F(Broadcast, AWorkerFetchingFromAPeerRendersTheSameImage) {
   pid_t seed = test::Spawn(Worker(address, "--cache " + (dir_ / "c1").string() +
                                                " --serve-peers 127.0.0.1:0 --peer-address-file " +
                                                (dir_ / "peer").string()));
-  std::string peer = WaitForLine(dir_ / "peer");
+  std::string peer = test::WaitForLine((dir_ / "peer").string());
   ASSERT_FALSE(peer.empty());
   test::CommandResult w = test::Run(Worker(address, "--cache " + (dir_ / "c2").string() + " --peer " + peer +
                                                         " --log-level info"));

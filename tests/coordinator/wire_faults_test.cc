@@ -45,14 +45,6 @@ std::string WriteToken(const fs::path& dir, const std::string& name, const std::
   return p.string();
 }
 
-std::string WaitForFile(const fs::path& p) {
-  for (int i = 0; i < 3000 && !fs::exists(p); ++i) std::this_thread::sleep_for(10ms);
-  std::ifstream in(p);
-  std::string s;
-  std::getline(in, s);
-  return s;
-}
-
 class WireFaults : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -63,7 +55,7 @@ class WireFaults : public ::testing::Test {
                                (dir_ / "address").string() + " --token-file " + token_file_ + " -o " +
                                (dir_ / "out.exr").string() + " --stats " + (dir_ / "stats.json").string());
     ASSERT_GT(coordinator_, 0);
-    address_ = WaitForFile(dir_ / "address");
+    address_ = test::WaitForLine((dir_ / "address").string());
     ASSERT_FALSE(address_.empty()) << "the coordinator never listened";
     grpc::ChannelArguments args;
     args.SetMaxSendMessageSize(-1);  // so the 100 MB message reaches the server
@@ -238,7 +230,7 @@ TEST(WorkerStart, AWrongTokenEndsTheWorkerAtOnceWithTheReason) {
   pid_t c = test::Spawn(std::string(BDLC_BINARY) + " coordinator " + kFrame +
                         " --listen 127.0.0.1:0 --log-level error --address-file " + (dir / "address").string() +
                         " --token-file " + good + " -o " + (dir / "out.exr").string());
-  std::string address = WaitForFile(dir / "address");
+  std::string address = test::WaitForLine((dir / "address").string());
   test::CommandResult w = test::Run(test::WorkerBinary() + " --coordinator " + address +
                                      " --token-file " + bad);
   EXPECT_EQ(w.exit_code, 1) << w.output;

@@ -28,6 +28,10 @@ pid_t Spawn(const std::string& command);
 // Waits for `pid`; its exit code, or -1 when a signal ended it.
 int WaitExit(pid_t pid);
 
+// The first line of `path` once the file exists (a process writes it whole,
+// then renames it), waiting up to 30 s; empty if it never appears.
+std::string WaitForLine(const std::string& path);
+
 // The children of `parent` whose command name is `name` (from /proc).
 std::vector<pid_t> Children(pid_t parent, const std::string& name);
 

@@ -25,7 +25,7 @@ namespace {
 
 constexpr char kMagic[8] = {'B', 'D', 'L', 'C', 'J', 'R', 'N', 'L'};
 constexpr uint32_t kVersion = 1;
-constexpr size_t kCounters = 10;
+constexpr size_t kCounters = 11;
 constexpr size_t kFixedPayload = 4 + 4 * 4 + kCounters * 8 + 8;
 
 uint32_t Crc(const char* p, size_t n) {
@@ -96,7 +96,7 @@ std::string Record(const TileResult& r) {
   w.Put(int32_t(r.tile.x0)), w.Put(int32_t(r.tile.y0)), w.Put(int32_t(r.tile.x1)), w.Put(int32_t(r.tile.y1));
   const RenderCounters& c = r.counters;
   for (uint64_t v : {c.camera_samples, c.rays, c.shadow_rays, c.nonfinite_samples, c.cuts,
-                     c.cut_total, c.cut_max, c.cuts_at_max, c.pairs, c.sensor_points})
+                     c.cut_total, c.cut_max, c.cuts_at_max, c.pairs, c.sensor_points, c.pruned_subpaths})
     w.Put(v);
   w.Put(r.seconds);
   for (const Color& p : r.pixels) w.Put(p);
@@ -123,7 +123,7 @@ std::string DecodeRecord(const std::string& bytes, size_t at, size_t n,
   r->tile = t;
   RenderCounters& c = r->counters;
   for (uint64_t* v : {&c.camera_samples, &c.rays, &c.shadow_rays, &c.nonfinite_samples, &c.cuts,
-                      &c.cut_total, &c.cut_max, &c.cuts_at_max, &c.pairs, &c.sensor_points})
+                      &c.cut_total, &c.cut_max, &c.cuts_at_max, &c.pairs, &c.sensor_points, &c.pruned_subpaths})
     *v = in.Get<uint64_t>();
   r->seconds = in.Get<double>();
   r->pixels.resize(size_t(t.width()) * t.height());

@@ -30,11 +30,11 @@ int main(int argc, char** argv) {
     c->add_option("--set", r.sets, "setting override key=value (repeatable)");
     c->add_option("-D,--define", defines, "scene parameter name=value for $name (repeatable)");
     c->add_option("-o,--output", r.output, "output OpenEXR file")->capture_default_str();
-    c->add_option("--method", r.method, "rendering method: pt, vpl");
-    c->add_option("--vpls", r.vpls, "vpl: number of VPLs (default 1000000)");
-    c->add_option("--eye-paths", r.eye_paths, "vpl: eye paths per pixel (default 64)");
-    c->add_option("--error", r.error, "vpl: lightcut error threshold (default 0.02)");
-    c->add_option("--max-cut", r.max_cut, "vpl: maximum cut size (default 20000)");
+    c->add_option("--method", r.method, "rendering method: pt, vpl, bdlc, bdlc-kk (render_settings.h)");
+    c->add_option("--vpls", r.vpls, "vpl, bdlc: number of VPLs (default 1000000)");
+    c->add_option("--eye-paths", r.eye_paths, "vpl, bdlc: eye paths per pixel (default 64)");
+    c->add_option("--error", r.error, "vpl, bdlc: lightcut error threshold (default 0.02)");
+    c->add_option("--max-cut", r.max_cut, "vpl, bdlc: maximum cut size (default 20000)");
     c->add_option("--res", r.resolution, "image size WIDTHxHEIGHT");
     c->add_option("--spp", r.spp, "samples per pixel");
     c->add_option("--max-depth", r.max_depth, "maximum path depth (-1: unbounded)");

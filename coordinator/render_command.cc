@@ -125,7 +125,7 @@ int RunRender(const RenderCommandOptions& o) {
   const PathTracerSettings& pt = rf->pt;
   nlohmann::json settings_json = {{"max_depth", max_depth}, {"seed", seed},
                                   {"tile_size", settings.tile_size}};
-  if (settings.method == "pt") {
+  if (!RenderSettings::UsesVpls(settings.method)) {
     settings_json["spp"] = pt.spp;
     settings_json["rr_depth"] = pt.rr_depth;
   } else {
@@ -141,6 +141,7 @@ int RunRender(const RenderCommandOptions& o) {
                           {"error", settings.error},   {"max_cut", settings.max_cut},
                           {"c_clamp", frame->c_clamp}, {"adaptation", frame->adaptation},
                           {"c_d", settings.c_d},       {"cut", settings.cut}});
+    if (settings.method != "vpl") settings_json.update({{"c_mu", settings.c_mu}, {"c_m", settings.c_m}});
   }
 
   int w = scene->camera().width(), h = scene->camera().height();
@@ -308,6 +309,7 @@ int RunRender(const RenderCommandOptions& o) {
         {"light_vertices", frame ? frame->vpls.vertices : 0},
         {"eye_paths_per_pixel", frame ? settings.eye_paths : pt.spp},
         {"vps_per_pixel", double(cut.sensor_points) / pixels},
+        {"pruned_subpaths_per_pixel", double(cut.pruned_subpaths) / pixels},
         {"cut_size",
          {{"mean", cuts > 0 ? double(cut.cut_total) / cuts : 0.0},
           {"max", cut.cut_max},

@@ -177,6 +177,7 @@ class Worker {
       c->set_cuts_at_max(k.cuts_at_max);
       c->set_pairs(k.pairs);
       c->set_sensor_points(k.sensor_points);
+      c->set_pruned_subpaths(k.pruned_subpaths);
       msg.set_seconds(result.seconds);
       bdlc::wire::SubmitReply ack;
       grpc::ClientContext ctx;

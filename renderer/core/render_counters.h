@@ -15,13 +15,14 @@ struct RenderCounters {
   uint64_t nonfinite_samples = 0;
   // Lightcut methods: cuts (one per pixel, or per VPS), their summed and
   // largest sizes in pairs, those stopped by max_cut, pairs evaluated,
-  // sensor points (VPSs) made.
+  // sensor points (VPSs) made, eye subpaths that pruning ended (bdlc).
   uint64_t cuts = 0;
   uint64_t cut_total = 0;
   uint64_t cut_max = 0;
   uint64_t cuts_at_max = 0;
   uint64_t pairs = 0;
   uint64_t sensor_points = 0;
+  uint64_t pruned_subpaths = 0;
 
   RenderCounters& operator+=(const RenderCounters& o) {
     camera_samples += o.camera_samples;
@@ -34,6 +35,7 @@ struct RenderCounters {
     cuts_at_max += o.cuts_at_max;
     pairs += o.pairs;
     sensor_points += o.sensor_points;
+    pruned_subpaths += o.pruned_subpaths;
     return *this;
   }
   bool operator==(const RenderCounters&) const = default;

@@ -74,7 +74,7 @@ std::unique_ptr<RenderFrame> Load(const FrameData& d, std::string_view light_dat
   std::unique_ptr<Scene> scene =
       d.scene.main.empty() ? MakeBuiltinScene() : LoadBundledScene(d.scene, cache_dir);
   std::optional<VplFrame> vpl;
-  if (s.method != "pt") {
+  if (RenderSettings::UsesVpls(s.method)) {
     if (light_data.empty()) ThrowInputError("frame data", "method {} without VPL data", s.method);
     vpl.emplace();
     DeserializeLightData(light_data, &vpl->vpls, &vpl->tree);

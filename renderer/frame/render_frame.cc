@@ -1,6 +1,9 @@
 #include "renderer/frame/render_frame.h"
 
+#include <cmath>
 #include <stdexcept>
+
+#include "renderer/core/error.h"
 
 namespace bdlc {
 namespace {
@@ -20,7 +23,7 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
   const SceneHints& hints = scene->hints();
   f.seed = settings.seed.value_or(hints.seed.value_or(0));
   f.max_depth = settings.max_depth.value_or(hints.max_depth);
-  if (settings.method == "pt") {
+  if (!RenderSettings::UsesVpls(settings.method)) {
     f.pt.spp = settings.spp.value_or(hints.spp > 0 ? hints.spp : 64);
     f.pt.max_depth = f.max_depth;
     f.pt.rr_depth = settings.rr_depth.value_or(hints.rr_depth);
@@ -34,9 +37,21 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
     } else {
       f.vpl = std::move(shared);
     }
+    // The weight-folded bounds rest on Γ ≤ C_D (VpsWeightState::FoldMaterialBound).
+    if (std::isfinite(settings.c_mu) && settings.c_mu > settings.c_d)
+      ThrowInputError("settings", "c_mu = {} exceeds c_d = {}: bdlc needs C_μ ≤ C_D", settings.c_mu,
+                      settings.c_d);
     VplLightcutSettings ls;
-    ls.render = {.eye_paths = settings.eye_paths, .seed = f.seed, .max_depth = f.max_depth,
-                 .c_clamp = f.vpl->c_clamp, .c_d = settings.c_d};
+    bool kk = settings.method == "bdlc-kk";
+    ls.render = {.eye_paths = settings.eye_paths,
+                 .seed = f.seed,
+                 .max_depth = f.max_depth,
+                 .weights = {.c_clamp = f.vpl->c_clamp,
+                             .c_d = settings.c_d,
+                             .c_mu = settings.c_mu,
+                             .c_m = settings.c_m,
+                             .kollig_keller = kk},
+                 .bidirectional = settings.method == "bdlc" || kk};
     ls.error = settings.error;
     ls.max_cut = settings.max_cut;
     // The per-pixel cut's absolute floor (LightcutSettings::floor): a
@@ -59,7 +74,7 @@ std::unique_ptr<RenderFrame> PrepareFrame(std::unique_ptr<Scene> scene,
 std::unique_ptr<RenderFrame> PrepareFrame(std::unique_ptr<Scene> scene,
                                           const RenderSettings& settings,
                                           std::optional<VplFrame> shared) {
-  if (settings.method != "pt" && !shared)
+  if (RenderSettings::UsesVpls(settings.method) && !shared)
     throw std::invalid_argument("PrepareFrame: a VPL method needs the shared VPL data");
   return Build(std::move(scene), settings, std::move(shared), false);
 }

@@ -1,11 +1,13 @@
 #include "renderer/frame/render_settings.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <functional>
 #include <map>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include "renderer/core/error.h"
@@ -41,8 +43,10 @@ const std::map<std::string, Setter>& Setters() {
   static const std::map<std::string, Setter> kSetters = {
       {"method",
        [](RenderSettings& s, const std::string& v, const std::string& w) {
-         if (v != "pt" && v != "vpl")
-           ThrowInputError(w, "setting 'method': '{}' is not available (available: pt, vpl)", v);
+         const auto& all = RenderSettings::Methods();
+         if (std::find(all.begin(), all.end(), v) == all.end())
+           ThrowInputError(w, "setting 'method': '{}' is not available (available: {})", v,
+                           fmt::join(all, ", "));
          s.method = v;
        }},
       {"spp", [](RenderSettings& s, const std::string& v,
@@ -94,6 +98,12 @@ const std::map<std::string, Setter>& Setters() {
       {"c_d", [](RenderSettings& s, const std::string& v, const std::string& w) {
          s.c_d = v == "off" ? INFINITY : ParseFloat("c_d", v, w, 1e-6f, 1e30f);
        }},
+      {"c_mu", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         s.c_mu = v == "off" ? INFINITY : ParseFloat("c_mu", v, w, 1e-6f, 1e30f);
+       }},
+      {"c_m", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         s.c_m = ParseFloat("c_m", v, w, 1e-6f, 1e30f);
+       }},
   };
   return kSetters;
 }
@@ -107,6 +117,7 @@ std::vector<std::pair<std::string, std::string>> RenderSettings::Pairs() const {
       {"tile_size", std::to_string(tile_size)}, {"vpls", std::to_string(vpls)},
       {"eye_paths", std::to_string(eye_paths)}, {"error", f(error)},
       {"max_cut", std::to_string(max_cut)},     {"c_d", f(c_d)},
+      {"c_mu", f(c_mu)},                        {"c_m", f(c_m)},
       {"cut", cut}};
   if (spp) p.emplace_back("spp", std::to_string(*spp));
   if (max_depth) p.emplace_back("max_depth", std::to_string(*max_depth));
@@ -117,6 +128,11 @@ std::vector<std::pair<std::string, std::string>> RenderSettings::Pairs() const {
   if (clamp) p.emplace_back("clamp", f(*clamp));
   if (adaptation) p.emplace_back("adaptation", f(*adaptation));
   return p;
+}
+
+const std::vector<std::string>& RenderSettings::Methods() {
+  static const std::vector<std::string> kMethods = {"pt", "vpl", "bdlc", "bdlc-kk"};
+  return kMethods;
 }
 
 std::vector<std::string> RenderSettings::Keys() {

@@ -1,7 +1,11 @@
 // Render settings: one struct, defaults in one place.
 //
 //   key         type     default            meaning
-//   method      string   pt                 rendering method: pt, vpl
+//   method      string   pt                 rendering method: pt (path tracing), vpl (standard
+//                                           VPL: eye paths end at their first non-delta
+//                                           vertex), bdlc (bidirectional lightcuts: VPSs
+//                                           along eye paths, ALGORITHM.md §4), bdlc-kk
+//                                           (bdlc with Kollig–Keller weights: no w^μ)
 //   spp         int      scene's, else 64   camera samples per pixel (pt)
 //   max_depth   int      scene's, else -1   max path vertices, -1 unbounded (Mitsuba semantics)
 //   rr_depth    int      scene's, else 5    depth from which Russian roulette applies
@@ -24,6 +28,12 @@
 //                                           image's light is, so unlit pixels do not drag it
 //                                           down (renderer/image/adaptation.h says why)
 //   c_d         float    1                  vpl: diffuse-VPL constant C_D (off = none)
+//   c_mu        float    1                  bdlc: C_μ, the Γ of an eye subpath whose
+//                                           spread Θ is too wide to trust (≤ C_D, so
+//                                           w^μ implies w^D; off = ∞: μ ≡ 1, as bdlc-kk)
+//   c_m         float    100                bdlc: C_M, the M of gloss sharp enough to
+//                                           go on tracing the eye path through: Γ = ∞
+//                                           while Θ < sqrt(1 / (π C_M))
 //   cut         string   pixel              vpl: pixel = one multidimensional cut per pixel
 //                                           over (gather tree × light tree); vps = one
 //                                           lightcut per VPS (more accurate, ~10× the pairs)
@@ -56,7 +66,13 @@ struct RenderSettings {
   std::optional<float> clamp;       // unset: automatic; infinity: off
   std::optional<float> adaptation;  // unset: automatic
   float c_d = 1;
+  float c_mu = 1;
+  float c_m = 100;
   std::string cut = "pixel";
+
+  // Every method, and whether one renders from VPLs (needs the VPL pass).
+  static const std::vector<std::string>& Methods();
+  static bool UsesVpls(const std::string& method) { return method != "pt"; }
 
   // Sets `key` from its text form; throws InputError naming `where`.
   void Set(const std::string& key, const std::string& value, const std::string& where);

@@ -19,7 +19,7 @@ Color VplExhaustive::ShadeVps(const Vps& vps, RenderCounters* counters) const {
     PairTerms t = EvaluatePair(scene_, vps, vpl);
     ++pairs;
     if (!t.valid) continue;
-    Color c = t.M * t.D * t.T * vpl.I * StandardVplWeight(t, vpl, s_.c_clamp, s_.c_d);
+    Color c = t.M * t.D * t.T * vpl.I * float(PairWeight(scene_, vps, vpl, t, s_.weights));
     if (c.IsBlack()) continue;
     ++counters->shadow_rays;
     if (scene_.Occluded(t.shadow)) continue;
@@ -38,8 +38,11 @@ Color VplExhaustive::RenderPixel(int x, int y, RenderCounters* counters) const {
     Sampler sampler(s_.seed, kCameraDomain, pixel, uint64_t(e));
     Ray ray = CameraRay(scene_, x, y, sampler);
     ++counters->camera_samples;
-    Color L = TraceEyePath(scene_, ray, Color(inv_e), s_.max_depth, sampler, counters,
-                           [&](const Vps& vps) { return ShadeVps(vps, counters); });
+    Color L = TraceEyePath(scene_, ray, Color(inv_e), s_.eye(), sampler, counters,
+                           [&](const Vps& vps) {
+                             ++counters->sensor_points;
+                             return ShadeVps(vps, counters);
+                           });
     if (!L.IsFinite()) ++counters->nonfinite_samples;
     for (int c = 0; c < 3; ++c) acc[c] += L[c];
   }

@@ -17,7 +17,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
   const VplRenderSettings& r = s_.render;
   uint64_t pixel = uint64_t(y) * cam.width() + x;
   float inv_e = 1.f / float(r.eye_paths);
-  LightcutSettings lc{s_.error, s_.max_cut, r.c_clamp, r.c_d, 0, s_.floor};
+  LightcutSettings lc{s_.error, s_.max_cut, r.weights, 0, s_.floor};
   LightcutStats st;
   std::vector<Vps> vps;
   std::vector<uint32_t> eye;
@@ -28,7 +28,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
     Ray ray = CameraRay(scene_, x, y, sampler);
     ++counters->camera_samples;
     lc.representative_set = uint32_t(e % s_.representatives);
-    Color Le = TraceEyePath(scene_, ray, Color(inv_e), r.max_depth, sampler, counters,
+    Color Le = TraceEyePath(scene_, ray, Color(inv_e), r.eye(), sampler, counters,
                             [&](const Vps& v) {
                               ++made;
                               if (s_.multidimensional) {
@@ -46,7 +46,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
   }
   if (s_.multidimensional && !vps.empty()) {
     GatherTree gather(vps, HashCombine(r.seed, pixel));
-    MultidimSettings md{s_.error, s_.max_cut, r.c_clamp, r.c_d, s_.floor, s_.representatives};
+    MultidimSettings md{s_.error, s_.max_cut, r.weights, s_.floor, s_.representatives};
     uint64_t before = st.cut_size;
     Color c = SolveMultidimensional(scene_, vpls_, tree_, vps, eye, gather, md, &st);
     RecordCut(st.cut_size - before, counters);

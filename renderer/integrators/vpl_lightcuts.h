@@ -1,7 +1,9 @@
-// Standard VPL rendering (eye paths of length 1) with lightcuts: one
-// multidimensional cut per pixel over (gather tree of its VPSs × light tree),
-// the default, or one cut per VPS (more accurate for ~10× the pairs). Eye
-// path i uses the light tree's representative set i mod 64.
+// VPL rendering with lightcuts — standard (eye paths of length 1, `vpl`) or
+// bidirectional (`bdlc`, `bdlc-kk`: VPSs along eye paths, ALGORITHM.md §4):
+// one multidimensional cut per pixel over (gather tree of its VPSs × light
+// tree), the default, or one cut per VPS (more accurate for ~10× the
+// pairs). Every VPS of eye path i uses the light tree's representative set
+// i mod 64.
 #pragma once
 
 
@@ -28,7 +30,10 @@ class VplLightcuts final : public Integrator {
  public:
   VplLightcuts(const Scene& scene, const VplSet& vpls, const LightTree& tree,
                VplLightcutSettings settings);
-  std::string name() const override { return "vpl"; }
+  std::string name() const override {
+    if (!s_.render.bidirectional) return "vpl";
+    return s_.render.weights.kollig_keller ? "bdlc-kk" : "bdlc";
+  }
   Color RenderPixel(int x, int y, RenderCounters* counters) const override;
 
   // Counts its cuts, pairs and VPSs into the pixel's RenderCounters.

@@ -17,8 +17,10 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) {
     std::optional<LobeBound> b =
         v.hit.bsdf->BoundingLobe(v.wo, BsdfContext{v.hit.uv, Transport::kRadiance});
     if (!b) continue;
-    b->cosine /= v.alpha_m;
-    b->peak /= v.alpha_m;
+    // Scaled by P_{j−1} (1 for a first VPS); m_cap does the min with Γ_j.
+    float scale = float(v.weights.p_prev) / v.alpha_m;
+    b->cosine *= scale;
+    b->peak *= scale;
     b->axis = v.hit.frame.ToWorld(b->axis);
     // NaN or infinite: bound member by member.
     if (std::isfinite(b->cosine) && std::isfinite(b->peak) && b->rate >= 0) lobe_[i] = b;
@@ -49,9 +51,10 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) {
 }
 
 float MaxMaterialOverCone(const Vps& v, const Cone& world) {
-  return v.hit.bsdf->MaxEvalOverCone(v.wo, world.WithAxis(v.hit.frame.ToLocal(world.axis)),
-                                     BsdfContext{v.hit.uv, Transport::kRadiance}) /
-         v.alpha_m;
+  float m = v.hit.bsdf->MaxEvalOverCone(v.wo, world.WithAxis(v.hit.frame.ToLocal(world.axis)),
+                                        BsdfContext{v.hit.uv, Transport::kRadiance}) /
+            v.alpha_m;
+  return float(v.weights.FoldMaterialBound(m));
 }
 
 void GatherTree::BuildMaps(const std::vector<Vps>& vps) {
@@ -89,6 +92,7 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
     const Vps& v = vps[order_[first]];
     n.lo = n.hi = v.hit.p;
     n.S = v.S;
+    n.m_cap = float(v.weights.FoldMaterialBound(kInfinity));
     n.rep = order_[first];
     n.first = first;
     n.count = 1;
@@ -126,6 +130,7 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
   n.first = first;
   n.count = count;
   n.m_cos = std::max(l.m_cos, r.m_cos);
+  n.m_cap = std::max(l.m_cap, r.m_cap);
   n.lobed = l.lobed | r.lobed;
   if (l.lobed && r.lobed) n.normals = ConeUnion(l.normals, r.normals);
   else n.normals = l.lobed ? l.normals : r.normals;

@@ -16,7 +16,10 @@ namespace bdlc {
 struct GatherNode {
   Vec3 lo, hi;        // bounding box of the VPS positions
   Color S;            // summed strength
-  // Material bound M̂(ψ) of the members. Those whose BSDF has a lobe bound
+  // Material bound M̂(ψ) of the members, with what is known of their weights
+  // folded in (VpsWeightState::FoldMaterialBound): each member's bound is
+  // scaled by its P_{j−1}, and M̂ ≤ `m_cap`, the largest P_{j−1} Γ_j (∞ while
+  // some member has Γ_j = ∞, as every first VPS of an eye path). Those whose BSDF has a lobe bound
   // (Bsdf::BoundingLobe) contribute m_cos · max(0, cos(ψ, n)) for a normal n
   // in `normals` plus, per lobe shape, peak · LobeFalloff(shape, rate,
   // tan²(δ/2)), δ the angle from ψ to an axis in that shape's cone (O(1) per
@@ -28,6 +31,7 @@ struct GatherNode {
   // them reflect only: M = 0 below their tangent planes).
   Cone normals;
   float m_cos = 0;    // 0: no cosine lobe
+  float m_cap = kInfinity;
   struct Lobes {
     Cone axes;
     float peak = 0, rate = 0;  // peak 0: no member has a lobe of this shape
@@ -42,7 +46,8 @@ struct GatherNode {
   uint8_t lobed = 0;  // some member has a lobe bound (`normals` is set)
 };
 
-// Upper bound of a VPS's M over the directions of a world-space cone.
+// Upper bound of a VPS's M over the directions of a world-space cone, its
+// weight folded in.
 float MaxMaterialOverCone(const Vps& v, const Cone& world);
 
 // Upper bound of M over a world-space cone for the members with a lobe
@@ -55,7 +60,7 @@ inline float MaxLobeMaterialOverCone(const GatherNode& g, const Cone& c) {
     if (l.peak > 0)
       m += l.peak * LobeFalloff(LobeShape(s), l.rate, MinAngleHalfTan2(l.axes.Widened(c), c.axis));
   }
-  return m;
+  return std::min(m, g.m_cap);
 }
 
 class GatherTree {

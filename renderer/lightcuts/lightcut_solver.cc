@@ -21,13 +21,13 @@ struct Entry {
 
 }  // namespace
 
-Color PairValue(const Scene& scene, const Vps& vps, const Vpl& vpl, float c_clamp, float c_d,
+Color PairValue(const Scene& scene, const Vps& vps, const Vpl& vpl, const WeightSettings& weights,
                 LightcutStats* stats) {
   ++stats->pairs;
   PairTerms t = EvaluatePair(scene, vps, vpl);
   if (!t.valid) return {};
   Color mtd = t.M * t.D * t.T;
-  float w = StandardVplWeight(t, vpl, c_clamp, c_d);
+  float w = float(PairWeight(scene, vps, vpl, t, weights));
   if (!(w > 0)) return {};
   ++stats->shadow_rays;
   if (scene.Occluded(t.shadow)) return {};
@@ -39,6 +39,7 @@ float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
   const LightNode& n = tree.nodes()[node];
   if (n.leaf) return 0;
   const SurfaceHit& x = vps.hit;
+  float c_clamp = float(s.weights.c_clamp);
   Cone c = DirectionConeToCluster(x.p, n);
   float t_hat = n.infinite ? 1.f : 1.f / MinDistance2(x.p, n);
   Cone toward = c.Reversed();
@@ -46,14 +47,15 @@ float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
   float m_hat = x.bsdf->MaxEvalOverCone(vps.wo, c.WithAxis(x.frame.ToLocal(c.axis)),
                                         BsdfContext{x.uv, Transport::kRadiance}) /
                 vps.alpha_m;
+  m_hat = float(vps.weights.FoldMaterialBound(m_hat));
   // The cube map only when the clamp does not bind already.
-  if (!(m_hat > 0 && d_hat > 0 && m_hat * t_hat * d_hat >= s.c_clamp)) {
+  if (!(m_hat > 0 && d_hat > 0 && m_hat * t_hat * d_hat >= c_clamp)) {
     if (const CubeMapBound* map = tree.MapOf(node)) d_hat += map->MaxOver(toward);
   }
   if (d_hat == 0) return 0;
   float mtd = m_hat * t_hat * d_hat;
   if (std::isnan(mtd)) mtd = kInfinity;  // 0 · ∞: no bound
-  return vps.S.Max() * n.I.Max() * std::min(s.c_clamp, mtd);
+  return vps.S.Max() * n.I.Max() * std::min(c_clamp, mtd);
 }
 
 Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tree, const Vps& vps,
@@ -64,7 +66,7 @@ Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tre
   auto make = [&](uint32_t node, uint32_t rep, const Color* known_value) {
     const LightNode& n = nodes[node];
     Color value = known_value ? *known_value
-                              : PairValue(scene, vps, vpls.vpls[rep], s.c_clamp, s.c_d, stats);
+                              : PairValue(scene, vps, vpls.vpls[rep], s.weights, stats);
     // Lightcuts' cluster estimate: the representative's terms, the cluster's intensity.
     return Entry{node, rep, NodeErrorBound(vps, tree, node, s), value, value * n.I};
   };

@@ -19,8 +19,7 @@ namespace bdlc {
 struct LightcutSettings {
   float error = 0.02f;
   int max_cut = 20000;
-  float c_clamp = kInfinity;  // w^C constant (ALGORITHM.md eq. 6)
-  float c_d = 1;              // w^D constant (eq. 7); must match the tree's
+  WeightSettings weights;     // C_clamp, C_D (must match the tree's), ...
   uint32_t representative_set = 0;
   // Estimates are compared with max(estimate, floor × S): a dark or occluded
   // point does not refine to the maximum cut. In radiance units.
@@ -43,8 +42,8 @@ float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
                      const LightcutSettings& settings);
 
 // The weighted, visible contribution of one pair per unit VPL intensity:
-// M T D V w (Color), with w = min(1, C_clamp / (M T D), C_D / D).
-Color PairValue(const Scene& scene, const Vps& vps, const Vpl& vpl, float c_clamp, float c_d,
+// M T D V w (Color), with w the pair's technique weight (PairWeight).
+Color PairValue(const Scene& scene, const Vps& vps, const Vpl& vpl, const WeightSettings& weights,
                 LightcutStats* stats);
 
 }  // namespace bdlc

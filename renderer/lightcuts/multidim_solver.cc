@@ -57,6 +57,7 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   const LightNode& L = lights.nodes()[l];
   const GatherNode& G = gather.nodes()[g];
   if (G.leaf && L.leaf) return 0;
+  float c_clamp = float(s.weights.c_clamp);
   // Members that only reflect see nothing of lights behind them.
   if (G.lobed && G.lobeless_count == 0 && !L.infinite &&
       BehindTangentPlanes(G.lo, G.hi, G.normals, L.lo, L.hi))
@@ -80,8 +81,8 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   }
   // The clamp often binds (near or overlapping boxes): the costly terms —
   // cube maps and lobeless members — only when they can change the bound.
-  float clamped = G.S.Max() * L.I.Max() * s.c_clamp;
-  auto binds = [&](float m, float d) { return m > 0 && d > 0 && m * t_hat * d >= s.c_clamp; };
+  float clamped = G.S.Max() * L.I.Max() * c_clamp;
+  auto binds = [&](float m, float d) { return m > 0 && d > 0 && m * t_hat * d >= c_clamp; };
   Cone toward = c.Reversed();
   float d_hat = MaxDirectionality(L, nullptr, toward);
   float m_hat = MaxLobeMaterialOverCone(G, c);
@@ -100,7 +101,7 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   }
   float mtd = m_hat * t_hat * d_hat;
   if (std::isnan(mtd)) mtd = kInfinity;
-  return G.S.Max() * L.I.Max() * std::min(s.c_clamp, mtd);
+  return G.S.Max() * L.I.Max() * std::min(c_clamp, mtd);
 }
 
 Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightTree& lights,
@@ -112,7 +113,7 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
   auto set_of = [&](uint32_t gv) { return eye[gv] % uint32_t(s.representatives); };
   auto make = [&](uint32_t g, uint32_t l, uint32_t gv, uint32_t lv, uint32_t salt,
                   const Color* known) {
-    Color value = known ? *known : PairValue(scene, vps[gv], vpls.vpls[lv], s.c_clamp, s.c_d, stats);
+    Color value = known ? *known : PairValue(scene, vps[gv], vpls.vpls[lv], s.weights, stats);
     return Entry{g, l, gv, lv, salt, PairErrorBound(vps, gather, g, lights, l, s), value,
                  gn[g].S * value * ln[l].I};
   };

@@ -18,8 +18,7 @@ namespace bdlc {
 struct MultidimSettings {
   float error = 0.02f;
   int max_cut = 20000;
-  float c_clamp = kInfinity;
-  float c_d = 1;
+  WeightSettings weights;   // C_clamp, C_D (must match the tree's), ...
   float floor = 0;          // in radiance: estimates are compared with max(estimate, floor · S)
   int representatives = 64; // light representative set = eye path of the VPS mod this
 };

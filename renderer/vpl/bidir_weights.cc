@@ -6,7 +6,7 @@
 namespace bdlc {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPiD = 3.14159265358979323846;
 
 // Γ / x with Γ = ∞ or x = 0 coded: ∞ / anything finite = ∞, Γ / 0 = ∞.
 double Ratio(double gamma, double x) {
@@ -19,11 +19,12 @@ double Ratio(double gamma, double x) {
 double ThetaStep(double m) {
   if (std::isinf(m)) return 0;
   if (m <= 0) return kInfinity;
-  return std::sqrt(1 / (kPi * m));
+  return std::sqrt(1 / (kPiD * m));
 }
 
 double Gamma(double theta, const WeightSettings& s) {
-  return theta < std::sqrt(1 / (kPi * s.c_m)) ? kInfinity : s.c_mu;
+  if (s.kollig_keller) return kInfinity;
+  return theta < std::sqrt(1 / (kPiD * s.c_m)) ? kInfinity : s.c_mu;
 }
 
 double MuFactor(double gamma, double d, double m) {
@@ -76,14 +77,16 @@ bool VpsWeightState::Prunable(double d_max, const WeightSettings& s) const {
   return gamma * (k - spent) <= a;                                   // 4.
 }
 
+double VpsWeightState::PrevWeight(double d, const WeightSettings& s) const {
+  if (first || prev_delta) return 0;
+  return SegmentWeight(sum_before_prev, VplFactor(gamma_prev, d) * p_prev, m_prev, t_prev, d, false, s);
+}
+
 PairWeights WeighPair(const VpsWeightState& v, double m, double d, double d_next, double t,
                       bool vpl_on_emitter, bool vpl_delta, const WeightSettings& s) {
   PairWeights p;
   // w_{j−1}: VPS at v_{j−1}, VPL at v_j (an eye vertex, never an emitter).
-  if (!v.first && !v.prev_delta) {
-    double mu_prev = VplFactor(v.gamma_prev, d) * v.p_prev;
-    p.w_prev = SegmentWeight(v.sum_before_prev, mu_prev, v.m_prev, v.t_prev, d, false, s);
-  }
+  p.w_prev = v.PrevWeight(d, s);
   if (vpl_delta || std::isinf(m)) return p;  // no technique ends on a delta vertex
   double sum = v.sum_before_prev + p.w_prev;
   double mu = VplFactor(v.gamma, d_next) * MuFactor(v.gamma, d, m) * v.p_prev;

@@ -14,24 +14,23 @@
 // Weights are deterministic functions of the path: no pdfs, S or I.
 #pragma once
 
-#include <limits>
 #include <vector>
 
-namespace bdlc {
+#include "renderer/core/vec.h"  // kInfinity
 
-inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+namespace bdlc {
 
 struct WeightSettings {
   double c_clamp = kInfinity;  // L_a / (800 I_avg)
   double c_d = 1;              // diffuse-VPL constant
   double c_mu = 1;             // Γ of an incoherent eye subpath (≤ c_d)
   double c_m = 100;            // gloss sharp enough to trust recursive eye tracing
-  bool kollig_keller = false;  // bdlc-kk: μ ≡ 1 (∏(1 − w_i) never binds, §4)
+  bool kollig_keller = false;  // bdlc-kk: μ ≡ 1 (∏(1 − w_i) never binds, §4), so Γ ≡ ∞
 };
 
 // One vertex's share of Θ: sqrt(1/(π M)); 0 at a delta vertex (M = ∞), ∞ for M = 0.
 double ThetaStep(double m);
-// Γ from Θ.
+// Γ from Θ (∞ for bdlc-kk, which has no μ).
 double Gamma(double theta, const WeightSettings& s);
 // F = min(Γ/D, Γ/M, 1), with a delta vertex's (D or M = ∞) factor 1 if Γ = ∞, else 0.
 double MuFactor(double gamma, double d, double m);
@@ -64,6 +63,19 @@ struct VpsWeightState {
   // `d_max` bounds D_j over all directions (exact for a Lambertian v_j).
   // ALGORITHM.md §4 "Pruning": w_{j−1} ≥ w^μ_{j−1} for every D_j ≤ d_max.
   bool Prunable(double d_max, const WeightSettings& s) const;
+
+  // w_{j−1} once D_j is known (0 for the first VPS or after a delta vertex).
+  double PrevWeight(double d, const WeightSettings& s) const;
+  // An upper bound of Σ_{i≥j−1} w_i, what the techniques from the previous
+  // one on can still take: P_{j−1} − Σ_{i≤j−2} w_i (1 for the first VPS).
+  double Budget() const { return p_prev - sum_before_prev; }
+  // The weight folded into a bound m̂ of M_j (ALGORITHM.md §5): w_j ≤ μ_j
+  // gives w_j M_j D_{j+1} ≤ P_{j−1} min(M_j, Γ_j) min(D_{j+1}, C_D), as
+  // F_j M_j ≤ min(M_j, Γ_j) and Γ_j ≤ C_μ ≤ C_D. m̂ itself while Γ_j = ∞.
+  double FoldMaterialBound(double m_hat) const {
+    if (gamma == kInfinity) return m_hat;  // then P_{j−1} = 1
+    return p_prev * (m_hat < gamma ? m_hat : gamma);
+  }
 };
 
 // The technique's weights for one pair: w_{j−1} recomputed with D_j, and w_j.

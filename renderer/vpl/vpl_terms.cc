@@ -22,18 +22,39 @@ Color VplDirectionality(const Scene& scene, const Vpl& v, const Vec3& w) {
     case VplKind::kSurface:
       break;
   }
-  Vec3 n = v.n, s = v.s, ng = v.ng, wi_world = v.wi;
-  Frame f(s, Cross(n, s), n);
+  Vec3 n = v.n, s = v.s, ng = v.ng;
+  return SurfaceDirectionality(*scene.shapes()[v.index].bsdf, Frame(s, Cross(n, s), n), ng, v.uv,
+                               v.wi, w, v.alpha_d);
+}
+
+Color SurfaceDirectionality(const Bsdf& bsdf, const Frame& f, const Vec3& ng, Vec2 uv,
+                            const Vec3& wi_world, const Vec3& w, float alpha_d) {
   Vec3 wi = f.ToLocal(wi_world), wo = f.ToLocal(w);
   float cos_g = Dot(w, ng);
-  if (cos_g * wo.z <= 0) return {};
-  const Bsdf& bsdf = *scene.shapes()[v.index].bsdf;
+  if (cos_g * wo.z <= 0 || !(alpha_d > 0)) return {};
   // Importance transport: light arrives from wi and leaves toward w. With
   // the adjoint shading-normal correction of Veach (eq. 5.19).
-  Color f_cos = bsdf.Eval(wi, wo, BsdfContext{v.uv, Transport::kImportance});
+  Color f_cos = bsdf.Eval(wi, wo, BsdfContext{uv, Transport::kImportance});
   if (f_cos.IsBlack()) return {};
   float correction = std::abs(wi.z * cos_g) / std::abs(Dot(wi_world, ng) * wo.z);
-  return f_cos * (correction / v.alpha_d);
+  return f_cos * (correction / alpha_d);
+}
+
+double PairWeight(const Scene& scene, const Vps& vps, const Vpl& vpl, const PairTerms& t,
+                  const WeightSettings& s) {
+  const VpsWeightState& v = vps.weights;
+  // D_j of the VPS toward its predecessor, lit from the VPL: for the
+  // earlier technique's weight and for F_j (while Γ_j = ∞, F_j = 1).
+  double d = 0;
+  if ((!v.first && !v.prev_delta) || !std::isinf(v.gamma)) {
+    const SurfaceHit& x = vps.hit;
+    float alpha_d = DirectionalityNorm(*x.bsdf, x.frame.ToLocal(t.psi), x.uv);
+    d = WeightScalar(SurfaceDirectionality(*x.bsdf, x.frame, x.ng, x.uv, t.psi,
+                                           x.frame.ToWorld(vps.wo), alpha_d));
+  }
+  return WeighPair(v, WeightScalar(t.M), d, WeightScalar(t.D), t.T, vpl.kind != VplKind::kSurface,
+                   false, s)
+      .w;
 }
 
 float MaxVplDirectionalityOverCone(const Scene& scene, const Vpl& v, const Cone& world,
@@ -73,6 +94,7 @@ PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl) {
     t.T = 1 / d2;
     if (!std::isfinite(t.T)) return t;
   }
+  t.psi = psi;
   // The factors first: the shadow segment only for pairs that carry light.
   Vec3 psi_local = x.frame.ToLocal(psi);
   if (Dot(psi, x.ng) * psi_local.z <= 0) return t;

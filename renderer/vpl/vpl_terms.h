@@ -5,22 +5,26 @@
 #include <algorithm>
 
 #include "renderer/scene/scene.h"
+#include "renderer/vpl/bidir_weights.h"
 #include "renderer/vpl/vpl.h"
 
 namespace bdlc {
 
 // A virtual point sensor: a shading point on an eye path. For standard VPL
-// rendering it is the first non-delta hit of an eye ray.
+// rendering it is the first non-delta hit of an eye ray; bidirectional
+// lightcuts makes one at every non-delta vertex of a longer eye path.
 struct Vps {
   SurfaceHit hit;
   Vec3 wo;       // local direction toward the previous eye vertex
   Color S;       // strength: eye throughput × α_M, divided by the eye paths per pixel
   float alpha_m; // normalisation of M (an albedo)
+  VpsWeightState weights;  // what its weights need of the eye path (first VPS: the default)
 };
 
 struct PairTerms {
   Color M;        // f_x(wo, ψ) |cos| / α_M
   float T = 0;    // 1/d² (1 for VPLs at infinity), visibility not included
+  Vec3 psi;       // unit direction from the VPS toward the VPL (world)
   Color D;        // the VPL's directionality toward x
   Ray shadow;     // segment to test for visibility (set for valid pairs only)
   bool valid = false;  // false: the pair contributes nothing (back-facing, ...)
@@ -31,16 +35,29 @@ struct PairTerms {
 // through clamping, by the caller.
 PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl);
 
-// The weight of standard VPL rendering, eq. 4 of Walter et al. 2012 with
-// w^E = w^μ = 1: min(w^C, w^D). w^D applies to scattering VPLs only: no
-// later technique takes what it removes, and on an emitter it would remove
-// direct light for good (ALGORITHM.md §4, our choice).
-inline float StandardVplWeight(const PairTerms& t, const Vpl& vpl, float c_clamp, float c_d) {
-  float w = 1;
-  float mtd = (t.M * t.D).Max() * t.T, d = t.D.Max();
-  if (mtd > 0) w = std::min(w, c_clamp / mtd);
-  if (d > 0 && vpl.kind == VplKind::kSurface) w = std::min(w, c_d / d);
-  return w;
+// The one RGB → scalar rule of the weights, for M and for D alike: the
+// largest channel. The cluster bounds bound the largest channel too, so a
+// weighted term of any channel stays below its pair's bound.
+inline double WeightScalar(const Color& c) { return c.Max(); }
+
+// The weight of the pair (eq. 4 through the VPS's own technique, §4b): for
+// a VPS that starts its eye path it is standard VPL's min(w^C, w^D, 1); a
+// later VPS recomputes its predecessor's weight from its own D toward the
+// light. w^D applies to scattering VPLs only: no later technique takes what
+// it removes, and on an emitter it would remove direct light for good
+// (ALGORITHM.md §4, our choice).
+double PairWeight(const Scene& scene, const Vps& vps, const Vpl& vpl, const PairTerms& t,
+                  const WeightSettings& s);
+
+// D of a surface vertex (ALGORITHM.md eq. 18): light arriving from `wi`
+// leaves toward `w` (unit, world), with the adjoint shading-normal
+// correction of Veach (eq. 5.19); `alpha_d` its normalisation. One function
+// for VPLs and for a VPS's own D, so both techniques weigh a path alike.
+Color SurfaceDirectionality(const Bsdf& bsdf, const Frame& frame, const Vec3& ng, Vec2 uv,
+                            const Vec3& wi, const Vec3& w, float alpha_d);
+// α_D of a surface vertex lit from `wi_local` (shading frame).
+inline float DirectionalityNorm(const Bsdf& bsdf, const Vec3& wi_local, Vec2 uv) {
+  return bsdf.Albedo(wi_local, BsdfContext{uv, Transport::kImportance}).Max();
 }
 
 // D of a VPL toward unit direction `w` (from the VPL outward).

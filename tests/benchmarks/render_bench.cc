@@ -166,7 +166,7 @@ void RunSolve(benchmark::State& state, const Scene& scene, int eye_paths, bool m
   fs.vpls = uint64_t(state.range(0));
   VplFrame frame = PrepareVplFrame(scene, fs);
   VplLightcutSettings ls;
-  ls.render = {.eye_paths = eye_paths, .seed = 0, .max_depth = -1, .c_clamp = frame.c_clamp, .c_d = 1};
+  ls.render = {.eye_paths = eye_paths, .seed = 0, .max_depth = -1, .weights = {.c_clamp = frame.c_clamp, .c_d = 1}};
   ls.floor = 0.01f * frame.adaptation;
   ls.multidimensional = multidimensional;
   uint64_t pairs = 0, cut = 0;

@@ -170,9 +170,14 @@ TEST(Cli, BadSettingsAreRejectedByNameWithTheirExitCode) {
   r = Bdlc("render --method vpl --error 1.5 -o /dev/null");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("setting 'error'"), std::string::npos) << r.output;
-  r = Bdlc("render --method bdlc -o /dev/null");
+  r = Bdlc("render --method mlt -o /dev/null");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("'bdlc' is not available"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'mlt' is not available (available: pt, vpl, bdlc, bdlc-kk"),
+            std::string::npos)
+      << r.output;
+  r = Bdlc("render --method bdlc --set c_mu=2 --res 8x8 -o /dev/null");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("c_mu = 2 exceeds c_d = 1"), std::string::npos) << r.output;
   fs::remove_all(d);
 }
 

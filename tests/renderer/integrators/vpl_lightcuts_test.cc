@@ -37,7 +37,7 @@ Image RenderVpl(const Scene& scene, const VplFrame& f, int eye_paths, int thread
                 bool multidimensional = true) {
   VplLightcutSettings s;
   s.multidimensional = multidimensional;
-  s.render = {.eye_paths = eye_paths, .seed = 1, .max_depth = -1, .c_clamp = f.c_clamp, .c_d = 1};
+  s.render = {.eye_paths = eye_paths, .seed = 1, .max_depth = -1, .weights = {.c_clamp = f.c_clamp, .c_d = 1}};
   s.floor = 0.01f * f.adaptation;
   VplLightcuts lc(scene, f.vpls, f.tree, s);
   return RenderImage(lc, scene.camera().width(), scene.camera().height(), 8, threads, nullptr);
@@ -107,15 +107,15 @@ TEST(VplMethod, HardPairsStayFinite) {
       for (float clamp : {kInfinity, 1e-3f}) {
         LightcutStats st;
         for (const Vpl& vpl : vpls) {
-          Color c = PairValue(*scene, vps, vpl, clamp, 1, &st);
+          Color c = PairValue(*scene, vps, vpl, {.c_clamp = clamp}, &st);
           EXPECT_TRUE(c.IsFinite() && c.r >= 0) << fmt::format("{}", c);
         }
         for (uint32_t n = 0; n < tree.nodes().size(); ++n) {
-          float b = NodeErrorBound(vps, tree, n, {.c_clamp = clamp});
+          float b = NodeErrorBound(vps, tree, n, {.weights = {.c_clamp = clamp}});
           EXPECT_FALSE(std::isnan(b));
           EXPECT_GE(b, 0);
         }
-        Color L = SolveLightcut(*scene, set, tree, vps, {.c_clamp = clamp}, &st);
+        Color L = SolveLightcut(*scene, set, tree, vps, {.weights = {.c_clamp = clamp}}, &st);
         EXPECT_TRUE(L.IsFinite()) << fmt::format("{}", L);
       }
     }

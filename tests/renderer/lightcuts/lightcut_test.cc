@@ -80,13 +80,13 @@ std::vector<std::vector<uint32_t>> Members(const LightTree& tree) {
 
 // S Σ w M T D I of one VPS over VPLs, per channel, visibility taken as 1.
 Color WeightedSum(const Scene& scene, const VplSet& set, const Vps& v,
-                  const std::vector<uint32_t>& vpls, float c_clamp, float c_d) {
+                  const std::vector<uint32_t>& vpls, const WeightSettings& weights) {
   Color sum;
   for (uint32_t m : vpls) {
     PairTerms t = EvaluatePair(scene, v, set.vpls[m]);
     if (!t.valid) continue;
     Color mtd = t.M * t.D * t.T;
-    float w = std::min({1.f, c_clamp / std::max(mtd.Max(), 1e-30f), c_d / std::max(t.D.Max(), 1e-30f)});
+    float w = float(PairWeight(scene, v, set.vpls[m], t, weights));
     sum += mtd * set.vpls[m].I * w * v.S;
   }
   return sum;
@@ -96,7 +96,7 @@ TEST(ClusterBounds, NodeBoundCoversEveryMembersWeightedContribution) {
   // For random VPSs and every node of a small tree: the node's bound is at
   // least S Σ w M T D I over its VPLs (visibility taken as 1).
   Fixture f = Builtin(64, 1500, 1);
-  LightcutSettings s{.c_clamp = 50.f, .c_d = 1};
+  LightcutSettings s{.weights = {.c_clamp = 50.f, .c_d = 1}};
   std::vector<Vps> vpss = RandomVps(*f.scene, 40);
   const auto& nodes = f.tree.nodes();
   std::vector<std::vector<uint32_t>> members = Members(f.tree);
@@ -106,7 +106,7 @@ TEST(ClusterBounds, NodeBoundCoversEveryMembersWeightedContribution) {
       if (nodes[i].leaf) continue;
       float bound = NodeErrorBound(v, f.tree, uint32_t(i), s);
       // Per channel: the error of any one channel is what the bound covers.
-      double sum = WeightedSum(*f.scene, f.vpls, v, members[i], s.c_clamp, s.c_d).Max();
+      double sum = WeightedSum(*f.scene, f.vpls, v, members[i], s.weights).Max();
       ++checked;
       if (sum > bound * 1.001 + 1e-9) {
         if (++violations < 5) ADD_FAILURE() << "node " << i << ": sum " << sum << " > bound " << bound;
@@ -131,14 +131,14 @@ TEST(ClusterBounds, NodeBoundCoversVplsOnTheBackOfTwoSidedSurfaces) {
                                             16, 16, R"(<lookat origin="0,0,-1.5" target="0,0,-2" up="0,1,0"/>)", 120));
   VplSet vpls = TraceVpls(*scene, {.target_vpls = 400, .seed = 3, .max_depth = 3});
   LightTree tree = BuildLightTree(*scene, vpls, 1, 4);
-  LightcutSettings s{.c_clamp = kInfinity, .c_d = 1};
+  LightcutSettings s{.weights = {.c_clamp = kInfinity, .c_d = 1}};
   std::vector<Vps> vpss = RandomVps(*scene, 20);
   std::vector<std::vector<uint32_t>> members = Members(tree);
   int violations = 0, lit = 0;
   for (const Vps& v : vpss)
     for (size_t i = 0; i < tree.nodes().size(); ++i) {
       if (tree.nodes()[i].leaf) continue;
-      double sum = WeightedSum(*scene, vpls, v, members[i], s.c_clamp, s.c_d).Max();
+      double sum = WeightedSum(*scene, vpls, v, members[i], s.weights).Max();
       lit += sum > 0;
       if (sum > NodeErrorBound(v, tree, uint32_t(i), s) * 1.001 + 1e-9) ++violations;
     }
@@ -148,7 +148,7 @@ TEST(ClusterBounds, NodeBoundCoversVplsOnTheBackOfTwoSidedSurfaces) {
 
 TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
   Fixture f = Builtin(64, 1500, 1);
-  MultidimSettings s{.c_clamp = 50.f, .c_d = 1};
+  MultidimSettings s{.weights = {.c_clamp = 50.f, .c_d = 1}};
   const auto& nodes = f.tree.nodes();
   std::vector<std::vector<uint32_t>> members = Members(f.tree);
   int checked = 0, violations = 0;
@@ -177,7 +177,7 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
         float bound = PairErrorBound(vps, gather, g, f.tree, uint32_t(l), s);
         Color total;
         for (uint32_t k = G.first; k < G.first + G.count; ++k)
-          total += WeightedSum(*f.scene, f.vpls, vps[gather.order()[k]], members[l], s.c_clamp, s.c_d);
+          total += WeightedSum(*f.scene, f.vpls, vps[gather.order()[k]], members[l], s.weights);
         double sum = total.Max();
         if (G.leaf && nodes[l].leaf) continue;
         ++checked;
@@ -202,7 +202,7 @@ struct CutAccuracy {
 };
 CutAccuracy MultidimensionalAgainstExhaustive(float error) {
   Fixture f = Builtin(24, 3000, 1);
-  VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .c_clamp = 50.f, .c_d = 1};
+  VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .weights = {.c_clamp = 50.f, .c_d = 1}};
   VplExhaustive exact(*f.scene, f.vpls, r);
   VplLightcutSettings ls{.render = r, .error = error, .max_cut = 20000};
   ls.multidimensional = true;
@@ -262,7 +262,7 @@ TEST(Lightcuts, MultidimensionalCutWorkIsBoundedAndScalesWithTheError) {
   // Measured at 24², 3000 VPLs, 4 eye paths: 524 pairs and a mean cut of
   // ~520 per pixel at 2 %, 2.36× the pairs at 0.5 %.
   Fixture f = Builtin(24, 3000, 1);
-  VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .c_clamp = 50.f, .c_d = 1};
+  VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .weights = {.c_clamp = 50.f, .c_d = 1}};
   auto run = [&](float error, double mean_cut_limit, uint64_t at_max_limit) {
     VplLightcutSettings ls{.render = r, .error = error, .max_cut = 20000};
     ls.multidimensional = true;
@@ -284,7 +284,7 @@ TEST(Lightcuts, MultidimensionalCutWorkIsBoundedAndScalesWithTheError) {
 
 TEST(Lightcuts, MatchExhaustiveSumWithinTheErrorForNearlyAllPixels) {
   Fixture f = Builtin(24, 3000, 1);
-  VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .c_clamp = 50.f, .c_d = 1};
+  VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .weights = {.c_clamp = 50.f, .c_d = 1}};
   VplExhaustive exact(*f.scene, f.vpls, r);
   VplLightcuts cuts(*f.scene, f.vpls, f.tree,
                     {.render = r, .error = 0.02f, .max_cut = 20000, .multidimensional = false});

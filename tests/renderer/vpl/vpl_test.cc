@@ -170,7 +170,7 @@ TEST(VplExhaustive, ClosedSphereOracleIsOne) {
   // light path (geometric with mean 2, variance 2).
   auto scene = ClosedSphere();
   VplSet set = TraceVpls(*scene, {.target_vpls = 30000, .seed = 5});
-  VplExhaustive vpl(*scene, set, {.eye_paths = 1, .seed = 1, .c_clamp = kInfinity, .c_d = kInfinity});
+  VplExhaustive vpl(*scene, set, {.eye_paths = 1, .seed = 1, .weights = {.c_clamp = kInfinity, .c_d = kInfinity}});
   Image img = RenderImage(vpl, 4, 4, 4, 0, nullptr);
   double sigma = 0.25 * std::sqrt(2.0 / double(set.paths));
   for (const Color& c : img.pixels) {
@@ -200,7 +200,7 @@ TEST(VplExhaustive, DirectLightFromEmitterVplsMatchesPathTracing) {
   VplSet set = TraceVpls(*scene, {.target_vpls = 2000, .seed = 4, .max_depth = 2});
   for (const Vpl& v : set.vpls) ASSERT_EQ(v.kind, VplKind::kCosine);
   VplExhaustive vpl(*scene, set,
-                    {.eye_paths = 4, .seed = 1, .max_depth = 2, .c_clamp = kInfinity, .c_d = kInfinity});
+                    {.eye_paths = 4, .seed = 1, .max_depth = 2, .weights = {.c_clamp = kInfinity, .c_d = kInfinity}});
   Image a = RenderImage(vpl, 32, 32, 8, 0, nullptr);
   Image b = test::RenderPt(*scene, {.spp = 512, .max_depth = 2, .rr_depth = 5, .seed = 3});
   ASSERT_EQ(CountNonFinite(a), 0u);
@@ -224,7 +224,7 @@ TEST(VplExhaustive, FurnacesThroughTheVplPassAreOne) {
         std::string(R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>)") + shape,
         8, 8, R"(<lookat origin="0.3,0.4,4" target="0,0,0" up="0,1,0"/>)", 30));
     VplSet set = TraceVpls(*scene, {.target_vpls = 20000, .seed = 6});
-    VplExhaustive vpl(*scene, set, {.eye_paths = 4, .seed = 2, .c_clamp = kInfinity, .c_d = kInfinity});
+    VplExhaustive vpl(*scene, set, {.eye_paths = 4, .seed = 2, .weights = {.c_clamp = kInfinity, .c_d = kInfinity}});
     Image img = RenderImage(vpl, 8, 8, 8, 0, nullptr);
     ASSERT_EQ(CountNonFinite(img), 0u);
     double mean = 0;
@@ -247,7 +247,7 @@ TEST(VplExhaustive, NarrowSpotKeepsItsDirectLightUnderTheDiffuseVplConstraint) {
                                             12));
   VplSet set = TraceVpls(*scene, {.target_vpls = 500, .seed = 4, .max_depth = 2});
   VplExhaustive vpl(*scene, set,
-                    {.eye_paths = 4, .seed = 1, .max_depth = 2, .c_clamp = kInfinity, .c_d = 1});
+                    {.eye_paths = 4, .seed = 1, .max_depth = 2, .weights = {.c_clamp = kInfinity, .c_d = 1}});
   Image a = RenderImage(vpl, 16, 16, 8, 0, nullptr);
   Image b = test::RenderPt(*scene, {.spp = 64, .max_depth = 2, .rr_depth = 5, .seed = 3});
   EXPECT_NEAR(CompareImages(a, b).energy_ratio, 1.0, 0.02);

@@ -26,8 +26,9 @@ struct VplRenderSettings {
   WeightSettings weights;
   // Eye paths beyond their first non-delta vertex (bidirectional lightcuts).
   bool bidirectional = false;
+  bool prune = true;  // EyePathSettings::prune
 
-  EyePathSettings eye() const { return {max_depth, bidirectional, weights}; }
+  EyePathSettings eye() const { return {max_depth, bidirectional, weights, prune}; }
 };
 
 class VplExhaustive final : public Integrator {

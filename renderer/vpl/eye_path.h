@@ -32,6 +32,8 @@ struct EyePathSettings {
   int max_depth = -1;          // path vertices, Mitsuba semantics (-1: unbounded)
   bool bidirectional = false;  // VPSs beyond the first non-delta vertex
   WeightSettings weights;      // for the VPS states and pruning (bidirectional)
+  // Off only in tests, which show that pruning removes zero-weight pairs only.
+  bool prune = true;
 };
 
 // The largest D_j of a vertex seen from `wo_world` over every direction light
@@ -44,6 +46,23 @@ inline double MaxDirectionalityOverLight(const SurfaceHit& hit, const Vec3& wo_w
   return std::abs(Dot(wo_world, hit.ng)) * (1 / 3.14159265358979323846) * 1.0001;
 }
 
+// M_j, D_j of eye vertex `x` (seen from local `wo`, α_M `alpha`) along
+// ψ_j = the direction to `to`, computed as a pair (VPS at x, VPL at `to`)
+// computes them — ψ from the two points, as EvaluatePair does — so that the
+// next VPS's state holds the very w_{j−1}, M_j and T_j of that technique.
+inline VpsWeightState StateAfterBounce(const VpsWeightState& state, const SurfaceHit& x,
+                                       const Vec3& wo, const Vec3& wo_world, float alpha,
+                                       bool delta, const Vec3& to, const WeightSettings& s) {
+  Vec3 dir = to - x.p;
+  float d2 = LengthSquared(dir);
+  double t = d2 > 0 ? double(1 / d2) : kInfinity;  // in float, as PairTerms::T
+  if (delta || !(d2 > 0)) return state.Next(kInfinity, kInfinity, t, true, 0, s);
+  Vec3 psi = dir / std::sqrt(d2);
+  double m = WeightScalar(x.bsdf->Eval(wo, x.frame.ToLocal(psi), BsdfContext{x.uv}) / alpha);
+  double d = WeightScalar(EyeVertexDirectionality(x, psi, wo_world));
+  return state.Next(m, d, t, false, state.PrevWeight(d, s), s);
+}
+
 // `shade(const Vps&)` returns the VPS's lit radiance (S included).
 template <typename Shade>
 Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSettings& s,
@@ -51,9 +70,11 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
   Color L;
   bool all_delta = true;  // every eye vertex so far is delta
   VpsWeightState state;   // of the next VPS; the first keeps the default
-  VpsWeightState next;    // bidirectional: the state after the sampled bounce
-  bool pending = false;   // `next` waits for T of the segment to the next hit
-  Vec3 from;              // the previous vertex (for that T)
+  // Bidirectional: the last bounce, whose state waits for the next vertex.
+  std::optional<SurfaceHit> from;
+  Vec3 from_wo, from_wo_world;
+  float from_alpha = 0;
+  bool from_delta = false;
   for (int depth = 1;; ++depth) {
     ++counters->rays;
     std::optional<SurfaceHit> hit = scene.Intersect(ray);
@@ -62,14 +83,23 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
         for (const Light* l : scene.infinite_lights()) L += beta * l->Background(ray.d);
       break;
     }
-    if (pending) {
+    if (from) {
       // T_{j,j+1} of the weights: 1/d², visibility 1 (the ray got here).
-      float d2 = LengthSquared(hit->p - from);
-      next.t_prev = d2 > 0 ? 1 / double(d2) : kInfinity;
-      state = next;
-      pending = false;
+      state = StateAfterBounce(state, *from, from_wo, from_wo_world, from_alpha, from_delta, hit->p,
+                               s.weights);
+      if (!(state.Budget() > 0) && s.prune) {
+        ++counters->pruned_subpaths;  // the μ budget is spent (pruning case 1)
+        break;
+      }
     }
+    // ω_j: after a bounce, from the two points, as the technique before
+    // (VPS at the last vertex, VPL here) takes the direction to evaluate D_j.
     Vec3 wo_world = -ray.d;
+    if (from) {
+      Vec3 dir = hit->p - from->p;
+      float d2 = LengthSquared(dir);
+      if (d2 > 0) wo_world = -(dir / std::sqrt(d2));
+    }
     if (all_delta && hit->light) L += beta * hit->light->Emitted(*hit, wo_world);
     if (s.max_depth >= 0 && depth >= s.max_depth) break;
     Vec3 wo = hit->frame.ToLocal(wo_world);
@@ -80,12 +110,12 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
     if (bsdf->HasNonDelta()) {
       alpha = bsdf->Albedo(wo, ctx).Max();
       if (alpha > 0) {
-        if (s.bidirectional &&
+        if (s.bidirectional && s.prune &&
             state.Prunable(MaxDirectionalityOverLight(*hit, wo_world), s.weights)) {
           ++counters->pruned_subpaths;
           break;
         }
-        L += shade(Vps{*hit, wo, beta * alpha, alpha, state});
+        L += shade(Vps{*hit, wo, beta * alpha, alpha, state, wo_world});
       }
     }
     if (!s.bidirectional && !(bsdf->lobes() & kDeltaLobes)) break;
@@ -97,31 +127,27 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
     Color beta_next = beta * bs->weight;
     if (beta_next.IsBlack() || !beta_next.IsFinite()) break;
     if (s.bidirectional) {
-      // M_j, D_j at the sampled ψ_j, as the techniques compute them
-      // (∞ at a delta bounce), and w_{j−1}, which D_j fixes.
-      double m = kInfinity, d = kInfinity, w_prev = 0;
+      if (!bs->delta && !(alpha > 0)) break;
+      // Russian roulette with the budget along the sampled direction (the
+      // state itself waits for the next vertex: StateAfterBounce).
+      double ratio = 1;
       if (!bs->delta) {
-        if (!(alpha > 0)) break;
-        m = WeightScalar(bsdf->Eval(wo, bs->wi, ctx) / alpha);
-        float alpha_d = DirectionalityNorm(*bsdf, bs->wi, hit->uv);
-        d = WeightScalar(
-            SurfaceDirectionality(*bsdf, hit->frame, hit->ng, hit->uv, wi_world, wo_world, alpha_d));
-        w_prev = state.PrevWeight(d, s.weights);
+        VpsWeightState after = StateAfterBounce(state, *hit, wo, wo_world, alpha, false,
+                                                hit->p + wi_world, s.weights);
+        ratio = after.Budget() / state.Budget();
+        if (!(ratio > 0)) ratio = s.prune ? 0 : 1;  // unpruned: on, for weights of 0
       }
-      next = state.Next(m, d, 0, bs->delta, w_prev, s.weights);
-      double budget = next.Budget();
-      if (!(budget > 0)) {
-        ++counters->pruned_subpaths;  // the μ budget is spent (pruning case 1)
-        break;
-      }
-      float q = float(std::min(1.0, beta_next.Max() * budget / (beta.Max() * state.Budget())));
+      float q = float(std::min(1.0, beta_next.Max() * ratio / beta.Max()));
       if (q < 1) {
         if (!(q > 0) || sampler.Next1D() >= q) break;
         beta_next *= 1 / q;
       }
       all_delta = all_delta && bs->delta;
-      pending = true;
-      from = hit->p;
+      from = *hit;
+      from_wo = wo;
+      from_wo_world = wo_world;
+      from_alpha = alpha;
+      from_delta = bs->delta;
     }
     beta = beta_next;
     ray = hit->SpawnRay(wi_world);

@@ -40,21 +40,30 @@ Color SurfaceDirectionality(const Bsdf& bsdf, const Frame& f, const Vec3& ng, Ve
   return f_cos * (correction / alpha_d);
 }
 
+Color EyeVertexDirectionality(const SurfaceHit& x, const Vec3& wi, const Vec3& w) {
+  float alpha_d = DirectionalityNorm(*x.bsdf, x.frame.ToLocal(wi), x.uv);
+  Vec3 n = PackedUnit(x.frame.n), s = PackedUnit(x.frame.s), ng = PackedUnit(x.ng);
+  return SurfaceDirectionality(*x.bsdf, Frame(s, Cross(n, s), n), ng, x.uv, PackedUnit(wi), w,
+                               alpha_d);
+}
+
 double PairWeight(const Scene& scene, const Vps& vps, const Vpl& vpl, const PairTerms& t,
                   const WeightSettings& s) {
+  return PairTechniqueWeights(scene, vps, vpl, t, s).w;
+}
+
+PairWeights PairTechniqueWeights(const Scene& scene, const Vps& vps, const Vpl& vpl,
+                                 const PairTerms& t, const WeightSettings& s) {
   const VpsWeightState& v = vps.weights;
   // D_j of the VPS toward its predecessor, lit from the VPL: for the
   // earlier technique's weight and for F_j (while Γ_j = ∞, F_j = 1).
   double d = 0;
   if ((!v.first && !v.prev_delta) || !std::isinf(v.gamma)) {
     const SurfaceHit& x = vps.hit;
-    float alpha_d = DirectionalityNorm(*x.bsdf, x.frame.ToLocal(t.psi), x.uv);
-    d = WeightScalar(SurfaceDirectionality(*x.bsdf, x.frame, x.ng, x.uv, t.psi,
-                                           x.frame.ToWorld(vps.wo), alpha_d));
+    d = WeightScalar(EyeVertexDirectionality(x, t.psi, vps.wo_world));
   }
   return WeighPair(v, WeightScalar(t.M), d, WeightScalar(t.D), t.T, vpl.kind != VplKind::kSurface,
-                   false, s)
-      .w;
+                   false, s);
 }
 
 float MaxVplDirectionalityOverCone(const Scene& scene, const Vpl& v, const Cone& world,

@@ -19,6 +19,9 @@ struct Vps {
   Color S;       // strength: eye throughput × α_M, divided by the eye paths per pixel
   float alpha_m; // normalisation of M (an albedo)
   VpsWeightState weights;  // what its weights need of the eye path (first VPS: the default)
+  // ω_j in world space, unit, as the technique before takes it (the eye
+  // path's StateAfterBounce); needed by later VPSs only.
+  Vec3 wo_world;
 };
 
 struct PairTerms {
@@ -48,6 +51,9 @@ inline double WeightScalar(const Color& c) { return c.Max(); }
 // (ALGORITHM.md §4, our choice).
 double PairWeight(const Scene& scene, const Vps& vps, const Vpl& vpl, const PairTerms& t,
                   const WeightSettings& s);
+// Both weights the pair's technique computes: w_{j−1} (recomputed) and w_j.
+PairWeights PairTechniqueWeights(const Scene& scene, const Vps& vps, const Vpl& vpl,
+                                 const PairTerms& t, const WeightSettings& s);
 
 // D of a surface vertex (ALGORITHM.md eq. 18): light arriving from `wi`
 // leaves toward `w` (unit, world), with the adjoint shading-normal
@@ -59,6 +65,14 @@ Color SurfaceDirectionality(const Bsdf& bsdf, const Frame& frame, const Vec3& ng
 inline float DirectionalityNorm(const Bsdf& bsdf, const Vec3& wi_local, Vec2 uv) {
   return bsdf.Albedo(wi_local, BsdfContext{uv, Transport::kImportance}).Max();
 }
+
+// D of eye vertex `x` lit from `wi` toward `w` (unit, world) exactly as a
+// VPL stored at x computes it: its normals and `wi` rounded to PackedUnit,
+// α_D from the unrounded ones (as the VPL pass takes it). A VPS recomputing
+// its predecessor's weight and the light path's own technique then agree
+// to float rounding, not to the 1e-4 rad of PackedUnit, which moves a sharp
+// lobe's D by tenths of a percent.
+Color EyeVertexDirectionality(const SurfaceHit& x, const Vec3& wi, const Vec3& w);
 
 // D of a VPL toward unit direction `w` (from the VPL outward).
 Color VplDirectionality(const Scene& scene, const Vpl& vpl, const Vec3& w);

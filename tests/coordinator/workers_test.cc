@@ -64,7 +64,10 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"pt_builtin", "", "--method pt --spp 4 --res 40x24 --set tile_size=8"},
         Case{"vpl_builtin", "", "--method vpl --vpls 5000 --eye-paths 4 --res 40x24 --set tile_size=8"},
         Case{"vpl_scene_file", "scenes/hard-lighting/spot-dark-room.xml",
-             "--method vpl --vpls 5000 --eye-paths 4 --res 32x32 --set tile_size=16"}),
+             "--method vpl --vpls 5000 --eye-paths 4 --res 32x32 --set tile_size=16"},
+        Case{"bdlc_builtin", "", "--method bdlc --vpls 5000 --eye-paths 4 --res 40x24 --set tile_size=8"},
+        Case{"bdlc_kk_scene_file", "scenes/hard-lighting/indirect-light.xml",
+             "--method bdlc-kk --vpls 5000 --eye-paths 4 --res 32x32 --set tile_size=16"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -58,6 +58,31 @@ const Scene& BuiltinScene(int size) {
   return *scene;
 }
 
+std::unique_ptr<Scene> GlossyBox(int res) {
+  return LoadXml(SceneXml(R"(
+    <shape type="cube"><boolean name="flip_normals" value="true"/>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.7, 0.6, 0.5"/></bsdf></shape>
+    <shape type="sphere"><point name="center" x="0.3" y="-0.5" z="-0.2"/><float name="radius" value="0.4"/>
+      <bsdf type="ward"><float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.05"/>
+        <rgb name="diffuse_reflectance" value="0.2"/><rgb name="specular_reflectance" value="0.3"/></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="0.25"/>
+      <rotate x="1" angle="90"/><translate y="0.98"/></transform>
+      <emitter type="area"><rgb name="radiance" value="10"/></emitter></shape>)",
+                          res, res, R"(<lookat origin="0,0.3,0.95" target="0,-1,-0.6" up="0,1,0"/>)", 70));
+}
+
+std::unique_ptr<Scene> DiffuseBox(int res) {
+  return LoadXml(SceneXml(R"(
+    <shape type="cube"><boolean name="flip_normals" value="true"/>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.7, 0.6, 0.5"/></bsdf></shape>
+    <shape type="sphere"><point name="center" x="0.3" y="-0.5" z="-0.2"/><float name="radius" value="0.4"/>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.3, 0.6, 0.3"/></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="0.25"/>
+      <rotate x="1" angle="90"/><translate y="0.98"/></transform>
+      <emitter type="area"><rgb name="radiance" value="10"/></emitter></shape>)",
+                          res, res, R"(<lookat origin="0,0.3,0.95" target="0,-1,-0.6" up="0,1,0"/>)", 70));
+}
+
 std::string SharedScenes() {
   std::filesystem::path p = std::filesystem::path(BDLC_SHARED_DIR) / "scenes";
   return std::filesystem::exists(p) ? p.string() : std::string();

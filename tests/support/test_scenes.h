@@ -25,6 +25,14 @@ Image RenderPt(const Scene& scene, const PathTracerSettings& settings, int threa
 // its camera to size × size pixels (0: as built).
 const Scene& BuiltinScene(int size = 0);
 
+// A closed Cornell-like cube (diffuse walls 0.7, 0.6, 0.5), a sphere, a
+// small diffuse area light under the ceiling, res × res pixels. The sphere
+// is Ward gloss (α 0.05, ρ_d 0.2, ρ_s 0.3) in GlossyBox, diffuse in
+// DiffuseBox. The camera looks down and away from the light: no pixel's
+// energy is the light's own.
+std::unique_ptr<Scene> GlossyBox(int res);
+std::unique_ptr<Scene> DiffuseBox(int res);
+
 // Directory of the public scenes, or "" when ../shared/scenes is missing.
 std::string SharedScenes();
 

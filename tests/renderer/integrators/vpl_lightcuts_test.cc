@@ -12,20 +12,6 @@
 namespace bdlc {
 namespace {
 
-std::unique_ptr<Scene> Box(int res) {
-  return test::LoadXml(test::SceneXml(R"(
-    <shape type="cube"><boolean name="flip_normals" value="true"/>
-      <bsdf type="diffuse"><rgb name="reflectance" value="0.7, 0.6, 0.5"/></bsdf></shape>
-    <shape type="sphere"><point name="center" x="0.3" y="-0.5" z="-0.2"/><float name="radius" value="0.4"/>
-      <bsdf type="ward"><float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.05"/>
-        <rgb name="diffuse_reflectance" value="0.2"/><rgb name="specular_reflectance" value="0.3"/></bsdf></shape>
-    <shape type="rectangle"><transform name="to_world"><scale value="0.25"/>
-      <rotate x="1" angle="90"/><translate y="0.98"/></transform>
-      <emitter type="area"><rgb name="radiance" value="10"/></emitter></shape>)",
-                                      res, res, R"(<lookat origin="0,0.3,0.95" target="0,-1,-0.6" up="0,1,0"/>)",
-                                      70));
-}
-
 VplFrame Frame(const Scene& scene, uint64_t vpls, uint64_t seed) {
   VplFrameSettings fs;
   fs.vpls = vpls;
@@ -44,7 +30,7 @@ Image RenderVpl(const Scene& scene, const VplFrame& f, int eye_paths, int thread
 }
 
 TEST(VplMethod, NeverExceedsThePathTracedEnergyAndLosesLittle) {
-  auto scene = Box(24);
+  auto scene = test::GlossyBox(24);
   VplFrame f = Frame(*scene, 20000, 2);
   Image vpl = RenderVpl(*scene, f, 4, 0);
   Image pt = test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2});
@@ -61,7 +47,7 @@ TEST(VplMethod, NeverExceedsThePathTracedEnergyAndLosesLittle) {
 }
 
 TEST(VplMethod, SameImageForOneAndTwoThreads) {
-  auto scene = Box(16);
+  auto scene = test::GlossyBox(16);
   VplFrame f = Frame(*scene, 5000, 3);
   for (bool md : {true, false}) {
     Image a = RenderVpl(*scene, f, 4, 1, md), b = RenderVpl(*scene, f, 4, 2, md);
@@ -70,7 +56,7 @@ TEST(VplMethod, SameImageForOneAndTwoThreads) {
 }
 
 TEST(VplMethod, HardPairsStayFinite) {
-  auto scene = Box(8);
+  auto scene = test::GlossyBox(8);
   // A VPS on the floor (-y face of the cube at y = -1) looking up.
   Ray down{Vec3(0.1f, 0, 0), Vec3(0, -1, 0)};
   std::optional<SurfaceHit> hit = scene->Intersect(down);

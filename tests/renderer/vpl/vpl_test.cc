@@ -180,23 +180,10 @@ TEST(VplExhaustive, ClosedSphereOracleIsOne) {
   EXPECT_EQ(vpl.pairs_evaluated(), 16u * set.vpls.size());  // every pair, once
 }
 
-std::unique_ptr<Scene> DiffuseBox() {
-  return test::LoadXml(test::SceneXml(R"(
-    <shape type="cube"><boolean name="flip_normals" value="true"/>
-      <bsdf type="diffuse"><rgb name="reflectance" value="0.7, 0.6, 0.5"/></bsdf></shape>
-    <shape type="sphere"><point name="center" x="0.3" y="-0.5" z="-0.2"/><float name="radius" value="0.4"/>
-      <bsdf type="diffuse"><rgb name="reflectance" value="0.3, 0.6, 0.3"/></bsdf></shape>
-    <shape type="rectangle"><transform name="to_world"><scale value="0.25"/>
-      <rotate x="1" angle="90"/><translate y="0.98"/></transform>
-      <emitter type="area"><rgb name="radiance" value="10"/></emitter></shape>)",
-                                      32, 32, R"(<lookat origin="0,0,0.95" target="0,0,-1" up="0,1,0"/>)",
-                                      80));
-}
-
 TEST(VplExhaustive, DirectLightFromEmitterVplsMatchesPathTracing) {
   // Direct light only (max depth 2): VPLs sit on the area light, and the
   // pairs form an unbiased estimate of direct illumination (no clamping).
-  auto scene = DiffuseBox();
+  auto scene = test::DiffuseBox(32);
   VplSet set = TraceVpls(*scene, {.target_vpls = 2000, .seed = 4, .max_depth = 2});
   for (const Vpl& v : set.vpls) ASSERT_EQ(v.kind, VplKind::kCosine);
   VplExhaustive vpl(*scene, set,

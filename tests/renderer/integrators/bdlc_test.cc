@@ -1,0 +1,227 @@
+// Bidirectional lightcuts (bdlc, bdlc-kk) end to end: the weights of real
+// paths through each technique's own code, pruning, the energy vpl's clamp
+// loses, Kollig–Keller's convergence to the path tracer, determinism.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "renderer/core/rng.h"
+#include "renderer/frame/vpl_frame.h"
+#include "renderer/image/metrics.h"
+#include "renderer/integrators/camera_sample.h"
+#include "renderer/integrators/vpl_exhaustive.h"
+#include "renderer/integrators/vpl_lightcuts.h"
+#include "renderer/render/render_image.h"
+#include "renderer/vpl/eye_path.h"
+#include "tests/support/test_scenes.h"
+
+namespace bdlc {
+namespace {
+
+VplFrame Frame(const Scene& scene, uint64_t vpls, uint64_t seed) {
+  VplFrameSettings fs;
+  fs.vpls = vpls;
+  fs.seed = seed;
+  return PrepareVplFrame(scene, fs);
+}
+
+VplRenderSettings Settings(const VplFrame& f, int eye_paths, bool bidirectional, bool kk = false) {
+  return {.eye_paths = eye_paths,
+          .seed = 1,
+          .max_depth = -1,
+          .weights = {.c_clamp = f.c_clamp, .c_d = 1, .kollig_keller = kk},
+          .bidirectional = bidirectional};
+}
+
+Image RenderCuts(const Scene& scene, const VplFrame& f, const VplRenderSettings& r,
+                 float error = 0.02f, int threads = 0, ImageRenderStats* stats = nullptr) {
+  VplLightcutSettings s{.render = r, .error = error, .max_cut = 20000};
+  s.floor = 0.01f * f.adaptation;
+  VplLightcuts lc(scene, f.vpls, f.tree, s);
+  return RenderImage(lc, scene.camera().width(), scene.camera().height(), 8, threads, stats);
+}
+
+// A surface VPL at eye vertex `x`, lit from `toward` (the next vertex of
+// the path, nearer the light): what the VPL pass would store there.
+Vpl SurfaceVplAt(const SurfaceHit& x, const Vec3& toward) {
+  Vpl v;
+  v.kind = VplKind::kSurface;
+  v.p = x.p;
+  v.n = x.frame.n;
+  v.ng = x.ng;
+  v.s = x.frame.s;
+  // As EvaluatePair's ψ: the VPS there rounds the same vector to PackedUnit.
+  Vec3 d = toward - x.p, wi = d / std::sqrt(LengthSquared(d));
+  v.wi = wi;
+  v.uv = x.uv;
+  v.index = x.shape;
+  v.alpha_d = DirectionalityNorm(*x.bsdf, x.frame.ToLocal(wi), x.uv);  // unrounded, as the pass
+  v.I = Color(1.f);
+  return v;
+}
+
+TEST(Bdlc, RealPathsWeighAtMostOneAndEveryTechniqueAgreesOnEachWeight) {
+  // Eye paths of the glossy box, each closed by an emitter VPL: technique j
+  // is the real VPS at x_j with a VPL record at x_{j+1}. The weight w_j it
+  // computes must be what technique j+1 recomputes as its w_{j−1} (§4b),
+  // and what the one-loop reference gives for the whole path; Σ w ≤ 1.
+  // A low C_clamp makes clamping and w^μ bind on many paths. The techniques
+  // agree to rounding, not to a tolerance: both sides take ψ and ω from the
+  // points and round a VPL's directions alike (EyeVertexDirectionality).
+  // Measured: 16,250 paths, worst Σ w = 1, worst mismatch 0.
+  auto scene = test::GlossyBox(32);
+  VplFrame f = Frame(*scene, 4000, 7);
+  std::vector<const Vpl*> emitters;
+  for (const Vpl& v : f.vpls.vpls)
+    if (v.kind == VplKind::kCosine) emitters.push_back(&v);
+  ASSERT_GT(emitters.size(), 100u);
+  WeightSettings ws{.c_clamp = 0.05, .c_d = 1};
+  EyePathSettings eye{.max_depth = -1, .bidirectional = true, .weights = ws, .prune = false};
+  int paths = 0, long_paths = 0, mu_bound = 0, later_weight = 0;
+  double worst_sum = 0, worst_mismatch = 0;
+  for (uint64_t e = 0; e < 20000; ++e) {
+    Sampler sampler(3, kCameraDomain, e, 0);
+    Ray ray = CameraRay(*scene, int(e % 32), int(e / 32 % 32), sampler);
+    std::vector<Vps> chain;
+    RenderCounters counters;
+    TraceEyePath(*scene, ray, Color(1.f), eye, sampler, &counters, [&](const Vps& v) {
+      chain.push_back(v);
+      return Color();
+    });
+    if (chain.empty()) continue;
+    const Vpl& light = *emitters[Mix64(e) % emitters.size()];
+    size_t n = chain.size();
+    std::vector<PairTerms> terms(n);
+    std::vector<PairWeights> w(n);
+    bool valid = true;
+    for (size_t j = 0; j < n && valid; ++j) {
+      Vpl vpl = j + 1 < n ? SurfaceVplAt(chain[j + 1].hit, j + 2 < n ? chain[j + 2].hit.p : light.p)
+                          : light;
+      terms[j] = EvaluatePair(*scene, chain[j], vpl);
+      valid = terms[j].valid;
+      if (valid) w[j] = PairTechniqueWeights(*scene, chain[j], vpl, terms[j], ws);
+    }
+    if (!valid) continue;
+    ++paths;
+    long_paths += n >= 2;
+    // The reference over v_1 … v_n and the light.
+    std::vector<double> m, d, t;
+    std::vector<bool> delta(n + 1, false);
+    d.push_back(0);  // D_1 enters no weight: Γ_1 = ∞, and there is no w_0
+    for (size_t j = 0; j < n; ++j) {
+      m.push_back(WeightScalar(terms[j].M));
+      d.push_back(WeightScalar(terms[j].D));
+      t.push_back(terms[j].T);
+    }
+    m.push_back(0);
+    std::vector<double> ref = PathWeights(m, d, delta, t, true, ws);
+    double sum = 0;
+    for (size_t j = 0; j < n; ++j) {
+      sum += w[j].w;
+      double tol = 1e-9 * std::max(ref[j], 1e-3);
+      worst_mismatch = std::max(worst_mismatch, std::abs(w[j].w - ref[j]) / std::max(ref[j], 1e-3));
+      EXPECT_NEAR(w[j].w, ref[j], tol) << "path " << e << ", technique " << j + 1 << " of " << n;
+      if (j > 0) {
+        EXPECT_NEAR(w[j].w_prev, w[j - 1].w, 1e-9 * std::max(w[j - 1].w, 1e-3))
+            << "path " << e << ": technique " << j + 1 << " recomputes w_" << j << " otherwise";
+        later_weight += w[j].w > 1e-3;
+      }
+    }
+    if (n >= 2 && sum < 0.999) ++mu_bound;
+    worst_sum = std::max(worst_sum, sum);
+    EXPECT_LE(sum, 1 + 1e-12) << "path " << e;
+  }
+  RecordProperty("paths", paths);
+  RecordProperty("worst_sum", fmt::format("{:.17g}", worst_sum));
+  RecordProperty("worst_relative_mismatch", fmt::format("{:.3g}", worst_mismatch));
+  RecordProperty("long_paths", long_paths);
+  RecordProperty("below_one", mu_bound);
+  EXPECT_GT(paths, 5000);
+  EXPECT_GT(long_paths, 1000) << "eye paths must go on past their first VPS";
+  EXPECT_GT(later_weight, 500) << "later techniques must take weight";
+  EXPECT_GT(mu_bound, 50) << "w^μ or the clamp must leave paths below one";
+}
+
+TEST(Bdlc, PruningRemovesOnlyPairsOfWeightZero) {
+  // Summed over every pair, the image without pruning is the same to the
+  // bit: every pair pruning dropped has weight exactly 0.
+  auto scene = test::GlossyBox(10);
+  VplFrame f = Frame(*scene, 1000, 4);
+  for (bool kk : {false, true}) {
+    VplRenderSettings r = Settings(f, 4, true, kk);
+    r.weights.c_clamp = 0.05;
+    ImageRenderStats on_stats, off_stats;
+    Image on = RenderImage(VplExhaustive(*scene, f.vpls, r), 10, 10, 4, 0, &on_stats);
+    r.prune = false;
+    Image off = RenderImage(VplExhaustive(*scene, f.vpls, r), 10, 10, 4, 0, &off_stats);
+    for (size_t i = 0; i < on.pixels.size(); ++i) ASSERT_EQ(on.pixels[i], off.pixels[i]) << kk << " " << i;
+    EXPECT_GT(on_stats.counters.pruned_subpaths, 100u) << kk;
+    EXPECT_EQ(off_stats.counters.pruned_subpaths, 0u) << kk;
+    EXPECT_GT(off_stats.counters.sensor_points, on_stats.counters.sensor_points * 11 / 10) << kk;
+  }
+}
+
+TEST(Bdlc, RecoversMostOfTheEnergyVplClampsAwayOnGloss) {
+  // The glossy box of the vpl test: vpl's clamp and C_D lose about a tenth
+  // (0.89); bdlc gives the clamped remainder to longer eye paths.
+  auto scene = test::GlossyBox(24);
+  VplFrame f = Frame(*scene, 20000, 2);
+  Image pt = test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2});
+  ImageMetrics vpl = CompareImages(RenderCuts(*scene, f, Settings(f, 4, false)), pt);
+  Image bdlc_image = RenderCuts(*scene, f, Settings(f, 4, true));
+  ASSERT_EQ(CountNonFinite(bdlc_image), 0u);
+  ImageMetrics bdlc = CompareImages(bdlc_image, pt);
+  RecordProperty("vpl_energy", std::to_string(vpl.energy_ratio));
+  RecordProperty("bdlc_energy", std::to_string(bdlc.energy_ratio));
+  RecordProperty("vpl_rel_mse", std::to_string(vpl.rel_mse));
+  RecordProperty("bdlc_rel_mse", std::to_string(bdlc.rel_mse));
+  EXPECT_LT(bdlc.energy_ratio, 1.02);
+  EXPECT_GT(bdlc.energy_ratio, vpl.energy_ratio + 0.03);
+  EXPECT_LT(bdlc.rel_mse, vpl.rel_mse);
+}
+
+TEST(BdlcKk, ConvergesToThePathTracerWithErrorFallingAsOneOverN) {
+  // Lambertian walls, a Lambertian area light out of view, no delta
+  // material: every path has a technique whose last segment is unclamped,
+  // so Kollig–Keller weighting is unbiased in the limit (ALGORITHM.md §4),
+  // with the automatic clamp on. Over three frame seeds: the mean energy is
+  // within 1 %, and four times the VPLs and eye paths cut the relMSE by
+  // about four (measured: energy 0.999, relMSE 4.8e-3 → 8.1e-4, ratio 6.0:
+  // the coarse frames add lightcut error on top).
+  auto scene = test::DiffuseBox(16);
+  Image pt = test::RenderPt(*scene, {.spp = 16384, .max_depth = -1, .rr_depth = 5, .seed = 9});
+  auto run = [&](uint64_t vpls, int eye_paths, uint64_t seed) {
+    VplFrame f = Frame(*scene, vpls, seed);
+    VplRenderSettings r = Settings(f, eye_paths, true, true);
+    r.seed = seed;
+    return CompareImages(RenderCuts(*scene, f, r, 0.005f), pt);
+  };
+  double energy = 0, coarse = 0, fine = 0;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    ImageMetrics c = run(16000, 4, seed), f = run(64000, 16, seed);
+    energy += f.energy_ratio / 3;
+    coarse += c.rel_mse / 3;
+    fine += f.rel_mse / 3;
+  }
+  RecordProperty("energy", std::to_string(energy));
+  RecordProperty("coarse_rel_mse", std::to_string(coarse));
+  RecordProperty("fine_rel_mse", std::to_string(fine));
+  EXPECT_NEAR(energy, 1.0, 0.01);
+  EXPECT_GT(coarse / fine, 2.5);
+  EXPECT_LT(coarse / fine, 9.0);
+}
+
+TEST(Bdlc, SameImageForOneAndTwoThreads) {
+  auto scene = test::GlossyBox(16);
+  VplFrame f = Frame(*scene, 5000, 3);
+  for (bool kk : {false, true}) {
+    Image a = RenderCuts(*scene, f, Settings(f, 4, true, kk), 0.02f, 1);
+    Image b = RenderCuts(*scene, f, Settings(f, 4, true, kk), 0.02f, 2);
+    for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]) << kk;
+  }
+}
+
+}  // namespace
+}  // namespace bdlc

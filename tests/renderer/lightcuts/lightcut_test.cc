@@ -12,6 +12,8 @@
 #include "renderer/textures/texture.h"
 #include "renderer/render/render_image.h"
 #include "renderer/frame/vpl_frame.h"
+#include "renderer/integrators/camera_sample.h"
+#include "renderer/vpl/eye_path.h"
 #include "renderer/vpl/vpl_pass.h"
 #include "tests/support/test_scenes.h"
 
@@ -58,6 +60,24 @@ std::vector<Vps> RandomVps(const Scene& scene, int n, bool glossy_only = false,
     }
     if (material) hit->bsdf = material;
     out.push_back(Vps{*hit, wo, Color(1.f) * alpha, alpha});
+  }
+  return out;
+}
+
+// The VPSs of bidirectional eye paths through random pixels, each with its
+// weight state (later VPSs fold P_{j−1} min(M, Γ) into their bounds).
+std::vector<Vps> EyePathVps(const Scene& scene, int paths, const WeightSettings& ws, uint64_t seed) {
+  std::vector<Vps> out;
+  EyePathSettings eye{.max_depth = -1, .bidirectional = true, .weights = ws};
+  for (int e = 0; e < paths; ++e) {
+    Sampler sampler(seed, kCameraDomain, uint64_t(e), 0);
+    int w = scene.camera().width(), h = scene.camera().height();
+    Ray ray = CameraRay(scene, int(Mix64(seed + e) % w), int(Mix64(seed ^ e) % h), sampler);
+    RenderCounters c;
+    TraceEyePath(scene, ray, Color(1.f / 16), eye, sampler, &c, [&](const Vps& v) {
+      out.push_back(v);
+      return Color();
+    });
   }
   return out;
 }
@@ -193,6 +213,54 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
   EXPECT_GE(lobed[int(LobeShape::kRational)], 3);
 }
 
+TEST(ClusterBounds, WeightFoldedBoundsCoverEveryBidirectionalPair) {
+  // bdlc's gather clusters bound w M by P_{j−1} min(M̂, Γ_j) for VPSs past
+  // the first (ALGORITHM.md §5): still above every weighted pair, and
+  // tighter than M̂ alone where Γ_j is finite.
+  Fixture f = Builtin(64, 1500, 1);
+  WeightSettings ws{.c_clamp = 0.005, .c_d = 1};
+  MultidimSettings s{.weights = ws};
+  const auto& nodes = f.tree.nodes();
+  std::vector<std::vector<uint32_t>> members = Members(f.tree);
+  int checked = 0, violations = 0, later = 0, folded = 0, tighter = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    std::vector<Vps> vps = EyePathVps(*f.scene, 80 + 40 * trial, ws, uint64_t(trial));
+    for (const Vps& v : vps) {
+      later += !v.weights.first;
+      folded += !std::isinf(v.weights.gamma);
+    }
+    GatherTree gather(vps, uint64_t(trial));
+    // The same VPSs as first ones: the bounds without the weights folded in.
+    std::vector<Vps> unweighted = vps;
+    for (Vps& v : unweighted) v.weights = {};
+    GatherTree plain(unweighted, uint64_t(trial));
+    for (uint32_t g = 0; g < gather.nodes().size(); ++g) {
+      const GatherNode& G = gather.nodes()[g];
+      for (size_t l = 0; l < nodes.size(); l += 97) {
+        if (G.leaf && nodes[l].leaf) continue;
+        float bound = PairErrorBound(vps, gather, g, f.tree, uint32_t(l), s);
+        tighter += bound < 0.5f * PairErrorBound(unweighted, plain, g, f.tree, uint32_t(l), s);
+        Color total;
+        for (uint32_t k = G.first; k < G.first + G.count; ++k)
+          total += WeightedSum(*f.scene, f.vpls, vps[gather.order()[k]], members[l], ws);
+        ++checked;
+        if (total.Max() > bound * 1.001 + 1e-9 && ++violations < 5)
+          ADD_FAILURE() << "gather " << g << " (" << G.count << " VPSs), light " << l << ": sum "
+                        << total.Max() << " > bound " << bound;
+      }
+    }
+  }
+  EXPECT_EQ(violations, 0);
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(later, 20) << "eye paths must go on past their first VPS";
+  EXPECT_GT(folded, 10) << "some VPSs must have a finite Γ";
+  EXPECT_GT(tighter, 20) << "folding must halve some bounds";
+  RecordProperty("later_vps", later);
+  RecordProperty("finite_gamma_vps", folded);
+  RecordProperty("bounds_halved", tighter);
+  RecordProperty("pairs_checked", checked);
+}
+
 // One multidimensional cut per pixel against the exhaustive sum, at 24²,
 // 3000 VPLs, 4 eye paths: the fraction of pixels within 2 %, the median and
 // 99th-percentile relative errors (recorded as test properties).
@@ -200,9 +268,10 @@ struct CutAccuracy {
   double within = 0, median = 0, p99 = 0, energy = 0;
   uint64_t pairs = 0, cuts = 0;
 };
-CutAccuracy MultidimensionalAgainstExhaustive(float error) {
+CutAccuracy MultidimensionalAgainstExhaustive(float error, bool bidirectional = false) {
   Fixture f = Builtin(24, 3000, 1);
-  VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .weights = {.c_clamp = 50.f, .c_d = 1}};
+  VplRenderSettings r{.eye_paths = 4, .seed = 3, .max_depth = -1, .weights = {.c_clamp = 50.f, .c_d = 1},
+                      .bidirectional = bidirectional};
   VplExhaustive exact(*f.scene, f.vpls, r);
   VplLightcutSettings ls{.render = r, .error = error, .max_cut = 20000};
   ls.multidimensional = true;
@@ -241,6 +310,17 @@ TEST(Lightcuts, MultidimensionalCutsMatchExhaustiveSumAsMeasured) {
   EXPECT_NEAR(c.energy, 1.0, 0.02);
   EXPECT_LE(c.cuts, 24u * 24u) << "at most one cut per pixel";
   EXPECT_GT(c.cuts, 24u * 20u);
+}
+
+TEST(Lightcuts, MultidimensionalCutsWithBidirectionalWeightsMatchExhaustiveSumAsMeasured) {
+  // bdlc: the pixel's VPSs along its eye paths in one gather tree, the
+  // weights folded into the bounds (ALGORITHM.md §5). Measured: 69 % of
+  // pixels within 2 %, median 1.3 %, 99 % within 7.6 % (vpl: 70 %, 1.3 %,
+  // 7.4 %), with 321,698 pairs.
+  CutAccuracy c = MultidimensionalAgainstExhaustive(0.02f, true);
+  EXPECT_GE(c.within, 0.6);
+  EXPECT_LE(c.p99, 0.12);
+  EXPECT_NEAR(c.energy, 1.0, 0.02);
 }
 
 TEST(Lightcuts, MultidimensionalCutsAtAQuarterOfTheErrorMatchForNearlyAllPixels) {

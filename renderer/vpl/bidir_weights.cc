@@ -65,16 +65,46 @@ VpsWeightState VpsWeightState::Next(double m, double d, double t, bool delta, do
 
 bool VpsWeightState::Prunable(double d_max, const WeightSettings& s) const {
   if (first) return false;
-  // bdlc-kk has no μ: as Γ = ∞ with the whole budget.
-  double gamma = s.kollig_keller ? kInfinity : gamma_prev, k = s.kollig_keller ? 1 : p_prev;
-  double spent = sum_before_prev;
-  if (k <= spent) return true;  // 1. the μ budget is spent
-  if (prev_delta) return false;  // w_{j−1} = 0 takes nothing
+  double k = p_prev, spent = sum_before_prev;
+  if (k <= spent) return true;   // the μ budget is spent
+  if (prev_delta) return false;  // w_{j−1} = 0 takes nothing of it
+  // Every later weight w_p (p ≥ j) is ≤ μ_p − Σ_{i<p} w_i ≤ P_j − Σ_{i≤j−1} w_i,
+  // and P_j ≤ min(Γ_j / D_j, 1) P_{j−1} (F_j's D factor; for bdlc-kk Γ = ∞,
+  // and w^E gives the same with P = 1). So the subpath stops iff
+  //   g(D) = min(Γ_j / D, 1) K − Σ' − w_{j−1}(D) ≤ 0   for every D in (0, d_max],
+  // w_{j−1}(D) computed by the very function the pairs use. Each term of g
+  // is α / D + β on the intervals between the crossings of its min and max
+  // pieces, so g is monotone there: its supremum is at a crossing or at
+  // d_max (g(0+) = 0). This holds ALGORITHM.md §4's four cases and more:
+  // a glossy vertex after an unclamped diffuse one (Γ_j finite) is pruned.
   double a = m_prev * t_prev > 0 ? s.c_clamp / (m_prev * t_prev) : kInfinity;
-  if (std::isinf(gamma))  // 2. the earlier segment surely takes everything left
-    return std::min(a, s.c_d) / d_max >= 1 - spent;
-  if (d_max <= gamma) return k - spent <= std::min(a / d_max, 1.0);  // 3.
-  return gamma * (k - spent) <= a;                                   // 4.
+  double g_prev = gamma_prev * k;
+  // The pieces α / D + β of each group; crossings of a group are candidates.
+  const double first_group[][2] = {{gamma * k, 0}, {0, k}};
+  const double prev_group[][2] = {{0, 1 - spent}, {a, 0},      {0, 1}, {s.c_d, 0},
+                                  {g_prev, -spent}, {0, k - spent}, {0, 0}};
+  double candidates[32];
+  int n = 0;
+  auto cross = [&](const double (*group)[2], int size) {
+    for (int x = 0; x < size; ++x)
+      for (int y = x + 1; y < size; ++y) {
+        double da = group[x][0] - group[y][0], db = group[y][1] - group[x][1];
+        if (std::isnan(da) || db == 0) continue;
+        double d = da / db;
+        if (d > 0 && d < d_max && std::isfinite(d)) candidates[n++] = d;
+      }
+  };
+  cross(first_group, 2);
+  cross(prev_group, 7);
+  auto g = [&](double d) { return VplFactor(gamma, d) * k - spent - PrevWeight(d, s); };
+  if (std::isinf(d_max)) {
+    if (std::isinf(gamma)) return false;  // g(∞) = K − Σ' > 0
+  } else if (g(d_max) > 0) {
+    return false;
+  }
+  for (int c = 0; c < n; ++c)
+    if (g(candidates[c]) > 0) return false;
+  return true;
 }
 
 double VpsWeightState::PrevWeight(double d, const WeightSettings& s) const {

@@ -60,8 +60,9 @@ struct VpsWeightState {
   // Whether every weight from this VPS on (its own and those of every VPS
   // further along the eye path) is provably 0, whatever the direction to
   // its VPLs: then neither the VPS nor the rest of the subpath is made.
-  // `d_max` bounds D_j over all directions (exact for a Lambertian v_j).
-  // ALGORITHM.md §4 "Pruning": w_{j−1} ≥ w^μ_{j−1} for every D_j ≤ d_max.
+  // `d_max` bounds D_j over all directions (exact for a Lambertian v_j;
+  // infinity when unknown). ALGORITHM.md §4 "Pruning", made exact over D_j
+  // and extended by the bound P_j ≤ min(Γ_j/D_j, 1) P_{j−1} (see the code).
   bool Prunable(double d_max, const WeightSettings& s) const;
 
   // w_{j−1} once D_j is known (0 for the first VPS or after a delta vertex).

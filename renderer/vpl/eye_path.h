@@ -19,6 +19,7 @@
 #include <cmath>
 #include <optional>
 
+#include "renderer/core/packed_unit.h"
 #include "renderer/core/rng.h"
 #include "renderer/core/render_counters.h"
 #include "renderer/materials/bsdf.h"
@@ -37,13 +38,19 @@ struct EyePathSettings {
 };
 
 // The largest D_j of a vertex seen from `wo_world` over every direction light
-// can come from (VpsWeightState::Prunable's d_max): exact for a Lambertian
-// surface without shading normals, |ω·n_g| / π; infinity otherwise (a
-// shading normal makes D unbounded at grazing light, and glossy lobes have
-// no cheap exact bound), which prunes only once the budget is spent.
+// can come from (VpsWeightState::Prunable's d_max), for a Lambertian
+// surface: D = |ψ·n_s| |ω·n_g| / (π |ψ·n_g|) with the normals rounded as
+// EyeVertexDirectionality rounds them, and |ψ·n_s| ≤ |ψ·n_g| + sin δ (δ
+// the angle between them) where |ψ·n_g| ≥ kMinLightCosine less the
+// rounding of ψ and n_g (< 1e-4 rad each): exact without shading normals.
+// Infinity for glossy lobes (no cheap exact bound), which prune only once
+// the budget is spent.
 inline double MaxDirectionalityOverLight(const SurfaceHit& hit, const Vec3& wo_world) {
-  if (hit.bsdf->lobes() != kDiffuseReflection || !(hit.frame.n == hit.ng)) return kInfinity;
-  return std::abs(Dot(wo_world, hit.ng)) * (1 / 3.14159265358979323846) * 1.0001;
+  if (hit.bsdf->lobes() != kDiffuseReflection) return kInfinity;
+  Vec3 n = PackedUnit(hit.frame.n), ng = PackedUnit(hit.ng);
+  double cos_d = std::min(1.0, std::abs(double(Dot(n, ng))));
+  double ratio = 1 + std::sqrt(1 - cos_d * cos_d) / (double(kMinLightCosine) - 3e-4);
+  return std::abs(double(Dot(wo_world, ng))) * ratio * (1.0001 / 3.14159265358979323846);
 }
 
 // M_j, D_j of eye vertex `x` (seen from local `wo`, α_M `alpha`) along
@@ -127,7 +134,9 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
     Color beta_next = beta * bs->weight;
     if (beta_next.IsBlack() || !beta_next.IsFinite()) break;
     if (s.bidirectional) {
-      if (!bs->delta && !(alpha > 0)) break;
+      // Pairs leave out light this near the horizon (kMinLightCosine): so
+      // does the eye path, whose later weights pruning bounded without it.
+      if (!bs->delta && (!(alpha > 0) || std::abs(Dot(wi_world, hit->ng)) < kMinLightCosine)) break;
       // Russian roulette with the budget along the sampled direction (the
       // state itself waits for the next vertex: StateAfterBounce).
       double ratio = 1;

@@ -106,7 +106,8 @@ PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl) {
   t.psi = psi;
   // The factors first: the shadow segment only for pairs that carry light.
   Vec3 psi_local = x.frame.ToLocal(psi);
-  if (Dot(psi, x.ng) * psi_local.z <= 0) return t;
+  float cos_g = Dot(psi, x.ng);
+  if (cos_g * psi_local.z <= 0 || std::abs(cos_g) < kMinLightCosine) return t;
   t.M = x.bsdf->Eval(vps.wo, psi_local, BsdfContext{x.uv, Transport::kRadiance}) / vps.alpha_m;
   if (t.M.IsBlack()) return t;
   t.D = VplDirectionality(scene, vpl, -psi);

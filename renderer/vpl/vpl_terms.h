@@ -33,6 +33,13 @@ struct PairTerms {
   bool valid = false;  // false: the pair contributes nothing (back-facing, ...)
 };
 
+// Light arriving within this cosine of a VPS's geometric horizon is left
+// out: it carries ~1e-6 of the cosine-weighted light, and without it the D
+// of a Lambertian eye vertex is bounded even with a shading normal
+// (|ψ·n_s| / |ψ·n_g| ≤ 1 + sin δ / this), which pruning needs
+// (MaxDirectionalityOverLight).
+inline constexpr float kMinLightCosine = 1e-3f;
+
 // Factors of the pair without visibility. Never NaN: coincident points
 // give valid = false, and d² is floored relative to the scene's size only
 // through clamping, by the caller.

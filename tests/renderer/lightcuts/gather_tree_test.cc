@@ -5,6 +5,7 @@
 
 #include "renderer/lightcuts/gather_tree.h"
 #include "renderer/materials/diffuse.h"
+#include "renderer/materials/ward.h"
 #include "renderer/textures/texture.h"
 #include "tests/support/chi_square.h"
 
@@ -85,6 +86,31 @@ TEST(GatherTree, RepresentativesAreDrawnInProportionToStrength) {
     }
     EXPECT_GT(test::ChiSquarePValue(node_chi2, int(n.count) - 1), 1e-4) << "node " << g;
   }
+}
+
+TEST(GatherTree, FoldsTheWeightBoundOfALaterVpsIntoItsMaterialBound) {
+  // Sharp Ward gloss seen along its normal: M peaks near 10^2. As the first
+  // VPS of its eye path the bound is M's; as a later one with Γ_j = 1 and
+  // P_{j−1} = 1/4 (an eye subpath already spread, §4) it is
+  // P_{j−1} min(M, Γ_j) ≤ 1/4, everywhere and over the whole sphere.
+  Ward ward(MakeConstant(Color(0.03f)), MakeConstant(Color(0.22f)), 0.015f, 0.015f);
+  std::vector<Vps> vps = LineOfVps(&ward, 4);
+  for (Vps& v : vps) v.alpha_m = ward.Albedo(v.wo, {}).Max();
+  GatherTree first(vps, 1);
+  Cone peak{Vec3(0, 0, 1), std::cos(0.01f), std::sin(0.01f)};
+  float m_first = MaxLobeMaterialOverCone(first.nodes()[first.root()], peak);
+  EXPECT_GT(m_first, 50);
+  for (Vps& v : vps) {
+    v.weights.first = false;
+    v.weights.gamma = 1;
+    v.weights.p_prev = 0.25;
+  }
+  GatherTree later(vps, 1);
+  const GatherNode& root = later.nodes()[later.root()];
+  EXPECT_FLOAT_EQ(root.m_cap, 0.25f);
+  EXPECT_LE(MaxLobeMaterialOverCone(root, peak), 0.25f);
+  EXPECT_LE(MaxLobeMaterialOverCone(root, Cone::Sphere()), 0.25f);
+  EXPECT_FLOAT_EQ(MaxMaterialOverCone(vps[0], Cone::Sphere()), 0.25f);
 }
 
 TEST(GatherTree, ChildHoldingFindsTheChildWithTheVps) {

@@ -215,14 +215,14 @@ TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {
 
 TEST(ClusterBounds, WeightFoldedBoundsCoverEveryBidirectionalPair) {
   // bdlc's gather clusters bound w M by P_{j−1} min(M̂, Γ_j) for VPSs past
-  // the first (ALGORITHM.md §5): still above every weighted pair, and
-  // tighter than M̂ alone where Γ_j is finite.
+  // the first (ALGORITHM.md §5): still above every weighted pair.
+  // (gather_tree_test shows the fold tightening a glossy VPS's bound.)
   Fixture f = Builtin(64, 1500, 1);
   WeightSettings ws{.c_clamp = 0.005, .c_d = 1};
   MultidimSettings s{.weights = ws};
   const auto& nodes = f.tree.nodes();
   std::vector<std::vector<uint32_t>> members = Members(f.tree);
-  int checked = 0, violations = 0, later = 0, folded = 0, tighter = 0;
+  int checked = 0, violations = 0, later = 0, folded = 0;
   for (int trial = 0; trial < 6; ++trial) {
     std::vector<Vps> vps = EyePathVps(*f.scene, 80 + 40 * trial, ws, uint64_t(trial));
     for (const Vps& v : vps) {
@@ -230,16 +230,11 @@ TEST(ClusterBounds, WeightFoldedBoundsCoverEveryBidirectionalPair) {
       folded += !std::isinf(v.weights.gamma);
     }
     GatherTree gather(vps, uint64_t(trial));
-    // The same VPSs as first ones: the bounds without the weights folded in.
-    std::vector<Vps> unweighted = vps;
-    for (Vps& v : unweighted) v.weights = {};
-    GatherTree plain(unweighted, uint64_t(trial));
     for (uint32_t g = 0; g < gather.nodes().size(); ++g) {
       const GatherNode& G = gather.nodes()[g];
       for (size_t l = 0; l < nodes.size(); l += 97) {
         if (G.leaf && nodes[l].leaf) continue;
         float bound = PairErrorBound(vps, gather, g, f.tree, uint32_t(l), s);
-        tighter += bound < 0.5f * PairErrorBound(unweighted, plain, g, f.tree, uint32_t(l), s);
         Color total;
         for (uint32_t k = G.first; k < G.first + G.count; ++k)
           total += WeightedSum(*f.scene, f.vpls, vps[gather.order()[k]], members[l], ws);
@@ -254,10 +249,8 @@ TEST(ClusterBounds, WeightFoldedBoundsCoverEveryBidirectionalPair) {
   EXPECT_GT(checked, 1000);
   EXPECT_GT(later, 20) << "eye paths must go on past their first VPS";
   EXPECT_GT(folded, 10) << "some VPSs must have a finite Γ";
-  EXPECT_GT(tighter, 20) << "folding must halve some bounds";
   RecordProperty("later_vps", later);
   RecordProperty("finite_gamma_vps", folded);
-  RecordProperty("bounds_halved", tighter);
   RecordProperty("pairs_checked", checked);
 }
 

@@ -213,13 +213,15 @@ TEST(BidirWeights, PruningNeverDropsAPairOfNonZeroWeight) {
       w.push_back(p.delta[i] ? 0 : pw.w);
       vps = vps.Next(p.m[i], p.d[i], p.t[i], p.delta[i], w_prev, s);
     }
-    double d_max = std::pow(10, u(rng) * 4 - 2);
+    // A third of them without a bound on D_j (glossy v_j).
+    double d_max = u(rng) < 0.33 ? kInfinity : std::pow(10, u(rng) * 4 - 2);
     ++tried;
     if (!vps.Prunable(d_max, s)) continue;
     ++pruned;
     for (int trial = 0; trial < 20; ++trial) {
       // v_j's own direction: D_j ≤ d_max; then a VPL, or a longer continuation.
-      double dj = d_max * u(rng), mj = std::pow(10, u(rng) * 4 - 2);
+      double dj = std::isinf(d_max) ? std::pow(10, u(rng) * 8 - 4) : d_max * u(rng);
+      double mj = std::pow(10, u(rng) * 4 - 2);
       double d_next = std::pow(10, u(rng) * 4 - 2), t = std::pow(10, u(rng) * 8 - 4);
       PairWeights pw = WeighPair(vps, mj, dj, d_next, t, u(rng) < 0.5, false, s);
       ASSERT_LE(pw.w, 1e-12) << "path " << k << ": a pruned VPS had weight " << pw.w;
@@ -239,8 +241,13 @@ TEST(BidirWeights, ADiffuseUnclampedFirstHitEndsTheEyePathAtOneVps) {
   double m1 = 0.3, d1 = 0.3, t1 = 2;
   VpsWeightState v2 = v1.Next(m1, d1, t1, false, 0, s);
   EXPECT_TRUE(v2.Prunable(1 / 3.14159265358979, s)) << "Lambertian v_2: D_2 ≤ 1/π";
+  // A glossy v_2 (D_2 unbounded) after it: Γ_2 = C_μ bounds what the rest
+  // can take by min(1/D_2, 1), which the unclamped w_1 = min(1, C_D/D_2)
+  // takes first, whatever D_2.
+  EXPECT_TRUE(v2.Prunable(kInfinity, s));
   s.c_clamp = 1e-3;  // clamped: w_1 < 1, the VPS at v_2 may take some
   EXPECT_FALSE(v2.Prunable(1 / 3.14159265358979, s));
+  EXPECT_FALSE(v2.Prunable(kInfinity, s));
 }
 
 }  // namespace

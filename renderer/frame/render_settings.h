@@ -1,7 +1,7 @@
 // Render settings: one struct, defaults in one place.
 //
 //   key         type     default            meaning
-//   method      string   pt                 rendering method: pt (path tracing), vpl (standard
+//   method      string   bdlc               rendering method: pt (path tracing), vpl (standard
 //                                           VPL: eye paths end at their first non-delta
 //                                           vertex), bdlc (bidirectional lightcuts: VPSs
 //                                           along eye paths, ALGORITHM.md §4), bdlc-kk
@@ -51,7 +51,7 @@
 namespace bdlc {
 
 struct RenderSettings {
-  std::string method = "pt";
+  std::string method = "bdlc";
   std::optional<int> spp;
   std::optional<int> max_depth;
   std::optional<int> rr_depth;

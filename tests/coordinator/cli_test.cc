@@ -23,7 +23,7 @@ fs::path TempDir() { return test::TempDir("cli_test"); }
 TEST(Cli, RendersTheBuiltinSceneWithMetadataPngAndStats) {
   fs::path d = TempDir();
   std::string exr = (d / "out.exr").string(), stats = (d / "stats.json").string();
-  CommandResult r = Bdlc("render --res 32x32 --spp 4 --seed 5 -o " + exr + " --png --stats " + stats);
+  CommandResult r = Bdlc("render --method pt --res 32x32 --spp 4 --seed 5 -o " + exr + " --png --stats " + stats);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ImageMetadata md;
   Image img = ReadExr(exr, &md);
@@ -46,12 +46,28 @@ TEST(Cli, RendersTheBuiltinSceneWithMetadataPngAndStats) {
   fs::remove_all(d);
 }
 
+TEST(Cli, RendersWithBidirectionalLightcutsByDefault) {
+  fs::path d = TempDir();
+  std::string exr = (d / "out.exr").string(), stats = (d / "stats.json").string();
+  CommandResult r = Bdlc("render --res 16x16 --vpls 2000 --eye-paths 2 -o " + exr + " --stats " + stats);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ImageMetadata md;
+  Image img = ReadExr(exr, &md);
+  EXPECT_EQ(md["method"], "bdlc");
+  EXPECT_NE(md["settings"].find("\"c_mu\":1"), std::string::npos) << md["settings"];
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(stats));
+  EXPECT_EQ(j["method"], "bdlc");
+  EXPECT_GT(j["vps_per_pixel"].get<double>(), 0);
+  EXPECT_TRUE(j.contains("pruned_subpaths_per_pixel"));
+  fs::remove_all(d);
+}
+
 TEST(Cli, APreviewHoldsTheTilesFinishedWhenItWasTaken) {
   // Four tiles, rendered well within the 3 s between previews: the one
   // preview is taken when the first tile is done, the rest of it black.
   fs::path d = TempDir();
   std::string exr = (d / "out.exr").string(), preview = (d / "preview.exr").string();
-  CommandResult r = Bdlc("render --res 32x32 --spp 4 --set tile_size=16 --threads 1 -o " + exr +
+  CommandResult r = Bdlc("render --method pt --res 32x32 --spp 4 --set tile_size=16 --threads 1 -o " + exr +
                          " --preview " + preview);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   Image p = ReadExr(preview), full = ReadExr(exr);
@@ -117,8 +133,8 @@ TEST(Cli, VplMethodWithThePaperConfigRendersAndReportsItsCuts) {
 TEST(Cli, SameSeedSameImage) {
   fs::path d = TempDir();
   std::string a = (d / "a.exr").string(), b = (d / "b.exr").string();
-  ASSERT_EQ(Bdlc("render --res 24x24 --spp 2 --threads 1 -o " + a).exit_code, 0);
-  ASSERT_EQ(Bdlc("render --res 24x24 --spp 2 --threads 2 --set tile_size=5 -o " + b).exit_code, 0);
+  ASSERT_EQ(Bdlc("render --method pt --res 24x24 --spp 2 --threads 1 -o " + a).exit_code, 0);
+  ASSERT_EQ(Bdlc("render --method pt --res 24x24 --spp 2 --threads 2 --set tile_size=5 -o " + b).exit_code, 0);
   Image ia = ReadExr(a), ib = ReadExr(b);
   for (size_t i = 0; i < ia.pixels.size(); ++i) ASSERT_EQ(ia.pixels[i], ib.pixels[i]);
   fs::remove_all(d);
@@ -198,8 +214,8 @@ TEST(Cli, EveryUsageErrorExitsTwo) {
 TEST(Cli, CompareReportsMetricsAndRefusesSizeMismatch) {
   fs::path d = TempDir();
   std::string a = (d / "a.exr").string(), b = (d / "b.exr").string();
-  ASSERT_EQ(Bdlc("render --res 16x16 --spp 2 -o " + a).exit_code, 0);
-  ASSERT_EQ(Bdlc("render --res 16x8 --spp 2 -o " + b).exit_code, 0);
+  ASSERT_EQ(Bdlc("render --method pt --res 16x16 --spp 2 -o " + a).exit_code, 0);
+  ASSERT_EQ(Bdlc("render --method pt --res 16x8 --spp 2 -o " + b).exit_code, 0);
   CommandResult self = Bdlc("compare --json " + a + " " + a);
   ASSERT_EQ(self.exit_code, 0) << self.output;
   nlohmann::json j = nlohmann::json::parse(self.output);

@@ -223,5 +223,98 @@ TEST(Bdlc, SameImageForOneAndTwoThreads) {
   }
 }
 
+// Numerical hard cases, each a small box scene: bdlc and bdlc-kk render
+// them finite and, in energy, near the path tracer — never above it beyond
+// the noise (the weights only remove), and below it by what the method
+// leaves out by design: the clamped remainder of a light seen in sharp gloss
+// (no technique after an emitter vertex), and for bdlc the D S D paths
+// through a mirror (ALGORITHM.md §4, golden H; bdlc-kk keeps them). The
+// floors sit 0.05 below the energies measured (bdlc, bdlc-kk): Phong 10^4
+// 0.94, 0.96; Ward α 0.005 0.91, 0.94; GGX α 0.001 0.83, 0.88; mirrors
+// 0.71, 0.80; grazing 1.005 both; light through glass 0.92, 1.01; scale
+// 10^-3 1.00 both; 10^5 0.98, 0.99.
+struct HardCase {
+  const char* name;
+  std::string body;         // the shapes besides the box and its light
+  std::string camera;       // lookat
+  float scale = 1;          // of the whole scene
+  double floor_bdlc = 0.9, floor_kk = 0.9;
+};
+
+std::unique_ptr<Scene> HardScene(const HardCase& c, int res) {
+  std::string s = std::to_string(c.scale);
+  std::string body = R"(
+    <shape type="cube"><boolean name="flip_normals" value="true"/>
+      <transform name="to_world"><scale value=")" + s + R"("/></transform>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.7, 0.6, 0.5"/></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="0.25"/>
+      <rotate x="1" angle="90"/><translate y="0.98"/><scale value=")" + s + R"("/></transform>
+      <emitter type="area"><rgb name="radiance" value="10"/></emitter></shape>)" + c.body;
+  return test::LoadXml(test::SceneXml(body, res, res, c.camera, 70));
+}
+
+class BdlcHardCase : public ::testing::TestWithParam<HardCase> {};
+
+TEST_P(BdlcHardCase, RendersFiniteAndNearThePathTracer) {
+  const HardCase& c = GetParam();
+  auto scene = HardScene(c, 12);
+  Image pt = test::RenderPt(*scene, {.spp = 2048, .max_depth = -1, .rr_depth = 5, .seed = 4});
+  VplFrame f = Frame(*scene, 20000, 6);
+  for (bool kk : {false, true}) {
+    Image img = RenderCuts(*scene, f, Settings(f, 8, true, kk));
+    ASSERT_EQ(CountNonFinite(img), 0u) << kk;
+    ImageMetrics m = CompareImages(img, pt);
+    RecordProperty(kk ? "kk_energy" : "bdlc_energy", std::to_string(m.energy_ratio));
+    EXPECT_LT(m.energy_ratio, 1.05) << (kk ? "bdlc-kk" : "bdlc");
+    EXPECT_GT(m.energy_ratio, kk ? c.floor_kk : c.floor_bdlc) << (kk ? "bdlc-kk" : "bdlc");
+  }
+}
+
+const std::string kDown = R"(<lookat origin="0,0.3,0.95" target="0,-1,-0.6" up="0,1,0"/>)";
+std::string Sphere(const std::string& bsdf, float scale = 1) {
+  std::string s = std::to_string(scale);
+  return R"(<shape type="sphere"><point name="center" x=")" + std::to_string(0.3f * scale) +
+         R"(" y=")" + std::to_string(-0.5f * scale) + R"(" z=")" + std::to_string(-0.2f * scale) +
+         R"("/><float name="radius" value=")" + std::to_string(0.4f * scale) + R"("/>)" + bsdf +
+         "</shape>";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BdlcHardCase,
+    ::testing::Values(
+        HardCase{"phong_exponent_1e4",
+                 Sphere(R"(<bsdf type="phong"><float name="exponent" value="10000"/>
+                   <rgb name="diffuse_reflectance" value="0.05"/><rgb name="specular_reflectance" value="0.5"/></bsdf>)"),
+                 kDown, 1, 0.89, 0.91},
+        HardCase{"ward_alpha_0_005",
+                 Sphere(R"(<bsdf type="ward"><float name="alpha_u" value="0.005"/><float name="alpha_v" value="0.005"/>
+                   <rgb name="diffuse_reflectance" value="0.05"/><rgb name="specular_reflectance" value="0.5"/></bsdf>)"),
+                 kDown, 1, 0.86, 0.89},
+        HardCase{"ggx_alpha_0_001",
+                 Sphere(R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/>
+                   <float name="alpha" value="0.001"/></bsdf>)"),
+                 kDown, 1, 0.78, 0.83},
+        HardCase{"mirror_chain",
+                 R"(<shape type="rectangle"><transform name="to_world"><scale value="0.5"/><rotate y="1" angle="60"/>
+                      <translate x="-0.5" y="-0.4"/></transform><bsdf type="conductor"/></shape>
+                    <shape type="rectangle"><transform name="to_world"><scale value="0.5"/><rotate y="1" angle="-60"/>
+                      <translate x="0.5" y="-0.4"/></transform><bsdf type="conductor"/></shape>)",
+                 kDown, 1, 0.66, 0.75},
+        HardCase{"grazing_eye_rays", Sphere(R"(<bsdf type="diffuse"/>)"),
+                 R"(<lookat origin="0,-0.98,0.95" target="0,-0.99,-1" up="0,1,0"/>)", 1, 0.95, 0.95},
+        HardCase{"emitter_seen_only_through_glass",
+                 R"(<shape type="rectangle"><transform name="to_world"><scale value="0.6"/>
+                      <translate z="-0.3"/></transform><bsdf type="dielectric"/></shape>
+                    <shape type="rectangle"><transform name="to_world"><scale value="0.1"/>
+                      <translate z="-0.9"/></transform><emitter type="area"><rgb name="radiance" value="20"/></emitter></shape>)",
+                 R"(<lookat origin="0,0,0.95" target="0,0,-1" up="0,1,0"/>)", 1, 0.87, 0.95},
+        HardCase{"scale_1e_minus3",
+                 Sphere(R"(<bsdf type="ward"><float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.05"/></bsdf>)", 1e-3f),
+                 R"(<lookat origin="0,0.0003,0.00095" target="0,-0.001,-0.0006" up="0,1,0"/>)", 1e-3f, 0.95, 0.95},
+        HardCase{"scale_1e5",
+                 Sphere(R"(<bsdf type="ward"><float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.05"/></bsdf>)", 1e5f),
+                 R"(<lookat origin="0,30000,95000" target="0,-100000,-60000" up="0,1,0"/>)", 1e5f, 0.93, 0.94}),
+    [](const auto& info) { return std::string(info.param.name); });
+
 }  // namespace
 }  // namespace bdlc

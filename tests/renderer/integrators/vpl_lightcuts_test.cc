@@ -69,7 +69,12 @@ TEST(VplMethod, HardPairsStayFinite) {
     for (Vec3 wo_world : {Vec3(0, 1, 0), Normalize(Vec3(1, 1e-6f, 0)), Normalize(Vec3(0.3f, 1, 0))}) {
       Vec3 wo = h.frame.ToLocal(wo_world);
       if (wo.z <= 0) continue;
+      for (bool later : {false, true}) {
       Vps vps{h, wo, Color(0.25f), 0.5f};
+      vps.wo_world = wo_world;
+      if (later)  // a bdlc VPS after a near-singular segment and a spread subpath
+        vps.weights = {.first = false, .gamma_prev = kInfinity, .gamma = 1, .p_prev = 0.5,
+                       .sum_before_prev = 0.2, .m_prev = 1e3, .t_prev = 1e30, .theta = 1};
       // VPLs: at the VPS itself, 1e-20 away, at grazing, at the mirror
       // direction of the sharp lobe, and two coincident ones.
       std::vector<Vpl> vpls;
@@ -103,6 +108,7 @@ TEST(VplMethod, HardPairsStayFinite) {
         }
         Color L = SolveLightcut(*scene, set, tree, vps, {.weights = {.c_clamp = clamp}}, &st);
         EXPECT_TRUE(L.IsFinite()) << fmt::format("{}", L);
+      }
       }
     }
   }

@@ -107,9 +107,18 @@ bool VpsWeightState::Prunable(double d_max, const WeightSettings& s) const {
   return true;
 }
 
-double VpsWeightState::PrevWeight(double d, const WeightSettings& s) const {
+double VpsWeightState::PrevWeight(double d, const WeightSettings& s, bool on_emitter) const {
   if (first || prev_delta) return 0;
-  return SegmentWeight(sum_before_prev, VplFactor(gamma_prev, d) * p_prev, m_prev, t_prev, d, false, s);
+  return SegmentWeight(sum_before_prev, VplFactor(gamma_prev, d) * p_prev, m_prev, t_prev, d,
+                       on_emitter, s);
+}
+
+double VpsWeightState::EmissionWeight(double d, const WeightSettings& s) const {
+  if (first) return 1;
+  double sum = sum_before_prev + PrevWeight(d, s, true);
+  double w = 1 - sum;
+  if (!s.kollig_keller) w = std::min(w, VplFactor(gamma, d) * p_prev - sum);
+  return std::max(0.0, w);
 }
 
 PairWeights WeighPair(const VpsWeightState& v, double m, double d, double d_next, double t,

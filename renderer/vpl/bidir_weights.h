@@ -65,8 +65,17 @@ struct VpsWeightState {
   // and extended by the bound P_j ≤ min(Γ_j/D_j, 1) P_{j−1} (see the code).
   bool Prunable(double d_max, const WeightSettings& s) const;
 
-  // w_{j−1} once D_j is known (0 for the first VPS or after a delta vertex).
-  double PrevWeight(double d, const WeightSettings& s) const;
+  // w_{j−1} once D_j is known (0 for the first VPS or after a delta vertex);
+  // `on_emitter`: v_j is on an emitter (no w^D, as for its VPL).
+  double PrevWeight(double d, const WeightSettings& s, bool on_emitter = false) const;
+  // The weight of the emission technique at v_j (ours: the paper has none,
+  // w_0 = 0): an eye path that reaches an emitter after a non-delta vertex
+  // takes what every earlier technique left of the path, within the μ
+  // budget an eye subpath ending here would have, min(Γ_j / D_j, 1) P_{j−1}
+  // (bdlc-kk: within 1). `d` = the emitter's D_j toward v_{j−1}. So the
+  // clamped remainder of a light seen in sharp gloss is rendered instead
+  // of lost, and after a diffuse vertex it is 0 unless clamping left some.
+  double EmissionWeight(double d, const WeightSettings& s) const;
   // An upper bound of Σ_{i≥j−1} w_i, what the techniques from the previous
   // one on can still take: P_{j−1} − Σ_{i≤j−2} w_i (1 for the first VPS).
   double Budget() const { return p_prev - sum_before_prev; }

@@ -11,9 +11,11 @@
 // being what the later techniques can still take (VpsWeightState::Budget):
 // it rescales S only and never changes a weight.
 //
-// Emission found by the eye path counts iff every earlier eye vertex is
-// delta (ALGORITHM.md §4): no technique covers it otherwise (w_0 = 0), and
-// after a non-delta vertex the VPLs on the emitters do.
+// Emission found by the eye path counts in full iff every earlier eye
+// vertex is delta (ALGORITHM.md §4); after a non-delta vertex the VPLs on
+// the emitters take it, and bidirectional eye paths add what those left
+// (VpsWeightState::EmissionWeight, our extension: a light seen in sharp
+// gloss keeps its clamped highlight).
 #pragma once
 
 #include <cmath>
@@ -107,7 +109,21 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
       float d2 = LengthSquared(dir);
       if (d2 > 0) wo_world = -(dir / std::sqrt(d2));
     }
-    if (all_delta && hit->light) L += beta * hit->light->Emitted(*hit, wo_world);
+    if (hit->light) {
+      if (all_delta) {
+        L += beta * hit->light->Emitted(*hit, wo_world);
+      } else if (s.bidirectional) {
+        // The emitter's D toward the last vertex as its VPL computes it
+        // (an area light's: cos / π, the normal rounded to PackedUnit).
+        Vpl emitter;
+        emitter.kind = VplKind::kCosine;
+        emitter.n = hit->ng;
+        emitter.alpha_d = kPi;
+        double d = WeightScalar(VplDirectionality(scene, emitter, wo_world));
+        double w = state.EmissionWeight(d, s.weights);
+        if (w > 0) L += beta * hit->light->Emitted(*hit, wo_world) * float(w);
+      }
+    }
     if (s.max_depth >= 0 && depth >= s.max_depth) break;
     Vec3 wo = hit->frame.ToLocal(wo_world);
     if (Dot(wo_world, hit->ng) * wo.z <= 0) break;

@@ -226,19 +226,21 @@ TEST(Bdlc, SameImageForOneAndTwoThreads) {
 // Numerical hard cases, each a small box scene: bdlc and bdlc-kk render
 // them finite and, in energy, near the path tracer — never above it beyond
 // the noise (the weights only remove), and below it by what the method
-// leaves out by design: the clamped remainder of a light seen in sharp gloss
-// (no technique after an emitter vertex), and for bdlc the D S D paths
-// through a mirror (ALGORITHM.md §4, golden H; bdlc-kk keeps them). The
-// floors sit 0.05 below the energies measured (bdlc, bdlc-kk): Phong 10^4
-// 0.94, 0.96; Ward α 0.005 0.91, 0.94; GGX α 0.001 0.83, 0.88; mirrors
-// 0.71, 0.80; grazing 1.005 both; light through glass 0.92, 1.01; scale
-// 10^-3 1.00 both; 10^5 0.98, 0.99.
+// leaves out by design: for bdlc the D S D and D S L paths through a
+// mirror (ALGORITHM.md §4, golden H; bdlc-kk keeps them, the caustic by
+// BSDF sampling alone: noise at 8 eye paths, 1.017 at 128), and what
+// clamping takes where no later technique exists. The floors sit 0.05
+// below the energies measured (bdlc, bdlc-kk): Phong 10^4 0.99, 1.01; Ward
+// α 0.005 0.96, 1.04; GGX α 0.001 0.91, 1.00; mirrors 0.71, 1.16; grazing
+// 1.005 both; light through glass 0.92, 1.01; scale 10^-3 1.00 both; 10^5
+// 0.98, 0.99.
 struct HardCase {
   const char* name;
   std::string body;         // the shapes besides the box and its light
   std::string camera;       // lookat
   float scale = 1;          // of the whole scene
   double floor_bdlc = 0.9, floor_kk = 0.9;
+  double ceiling_kk = 1.06;
 };
 
 std::unique_ptr<Scene> HardScene(const HardCase& c, int res) {
@@ -265,7 +267,7 @@ TEST_P(BdlcHardCase, RendersFiniteAndNearThePathTracer) {
     ASSERT_EQ(CountNonFinite(img), 0u) << kk;
     ImageMetrics m = CompareImages(img, pt);
     RecordProperty(kk ? "kk_energy" : "bdlc_energy", std::to_string(m.energy_ratio));
-    EXPECT_LT(m.energy_ratio, 1.05) << (kk ? "bdlc-kk" : "bdlc");
+    EXPECT_LT(m.energy_ratio, kk ? c.ceiling_kk : 1.06) << (kk ? "bdlc-kk" : "bdlc");
     EXPECT_GT(m.energy_ratio, kk ? c.floor_kk : c.floor_bdlc) << (kk ? "bdlc-kk" : "bdlc");
   }
 }
@@ -285,21 +287,21 @@ INSTANTIATE_TEST_SUITE_P(
         HardCase{"phong_exponent_1e4",
                  Sphere(R"(<bsdf type="phong"><float name="exponent" value="10000"/>
                    <rgb name="diffuse_reflectance" value="0.05"/><rgb name="specular_reflectance" value="0.5"/></bsdf>)"),
-                 kDown, 1, 0.89, 0.91},
+                 kDown, 1, 0.94, 0.96},
         HardCase{"ward_alpha_0_005",
                  Sphere(R"(<bsdf type="ward"><float name="alpha_u" value="0.005"/><float name="alpha_v" value="0.005"/>
                    <rgb name="diffuse_reflectance" value="0.05"/><rgb name="specular_reflectance" value="0.5"/></bsdf>)"),
-                 kDown, 1, 0.86, 0.89},
+                 kDown, 1, 0.91, 0.98},
         HardCase{"ggx_alpha_0_001",
                  Sphere(R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/>
                    <float name="alpha" value="0.001"/></bsdf>)"),
-                 kDown, 1, 0.78, 0.83},
+                 kDown, 1, 0.86, 0.95},
         HardCase{"mirror_chain",
                  R"(<shape type="rectangle"><transform name="to_world"><scale value="0.5"/><rotate y="1" angle="60"/>
                       <translate x="-0.5" y="-0.4"/></transform><bsdf type="conductor"/></shape>
                     <shape type="rectangle"><transform name="to_world"><scale value="0.5"/><rotate y="1" angle="-60"/>
                       <translate x="0.5" y="-0.4"/></transform><bsdf type="conductor"/></shape>)",
-                 kDown, 1, 0.66, 0.75},
+                 kDown, 1, 0.66, 0.95, 1.3},
         HardCase{"grazing_eye_rays", Sphere(R"(<bsdf type="diffuse"/>)"),
                  R"(<lookat origin="0,-0.98,0.95" target="0,-0.99,-1" up="0,1,0"/>)", 1, 0.95, 0.95},
         HardCase{"emitter_seen_only_through_glass",

@@ -152,6 +152,47 @@ TEST(BidirWeights, PropertiesHoldOnAMillionRandomPaths) {
   EXPECT_GT(mu_ends, 1000) << "w^μ ends many subpaths";
 }
 
+TEST(BidirWeights, TheEmissionTechniqueTakesAtMostWhatTheOthersLeft) {
+  // An eye path that reaches the emitter at v_n: the techniques' weights
+  // plus the emission weight, from the state the eye path holds there,
+  // stay ≤ 1 — and make 1 when the last segment is clamped after sharp
+  // gloss (Γ = ∞), so the clamped remainder of a highlight is rendered.
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0, 1);
+  int took = 0;
+  for (int k = 0; k < 300000; ++k) {
+    RandomPath p = Draw(rng);
+    WeightSettings s;
+    s.c_clamp = std::pow(10, u(rng) * 8 - 4);
+    s.kollig_keller = u(rng) < 0.2;
+    size_t n = p.m.size();
+    VpsWeightState vps;
+    double sum = 0, w_last = 0;
+    for (size_t j = 0; j + 1 < n; ++j) {
+      PairWeights pw = WeighPair(vps, p.m[j], p.d[j], p.d[j + 1], p.t[j], j + 2 == n, p.delta[j + 1], s);
+      double w = p.delta[j] ? 0 : pw.w;
+      sum += w;
+      vps = vps.Next(p.m[j], p.d[j], p.t[j], p.delta[j], j > 0 ? w_last : 0, s);
+      w_last = w;
+    }
+    double we = vps.EmissionWeight(p.d[n - 1], s);
+    ASSERT_GE(we, 0);
+    ASSERT_LE(sum + we, 1 + 1e-12) << "path " << k;
+    took += we > 1e-3;
+  }
+  EXPECT_GT(took, 10000);
+  // Sharp gloss (M_1 = 300) clamped toward the light: Γ_2 = ∞, the rest is emission's.
+  WeightSettings s{.c_clamp = 0.1};
+  VpsWeightState v1, v2 = v1.Next(300, 300, 1, false, 0, s);
+  double w1 = WeighPair(v1, 300, 300, 0.3, 1, true, false, s).w;
+  EXPECT_NEAR(w1, 0.1 / 90, 1e-12);
+  EXPECT_NEAR(v2.EmissionWeight(0.3, s), 1 - w1, 1e-12);
+  // A Lambertian v_1, unclamped: the emitter VPL takes it all.
+  WeightSettings open;
+  VpsWeightState d2 = v1.Next(0.3, 0.3, 1, false, 0, open);
+  EXPECT_EQ(d2.EmissionWeight(0.3, open), 0);
+}
+
 TEST(BidirWeights, KolligKellerIsBdlcWithMuOne) {
   // ∏(1 − w_i) ≥ 1 − Σ w_i = w^E: the KK constraint never binds, so bdlc-kk's
   // weights are bdlc's with μ ≡ 1.

@@ -20,13 +20,6 @@
 namespace bdlc {
 namespace {
 
-VplFrame Frame(const Scene& scene, uint64_t vpls, uint64_t seed) {
-  VplFrameSettings fs;
-  fs.vpls = vpls;
-  fs.seed = seed;
-  return PrepareVplFrame(scene, fs);
-}
-
 VplRenderSettings Settings(const VplFrame& f, int eye_paths, bool bidirectional, bool kk = false) {
   return {.eye_paths = eye_paths,
           .seed = 1,
@@ -72,7 +65,7 @@ TEST(Bdlc, RealPathsWeighAtMostOneAndEveryTechniqueAgreesOnEachWeight) {
   // points and round a VPL's directions alike (EyeVertexDirectionality).
   // Measured: 16,250 paths, worst Σ w = 1, worst mismatch 0.
   auto scene = test::GlossyBox(32);
-  VplFrame f = Frame(*scene, 4000, 7);
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 4000, .seed = 7});
   std::vector<const Vpl*> emitters;
   for (const Vpl& v : f.vpls.vpls)
     if (v.kind == VplKind::kCosine) emitters.push_back(&v);
@@ -148,7 +141,7 @@ TEST(Bdlc, PruningRemovesOnlyPairsOfWeightZero) {
   // Summed over every pair, the image without pruning is the same to the
   // bit: every pair pruning dropped has weight exactly 0.
   auto scene = test::GlossyBox(10);
-  VplFrame f = Frame(*scene, 1000, 4);
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 1000, .seed = 4});
   for (bool kk : {false, true}) {
     VplRenderSettings r = Settings(f, 4, true, kk);
     r.weights.c_clamp = 0.05;
@@ -167,7 +160,7 @@ TEST(Bdlc, RecoversMostOfTheEnergyVplClampsAwayOnGloss) {
   // The glossy box of the vpl test: vpl's clamp and C_D lose about a tenth
   // (0.89); bdlc gives the clamped remainder to longer eye paths.
   auto scene = test::GlossyBox(24);
-  VplFrame f = Frame(*scene, 20000, 2);
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 2});
   Image pt = test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2});
   ImageMetrics vpl = CompareImages(RenderCuts(*scene, f, Settings(f, 4, false)), pt);
   Image bdlc_image = RenderCuts(*scene, f, Settings(f, 4, true));
@@ -193,7 +186,7 @@ TEST(BdlcKk, ConvergesToThePathTracerWithErrorFallingAsOneOverN) {
   auto scene = test::DiffuseBox(16);
   Image pt = test::RenderPt(*scene, {.spp = 16384, .max_depth = -1, .rr_depth = 5, .seed = 9});
   auto run = [&](uint64_t vpls, int eye_paths, uint64_t seed) {
-    VplFrame f = Frame(*scene, vpls, seed);
+    VplFrame f = PrepareVplFrame(*scene, {.vpls = vpls, .seed = seed});
     VplRenderSettings r = Settings(f, eye_paths, true, true);
     r.seed = seed;
     return CompareImages(RenderCuts(*scene, f, r, 0.005f), pt);
@@ -215,7 +208,7 @@ TEST(BdlcKk, ConvergesToThePathTracerWithErrorFallingAsOneOverN) {
 
 TEST(Bdlc, SameImageForOneAndTwoThreads) {
   auto scene = test::GlossyBox(16);
-  VplFrame f = Frame(*scene, 5000, 3);
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 5000, .seed = 3});
   for (bool kk : {false, true}) {
     Image a = RenderCuts(*scene, f, Settings(f, 4, true, kk), 0.02f, 1);
     Image b = RenderCuts(*scene, f, Settings(f, 4, true, kk), 0.02f, 2);
@@ -261,7 +254,7 @@ TEST_P(BdlcHardCase, RendersFiniteAndNearThePathTracer) {
   const HardCase& c = GetParam();
   auto scene = HardScene(c, 12);
   Image pt = test::RenderPt(*scene, {.spp = 2048, .max_depth = -1, .rr_depth = 5, .seed = 4});
-  VplFrame f = Frame(*scene, 20000, 6);
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 6});
   for (bool kk : {false, true}) {
     Image img = RenderCuts(*scene, f, Settings(f, 8, true, kk));
     ASSERT_EQ(CountNonFinite(img), 0u) << kk;

@@ -12,13 +12,6 @@
 namespace bdlc {
 namespace {
 
-VplFrame Frame(const Scene& scene, uint64_t vpls, uint64_t seed) {
-  VplFrameSettings fs;
-  fs.vpls = vpls;
-  fs.seed = seed;
-  return PrepareVplFrame(scene, fs);
-}
-
 Image RenderVpl(const Scene& scene, const VplFrame& f, int eye_paths, int threads,
                 bool multidimensional = true) {
   VplLightcutSettings s;
@@ -31,7 +24,7 @@ Image RenderVpl(const Scene& scene, const VplFrame& f, int eye_paths, int thread
 
 TEST(VplMethod, NeverExceedsThePathTracedEnergyAndLosesLittle) {
   auto scene = test::GlossyBox(24);
-  VplFrame f = Frame(*scene, 20000, 2);
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 2});
   Image vpl = RenderVpl(*scene, f, 4, 0);
   Image pt = test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2});
   ASSERT_EQ(CountNonFinite(vpl), 0u);
@@ -48,7 +41,7 @@ TEST(VplMethod, NeverExceedsThePathTracedEnergyAndLosesLittle) {
 
 TEST(VplMethod, SameImageForOneAndTwoThreads) {
   auto scene = test::GlossyBox(16);
-  VplFrame f = Frame(*scene, 5000, 3);
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 5000, .seed = 3});
   for (bool md : {true, false}) {
     Image a = RenderVpl(*scene, f, 4, 1, md), b = RenderVpl(*scene, f, 4, 2, md);
     for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]) << md;

@@ -34,7 +34,7 @@ EmissionSample InfiniteEmission(const Vec3& toward_light, Color radiance, float 
   e.d = -toward_light;
   e.weight = radiance * (kPi * radius * radius / pdf_dir);
   e.vpl_intensity = e.weight;
-  e.vpl_alpha_d = kPi * radius * radius;
+  e.vpl_alpha_d = kPi * radius * radius;  // as InfiniteVplAlpha()
   e.pattern = EmitterPattern::kInfinite;
   e.valid = true;
   return e;

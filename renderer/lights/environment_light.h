@@ -24,6 +24,7 @@ class ConstantLight final : public Light {
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Background(const Vec3& d) const override { return L_; }
   float PdfBackground(const Vec3& d) const override;
+  float InfiniteVplAlpha() const override { return kPi * radius_ * radius_; }
   Color Power() const override { return L_ * (4 * kPi * kPi * radius_ * radius_); }
   EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
 
@@ -43,6 +44,7 @@ class EnvironmentMapLight final : public Light {
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Background(const Vec3& d) const override;
   float PdfBackground(const Vec3& d) const override;
+  float InfiniteVplAlpha() const override { return kPi * radius_ * radius_; }
   Color Power() const override;
   EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
 

@@ -83,6 +83,9 @@ class Light {
   // seen when looking toward d; and the density of SampleLi choosing d.
   virtual Color Background(const Vec3& d) const { return {}; }
   virtual float PdfBackground(const Vec3& d) const { return 0; }
+  // Infinite lights: α of their VPLs' directionality D = 1 / α, the area of
+  // the disk their paths enter through (EmissionSample::vpl_alpha_d).
+  virtual float InfiniteVplAlpha() const { return 0; }
 
   // Total emitted power (for choosing lights in proportion to it).
   virtual Color Power() const = 0;

@@ -59,18 +59,26 @@ inline double MaxDirectionalityOverLight(const SurfaceHit& hit, const Vec3& wo_w
 // ψ_j = the direction to `to`, computed as a pair (VPS at x, VPL at `to`)
 // computes them — ψ from the two points, as EvaluatePair does — so that the
 // next VPS's state holds the very w_{j−1}, M_j and T_j of that technique.
+inline VpsWeightState StateAlong(const VpsWeightState& state, const SurfaceHit& x, const Vec3& wo,
+                                 const Vec3& wo_world, float alpha, bool delta, const Vec3& psi,
+                                 double t, const WeightSettings& s) {
+  if (delta) return state.Next(kInfinity, kInfinity, t, true, 0, s);
+  double m = WeightScalar(x.bsdf->Eval(wo, x.frame.ToLocal(psi), BsdfContext{x.uv}) / alpha);
+  double d = WeightScalar(EyeVertexDirectionality(x, psi, wo_world));
+  return state.Next(m, d, t, false, state.PrevWeight(d, s), s);
+}
 inline VpsWeightState StateAfterBounce(const VpsWeightState& state, const SurfaceHit& x,
                                        const Vec3& wo, const Vec3& wo_world, float alpha,
                                        bool delta, const Vec3& to, const WeightSettings& s) {
   Vec3 dir = to - x.p;
   float d2 = LengthSquared(dir);
   double t = d2 > 0 ? double(1 / d2) : kInfinity;  // in float, as PairTerms::T
-  if (delta || !(d2 > 0)) return state.Next(kInfinity, kInfinity, t, true, 0, s);
-  Vec3 psi = dir / std::sqrt(d2);
-  double m = WeightScalar(x.bsdf->Eval(wo, x.frame.ToLocal(psi), BsdfContext{x.uv}) / alpha);
-  double d = WeightScalar(EyeVertexDirectionality(x, psi, wo_world));
-  return state.Next(m, d, t, false, state.PrevWeight(d, s), s);
+  if (!(d2 > 0)) return state.Next(kInfinity, kInfinity, t, true, 0, s);
+  return StateAlong(state, x, wo, wo_world, alpha, delta, dir / std::sqrt(d2), t, s);
 }
+
+// Eye vertices before which delta bounces are not rouletted.
+inline constexpr int kDeltaRouletteDepth = 8;
 
 // `shade(const Vps&)` returns the VPS's lit radiance (S included).
 template <typename Shade>
@@ -88,8 +96,19 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
     ++counters->rays;
     std::optional<SurfaceHit> hit = scene.Intersect(ray);
     if (!hit) {
-      if (all_delta)
+      if (all_delta) {
         for (const Light* l : scene.infinite_lights()) L += beta * l->Background(ray.d);
+      } else if (from && !scene.infinite_lights().empty()) {
+        // The emission technique toward a light at infinity: the segment
+        // as a pair with its VPL computes it (ψ its rounded direction, T = 1).
+        VpsWeightState at = StateAlong(state, *from, from_wo, from_wo_world, from_alpha, from_delta,
+                                       PackedUnit(ray.d), 1, s.weights);
+        for (const Light* l : scene.infinite_lights()) {
+          double d = WeightScalar(Color(1 / l->InfiniteVplAlpha()));
+          double w = at.EmissionWeight(d, s.weights);
+          if (w > 0) L += beta * l->Background(ray.d) * float(w);
+        }
+      }
       break;
     }
     if (from) {
@@ -162,7 +181,13 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
         ratio = after.Budget() / state.Budget();
         if (!(ratio > 0)) ratio = s.prune ? 0 : 1;  // unpruned: on, for weights of 0
       }
-      float q = float(std::min(1.0, beta_next.Max() * ratio / beta.Max()));
+      // Delta bounces change no weight and refraction rescales radiance by
+      // 1/η² and back: no roulette on the first few, which would only add
+      // noise (a glass sphere's paths lose 56 % going in), but on any
+      // after, so that a loop of total internal reflection ends.
+      float q = bs->delta && depth < kDeltaRouletteDepth
+                    ? 1.f
+                    : float(std::min(1.0, beta_next.Max() * ratio / beta.Max()));
       if (q < 1) {
         if (!(q > 0) || sampler.Next1D() >= q) break;
         beta_next *= 1 / q;

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <vector>
 
 #include "renderer/core/rng.h"
@@ -216,17 +218,55 @@ TEST(Bdlc, SameImageForOneAndTwoThreads) {
   }
 }
 
+TEST(Bdlc, FurnacesAndTheClosedSphereRenderOne) {
+  // Under a uniform sky of radiance 1: a unit-albedo open box seen from its
+  // open side, and a glass sphere; inside a closed diffuse sphere of albedo
+  // 1/2, a point light at the centre (radiance 1 everywhere, path_tracer_
+  // test). Without clamping every method gives 1; with the automatic clamp,
+  // bdlc-kk still does (what a clamp removes a longer eye path takes).
+  std::vector<std::unique_ptr<Scene>> scenes;
+  for (const char* shape :
+       {R"(<shape type="obj"><string name="filename" value=")" BDLC_SOURCE_DIR
+        R"(/tests/renderer/integrators/open-box.obj"/><boolean name="face_normals" value="true"/>
+          <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></bsdf></shape>)",
+        R"(<shape type="sphere"><bsdf type="dielectric"/></shape>)"})
+    scenes.push_back(test::LoadXml(test::SceneXml(
+        std::string(R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>)") + shape, 8,
+        8, R"(<lookat origin="0.3,0.4,4" target="0,0,0" up="0,1,0"/>)", 30)));
+  std::ifstream sphere(BDLC_SOURCE_DIR "/scenes/closed-sphere.xml");
+  std::string xml((std::istreambuf_iterator<char>(sphere)), std::istreambuf_iterator<char>());
+  xml.replace(xml.find("value=\"128\""), 11, "value=\"16\"");  // width
+  xml.replace(xml.find("value=\"128\""), 11, "value=\"16\"");  // height
+  scenes.push_back(test::LoadXml(xml));
+  for (size_t k = 0; k < scenes.size(); ++k) {
+    const Scene& scene = *scenes[k];
+    VplFrame f = PrepareVplFrame(scene, {.vpls = 20000, .seed = 6});
+    for (bool kk : {false, true}) {
+      for (bool clamp : {false, true}) {
+        if (clamp && !kk) continue;
+        VplRenderSettings r = Settings(f, 4, true, kk);
+        if (!clamp) r.weights.c_clamp = kInfinity;
+        Image img = RenderCuts(scene, f, r, 0.005f);
+        ASSERT_EQ(CountNonFinite(img), 0u);
+        double mean = test::PixelStats(img, 1).mean;
+        EXPECT_NEAR(mean, 1.0, 0.03) << "scene " << k << (kk ? " bdlc-kk" : " bdlc")
+                                     << (clamp ? " clamped" : "");
+      }
+    }
+  }
+}
+
 // Numerical hard cases, each a small box scene: bdlc and bdlc-kk render
 // them finite and, in energy, near the path tracer — never above it beyond
 // the noise (the weights only remove), and below it by what the method
 // leaves out by design: for bdlc the D S D and D S L paths through a
-// mirror (ALGORITHM.md §4, golden H; bdlc-kk keeps them, the caustic by
-// BSDF sampling alone: noise at 8 eye paths, 1.017 at 128), and what
-// clamping takes where no later technique exists. The floors sit 0.05
-// below the energies measured (bdlc, bdlc-kk): Phong 10^4 0.99, 1.01; Ward
-// α 0.005 0.96, 1.04; GGX α 0.001 0.91, 1.00; mirrors 0.71, 1.16; grazing
-// 1.005 both; light through glass 0.92, 1.01; scale 10^-3 1.00 both; 10^5
-// 0.98, 0.99.
+// mirror or glass (ALGORITHM.md §4, golden H; bdlc-kk keeps them, the
+// caustics by BSDF sampling alone, hence 128 eye paths there), and what
+// clamping takes where no later technique exists. The floors sit about
+// 0.05 below the energies measured (bdlc, bdlc-kk): Phong 10^4 0.99, 1.01;
+// Ward α 0.005 0.96, 1.04; GGX α 0.001 0.91, 1.00; mirrors 0.71, 1.02;
+// grazing 1.005 both; light through glass 0.83, 1.02; scale 10^-3 1.00
+// both; 10^5 0.98, 0.99.
 struct HardCase {
   const char* name;
   std::string body;         // the shapes besides the box and its light
@@ -234,6 +274,7 @@ struct HardCase {
   float scale = 1;          // of the whole scene
   double floor_bdlc = 0.9, floor_kk = 0.9;
   double ceiling_kk = 1.06;
+  int eye_paths = 8;  // more where caustics are rendered by BSDF sampling alone
 };
 
 std::unique_ptr<Scene> HardScene(const HardCase& c, int res) {
@@ -256,7 +297,7 @@ TEST_P(BdlcHardCase, RendersFiniteAndNearThePathTracer) {
   Image pt = test::RenderPt(*scene, {.spp = 2048, .max_depth = -1, .rr_depth = 5, .seed = 4});
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 6});
   for (bool kk : {false, true}) {
-    Image img = RenderCuts(*scene, f, Settings(f, 8, true, kk));
+    Image img = RenderCuts(*scene, f, Settings(f, c.eye_paths, true, kk));
     ASSERT_EQ(CountNonFinite(img), 0u) << kk;
     ImageMetrics m = CompareImages(img, pt);
     RecordProperty(kk ? "kk_energy" : "bdlc_energy", std::to_string(m.energy_ratio));
@@ -294,7 +335,7 @@ INSTANTIATE_TEST_SUITE_P(
                       <translate x="-0.5" y="-0.4"/></transform><bsdf type="conductor"/></shape>
                     <shape type="rectangle"><transform name="to_world"><scale value="0.5"/><rotate y="1" angle="-60"/>
                       <translate x="0.5" y="-0.4"/></transform><bsdf type="conductor"/></shape>)",
-                 kDown, 1, 0.66, 0.95, 1.3},
+                 kDown, 1, 0.66, 0.95, 1.06, 128},
         HardCase{"grazing_eye_rays", Sphere(R"(<bsdf type="diffuse"/>)"),
                  R"(<lookat origin="0,-0.98,0.95" target="0,-0.99,-1" up="0,1,0"/>)", 1, 0.95, 0.95},
         HardCase{"emitter_seen_only_through_glass",
@@ -302,7 +343,7 @@ INSTANTIATE_TEST_SUITE_P(
                       <translate z="-0.3"/></transform><bsdf type="dielectric"/></shape>
                     <shape type="rectangle"><transform name="to_world"><scale value="0.1"/>
                       <translate z="-0.9"/></transform><emitter type="area"><rgb name="radiance" value="20"/></emitter></shape>)",
-                 R"(<lookat origin="0,0,0.95" target="0,0,-1" up="0,1,0"/>)", 1, 0.87, 0.95},
+                 R"(<lookat origin="0,0,0.95" target="0,0,-1" up="0,1,0"/>)", 1, 0.78, 0.95, 1.06, 128},
         HardCase{"scale_1e_minus3",
                  Sphere(R"(<bsdf type="ward"><float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.05"/></bsdf>)", 1e-3f),
                  R"(<lookat origin="0,0.0003,0.00095" target="0,-0.001,-0.0006" up="0,1,0"/>)", 1e-3f, 0.95, 0.95},

@@ -57,7 +57,8 @@ Outcome Render(const std::string& scene, const std::string& args, const fs::path
           j["cut_size"]["at_max_cut"].get<uint64_t>(), j["nonfinite_pixels"].get<uint64_t>()};
 }
 
-constexpr const char* kVpl = "--method vpl --vpls 200000 --eye-paths 16 --seed 3";
+constexpr const char* kVplSettings = "--vpls 200000 --eye-paths 16 --seed 3";
+const std::string kVpl = std::string("--method vpl ") + kVplSettings;
 
 class HardLighting : public ::testing::TestWithParam<Case> {};
 
@@ -72,7 +73,7 @@ TEST_P(HardLighting, VplMatchesPathTracingUpToTheClampWithBoundedCuts) {
 
   // Without the clamp VPL rendering is unbiased: each kind of light's VPLs
   // (on the light, at infinity, merged or not) must carry its whole light.
-  Outcome off = Render(scene, std::string(kVpl) + " --set clamp=off", dir);
+  Outcome off = Render(scene, kVpl + " --set clamp=off", dir);
   EXPECT_NEAR(off.mean_luminance / reference, 1, GetParam().unclamped_window);
   EXPECT_EQ(off.nonfinite, 0u);
 
@@ -88,6 +89,27 @@ TEST_P(HardLighting, VplMatchesPathTracingUpToTheClampWithBoundedCuts) {
   Outcome baseline = Render(ScenePath("ceiling-light"), kVpl, dir);
   EXPECT_LE(clamped.mean_cut, GetParam().cut_ratio * baseline.mean_cut);
   EXPECT_EQ(clamped.at_max_cut, 0u);
+
+  // bdlc and bdlc-kk under the same light, clamped: finite, they lose at
+  // most what vpl's clamp may, add no more than vpl's noise window, and cut
+  // within twice vpl's mean (recorded beside it). Measured, energy and mean
+  // cut (vpl; bdlc; bdlc-kk): ceiling 0.988, 437; 0.995, 529; 0.996, 666.
+  // Spot 0.994, 450; 0.994, 454; 0.994, 647. Point by a wall 0.980, 466;
+  // 1.000, 584; 0.999, 741. 225 points 0.972, 604; 0.981, 669; 0.983, 839.
+  // Tiny area 0.993, 523; 1.004, 593; 1.006, 797. Sun 1.001, 481; 1.003,
+  // 500; 1.003, 670. Sky 0.992, 407; 1.003, 547; 1.003, 653.
+  RecordProperty("vpl_energy", std::to_string(ratio));
+  RecordProperty("vpl_mean_cut", std::to_string(clamped.mean_cut));
+  for (const char* method : {"bdlc", "bdlc-kk"}) {
+    Outcome b = Render(scene, std::string("--method ") + method + " " + kVplSettings, dir);
+    double r = b.mean_luminance / reference;
+    RecordProperty(std::string(method) + "_energy", std::to_string(r));
+    RecordProperty(std::string(method) + "_mean_cut", std::to_string(b.mean_cut));
+    EXPECT_EQ(b.nonfinite, 0u) << method;
+    EXPECT_GE(r, 1 - GetParam().clamp_loss) << method;
+    EXPECT_LE(r, 1 + GetParam().unclamped_window) << method;
+    EXPECT_LE(b.mean_cut, 2 * clamped.mean_cut) << method;
+  }
   fs::remove_all(dir);
 }
 

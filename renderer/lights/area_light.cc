@@ -1,5 +1,6 @@
 #include "renderer/lights/area_light.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "renderer/core/frame.h"
@@ -54,6 +55,7 @@ LightSample AreaLight::SampleLi(const Vec3& ref, Vec2 u) const {
   // Push the target off the emitter toward ref so the shadow ray does not
   // hit the emitter itself.
   ls.p = OffsetRayOrigin(s.p, s.p_error, s.n, -wi);
+  ls.n = s.n;
   ls.distance = dist;
   ls.pdf = dist2 / (cos_l * area_);
   return ls;
@@ -88,6 +90,10 @@ EmissionSample AreaLight::SampleLe(Vec2 u_pos, Vec2 u_dir) const {
   e.pattern = EmitterPattern::kCosine;
   e.valid = true;
   return e;
+}
+
+EmissionPdf AreaLight::PdfLe(const Vec3& n, const Vec3& d) const {
+  return {1 / area_, std::max(0.f, Dot(n, d)) * kInvPi};
 }
 
 Color AreaLight::Power() const { return radiance_ * (kPi * area_); }

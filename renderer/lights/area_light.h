@@ -17,6 +17,7 @@ class AreaLight final : public Light {
   float PdfLi(const Vec3& ref, const SurfaceHit& hit) const override;
   Color Power() const override;
   EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
+  EmissionPdf PdfLe(const Vec3& n, const Vec3& d) const override;
 
   Color radiance() const { return radiance_; }
   float area() const { return area_; }

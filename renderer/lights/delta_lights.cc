@@ -94,6 +94,16 @@ EmissionSample SpotLight::SampleLe(Vec2, Vec2 u_dir) const {
   return e;
 }
 
+EmissionPdf PointLight::PdfLe(const Vec3&, const Vec3&) const { return {1, UniformSpherePdf()}; }
+
+EmissionPdf SpotLight::PdfLe(const Vec3&, const Vec3& d) const {
+  return {1, Falloff(frame_.ToLocal(d)) > 0 ? UniformConePdf(cos_cutoff_) : 0.f};
+}
+
+EmissionPdf DirectionalLight::PdfLe(const Vec3&, const Vec3&) const {
+  return {1 / (kPi * radius_ * radius_), 1};
+}
+
 Color SpotLight::Power() const { return I_ * falloff_integral_; }
 
 // Parallel light enters through a disk of the scene's bounding radius,

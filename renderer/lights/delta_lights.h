@@ -12,6 +12,7 @@ class PointLight final : public Light {
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Power() const override { return I_ * (4 * kPi); }
   EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
+  EmissionPdf PdfLe(const Vec3& n, const Vec3& d) const override;
 
  private:
   Vec3 p_;
@@ -26,6 +27,7 @@ class SpotLight final : public Light {
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Power() const override;
   EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
+  EmissionPdf PdfLe(const Vec3& n, const Vec3& d) const override;
   float Falloff(const Vec3& local_dir) const;
   // ∫ Falloff dω over the sphere [sr].
   float FalloffIntegral() const { return falloff_integral_; }
@@ -44,6 +46,7 @@ class DirectionalLight final : public Light {
  public:
   DirectionalLight(Vec3 direction, Color irradiance)
       : Light(Kind::kDelta), d_(Normalize(direction)), E_(irradiance) {}
+  bool AtInfinity() const override { return true; }
   void Prepare(const Vec3& center, float radius) override {
     center_ = center;
     radius_ = radius;
@@ -51,6 +54,7 @@ class DirectionalLight final : public Light {
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Power() const override { return E_ * (kPi * radius_ * radius_); }
   EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
+  EmissionPdf PdfLe(const Vec3& n, const Vec3& d) const override;
 
  private:
   Vec3 d_;

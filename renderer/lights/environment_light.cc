@@ -51,6 +51,15 @@ EmissionSample EnvironmentMapLight::SampleLe(Vec2 u_pos, Vec2 u_dir) const {
   return InfiniteEmission(ls.wi, ls.radiance, ls.pdf, center_, radius_, u_dir);
 }
 
+// A path travelling along d comes from the light's direction -d.
+EmissionPdf ConstantLight::PdfLe(const Vec3&, const Vec3& d) const {
+  return {1 / (kPi * radius_ * radius_), PdfBackground(-d)};
+}
+
+EmissionPdf EnvironmentMapLight::PdfLe(const Vec3&, const Vec3& d) const {
+  return {1 / (kPi * radius_ * radius_), PdfBackground(-d)};
+}
+
 EnvironmentMapLight::EnvironmentMapLight(Image image, const Transform& to_world, float scale)
     : Light(Kind::kInfinite),
       image_(std::move(image)),

@@ -27,6 +27,7 @@ class ConstantLight final : public Light {
   float InfiniteVplAlpha() const override { return kPi * radius_ * radius_; }
   Color Power() const override { return L_ * (4 * kPi * kPi * radius_ * radius_); }
   EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
+  EmissionPdf PdfLe(const Vec3& n, const Vec3& d) const override;
 
  private:
   Color L_;
@@ -47,6 +48,7 @@ class EnvironmentMapLight final : public Light {
   float InfiniteVplAlpha() const override { return kPi * radius_ * radius_; }
   Color Power() const override;
   EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
+  EmissionPdf PdfLe(const Vec3& n, const Vec3& d) const override;
 
  private:
   Vec2 DirectionToUv(const Vec3& world_dir) const;

@@ -47,10 +47,19 @@ struct EmissionSample {
   bool valid = false;
 };
 
+// The densities with which SampleLe starts a path: `pos` of its origin
+// [1/m²] (on the emitter; for lights at infinity, on their entry disk; 1
+// for a point), `dir` of its direction [1/sr] (1 for a directional light's
+// one direction). Bidirectional path tracing weighs its strategies by them.
+struct EmissionPdf {
+  float pos = 0, dir = 0;
+};
+
 struct LightSample {
   Color radiance;                // arriving at ref from the light (not divided by pdf)
   Vec3 wi;                       // unit direction from ref toward the light
   Vec3 p;                        // point on the light (undefined for infinite/directional)
+  Vec3 n;                        // area lights: the emitter's normal at p
   float distance = kInfinity;    // from ref to p
   float pdf = 0;                 // solid-angle density at ref; 1 for delta lights
   bool delta = false;
@@ -65,6 +74,9 @@ class Light {
   Kind kind() const { return kind_; }
   bool IsDelta() const { return kind_ == Kind::kDelta; }
   bool IsInfinite() const { return kind_ == Kind::kInfinite; }
+  // Paths from it start on a disk beyond the scene and no distance term
+  // applies: infinite lights and the directional light.
+  virtual bool AtInfinity() const { return IsInfinite(); }
 
   // Called once the scene's bounds are known (infinite and directional
   // lights need the bounding sphere).
@@ -94,6 +106,9 @@ class Light {
   // rendering). `u_pos` picks the point (or, for infinite lights, the
   // direction), `u_dir` the direction (or the point on the entry disk).
   virtual EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const = 0;
+  // SampleLe's densities for a path leaving along `d` from a point with
+  // normal `n` (area lights; ignored by the others).
+  virtual EmissionPdf PdfLe(const Vec3& n, const Vec3& d) const = 0;
 
  private:
   Kind kind_;

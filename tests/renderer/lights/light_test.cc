@@ -4,10 +4,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "renderer/core/rng.h"
+#include "renderer/lights/area_light.h"
 #include "renderer/lights/delta_lights.h"
 #include "renderer/image/image_io.h"
 #include "renderer/lights/environment_light.h"
@@ -170,6 +173,64 @@ TEST(DeltaLights, PointAndSpotFollowTheirClosedForms) {
   EXPECT_NEAR(d.wi.y, 1.f, 1e-6f);
   EXPECT_EQ(d.radiance, Color(2.f));
   EXPECT_GT(d.distance, 10.f);
+}
+
+TEST(EmissionPdf, MatchesTheWeightsSampleLeReturns) {
+  // A path's weight is Le cos / (pdf_pos pdf_dir) with cos on the emitter
+  // (1 for the others): PdfLe must give the densities SampleLe drew from,
+  // which bdpt's strategy weights rest on. Every light kind, 2000 paths each.
+  auto scene = test::LoadXml(test::SceneXml(R"(
+    <shape type="sphere"><float name="radius" value="0.5"/>
+      <emitter type="area"><rgb name="radiance" value="2, 3, 4"/></emitter></shape>
+    <shape type="rectangle"><transform name="to_world"><translate x="3"/></transform>
+      <emitter type="area"><rgb name="radiance" value="5"/></emitter></shape>)",
+                                            4, 4, R"(<lookat origin="0,0,-4" target="0,0,0" up="0,1,0"/>)"));
+  PointLight point(Vec3(0, 0, 2), Color(3.f));
+  SpotLight spot(Vec3(0), Frame::FromNormal(Normalize(Vec3(1, 1, 0))), Color(1.f), 20, 10);
+  DirectionalLight sun(Vec3(0, -1, 1), Color(2.f));
+  sun.Prepare(Vec3(1), 10);
+  ConstantLight sky(Color(0.5f, 1, 2));
+  sky.Prepare(Vec3(0), 3);
+  EnvironmentMapLight env(SkyImage(), Transform::Rotate(Vec3(1, 0, 0), 30), 2.f);
+  env.Prepare(Vec3(0), 3);
+  struct Case {
+    const Light* light;
+    std::function<Color(const EmissionSample&)> le_cos;
+  };
+  auto area = [](const Light* l) {
+    auto* a = static_cast<const AreaLight*>(l);
+    return [a](const EmissionSample& e) { return a->radiance() * Dot(e.n, e.d); };
+  };
+  std::vector<Case> cases = {
+      {scene->lights()[0].get(), area(scene->lights()[0].get())},
+      {scene->lights()[1].get(), area(scene->lights()[1].get())},
+      {&point, [](const EmissionSample&) { return Color(3.f); }},
+      {&spot, [&](const EmissionSample& e) { return Color(spot.Falloff(spot.frame().ToLocal(e.d))); }},
+      {&sun, [](const EmissionSample&) { return Color(2.f); }},
+      {&sky, [](const EmissionSample&) { return Color(0.5f, 1, 2); }},
+      {&env, [&](const EmissionSample& e) { return env.Background(e.n); }},
+  };
+  Sampler s(5, 6, 7, 8);
+  for (size_t c = 0; c < cases.size(); ++c) {
+    int valid = 0;
+    for (int i = 0; i < 2000; ++i) {
+      Vec2 u_pos = s.Next2D(), u_dir = s.Next2D();
+      EmissionSample e = cases[c].light->SampleLe(u_pos, u_dir);
+      if (!e.valid) continue;
+      ++valid;
+      EmissionPdf pdf = cases[c].light->PdfLe(e.n, e.d);
+      ASSERT_GT(pdf.pos, 0) << "light " << c;
+      ASSERT_GT(pdf.dir, 0) << "light " << c;
+      Color expect = cases[c].le_cos(e), got = e.weight * (pdf.pos * pdf.dir);
+      for (int k = 0; k < 3; ++k)
+        ASSERT_NEAR(got[k], expect[k], 1e-3f * expect[k] + 1e-5f) << "light " << c << " path " << i;
+    }
+    EXPECT_GT(valid, 1000) << "light " << c;
+  }
+  // Outside the spot's cone and below an area light, nothing is emitted.
+  EXPECT_EQ(spot.PdfLe({}, Vec3(0, 0, -1)).dir, 0.f);
+  EXPECT_EQ(scene->lights()[1]->PdfLe(Vec3(0, 0, 1), Vec3(0, 0, -1)).dir, 0.f);
+  EXPECT_TRUE(sun.AtInfinity() && sky.AtInfinity() && !point.AtInfinity());
 }
 
 }  // namespace

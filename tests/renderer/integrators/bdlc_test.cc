@@ -17,6 +17,7 @@
 #include "renderer/integrators/vpl_lightcuts.h"
 #include "renderer/render/render_image.h"
 #include "renderer/vpl/eye_path.h"
+#include "tests/support/hard_cases.h"
 #include "tests/support/test_scenes.h"
 
 namespace bdlc {
@@ -256,8 +257,8 @@ TEST(Bdlc, FurnacesAndTheClosedSphereRenderOne) {
   }
 }
 
-// Numerical hard cases, each a small box scene: bdlc and bdlc-kk render
-// them finite and, in energy, near the path tracer — never above it beyond
+// Numerical hard cases (test::HardCases): bdlc and bdlc-kk render them
+// finite and, in energy, near the path tracer — never above it beyond
 // the noise (the weights only remove), and below it by what the method
 // leaves out by design: for bdlc the D S D and D S L paths through a
 // mirror or glass (ALGORITHM.md §4, golden H; bdlc-kk keeps them, the
@@ -265,36 +266,15 @@ TEST(Bdlc, FurnacesAndTheClosedSphereRenderOne) {
 // clamping takes where no later technique exists. The floors sit about
 // 0.05 below the energies measured (bdlc, bdlc-kk): Phong 10^4 0.99, 1.01;
 // Ward α 0.005 0.96, 1.04; GGX α 0.001 0.91, 1.00; mirrors 0.71, 1.02;
-// grazing 1.005 both; light through glass 0.83, 1.02; scale 10^-3 1.00
-// both; 10^5 0.98, 0.99.
-struct HardCase {
-  const char* name;
-  std::string body;         // the shapes besides the box and its light
-  std::string camera;       // lookat
-  float scale = 1;          // of the whole scene
-  double floor_bdlc = 0.9, floor_kk = 0.9;
-  double ceiling_kk = 1.06;
-  int eye_paths = 8;  // more where caustics are rendered by BSDF sampling alone
-};
-
-std::unique_ptr<Scene> HardScene(const HardCase& c, int res) {
-  std::string s = std::to_string(c.scale);
-  std::string body = R"(
-    <shape type="cube"><boolean name="flip_normals" value="true"/>
-      <transform name="to_world"><scale value=")" + s + R"("/></transform>
-      <bsdf type="diffuse"><rgb name="reflectance" value="0.7, 0.6, 0.5"/></bsdf></shape>
-    <shape type="rectangle"><transform name="to_world"><scale value="0.25"/>
-      <rotate x="1" angle="90"/><translate y="0.98"/><scale value=")" + s + R"("/></transform>
-      <emitter type="area"><rgb name="radiance" value="10"/></emitter></shape>)" + c.body;
-  return test::LoadXml(test::SceneXml(body, res, res, c.camera, 70));
-}
-
-class BdlcHardCase : public ::testing::TestWithParam<HardCase> {};
+// grazing 1.005 both; light through glass 0.83, 1.02; scale 10^-3 0.98,
+// 0.99; 10^5 0.98, 0.99 (the same: nothing depends on the scale).
+class BdlcHardCase : public ::testing::TestWithParam<test::HardCase> {};
 
 TEST_P(BdlcHardCase, RendersFiniteAndNearThePathTracer) {
-  const HardCase& c = GetParam();
-  auto scene = HardScene(c, 12);
+  const test::HardCase& c = GetParam();
+  auto scene = test::HardScene(c, 12);
   Image pt = test::RenderPt(*scene, {.spp = 2048, .max_depth = -1, .rr_depth = 5, .seed = 4});
+  ASSERT_GT(test::PixelStats(pt).mean, 0) << "the reference is black";
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 6});
   for (bool kk : {false, true}) {
     Image img = RenderCuts(*scene, f, Settings(f, c.eye_paths, true, kk));
@@ -306,51 +286,8 @@ TEST_P(BdlcHardCase, RendersFiniteAndNearThePathTracer) {
   }
 }
 
-const std::string kDown = R"(<lookat origin="0,0.3,0.95" target="0,-1,-0.6" up="0,1,0"/>)";
-std::string Sphere(const std::string& bsdf, float scale = 1) {
-  std::string s = std::to_string(scale);
-  return R"(<shape type="sphere"><point name="center" x=")" + std::to_string(0.3f * scale) +
-         R"(" y=")" + std::to_string(-0.5f * scale) + R"(" z=")" + std::to_string(-0.2f * scale) +
-         R"("/><float name="radius" value=")" + std::to_string(0.4f * scale) + R"("/>)" + bsdf +
-         "</shape>";
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    Cases, BdlcHardCase,
-    ::testing::Values(
-        HardCase{"phong_exponent_1e4",
-                 Sphere(R"(<bsdf type="phong"><float name="exponent" value="10000"/>
-                   <rgb name="diffuse_reflectance" value="0.05"/><rgb name="specular_reflectance" value="0.5"/></bsdf>)"),
-                 kDown, 1, 0.94, 0.96},
-        HardCase{"ward_alpha_0_005",
-                 Sphere(R"(<bsdf type="ward"><float name="alpha_u" value="0.005"/><float name="alpha_v" value="0.005"/>
-                   <rgb name="diffuse_reflectance" value="0.05"/><rgb name="specular_reflectance" value="0.5"/></bsdf>)"),
-                 kDown, 1, 0.91, 0.98},
-        HardCase{"ggx_alpha_0_001",
-                 Sphere(R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/>
-                   <float name="alpha" value="0.001"/></bsdf>)"),
-                 kDown, 1, 0.86, 0.95},
-        HardCase{"mirror_chain",
-                 R"(<shape type="rectangle"><transform name="to_world"><scale value="0.5"/><rotate y="1" angle="60"/>
-                      <translate x="-0.5" y="-0.4"/></transform><bsdf type="conductor"/></shape>
-                    <shape type="rectangle"><transform name="to_world"><scale value="0.5"/><rotate y="1" angle="-60"/>
-                      <translate x="0.5" y="-0.4"/></transform><bsdf type="conductor"/></shape>)",
-                 kDown, 1, 0.66, 0.95, 1.06, 128},
-        HardCase{"grazing_eye_rays", Sphere(R"(<bsdf type="diffuse"/>)"),
-                 R"(<lookat origin="0,-0.98,0.95" target="0,-0.99,-1" up="0,1,0"/>)", 1, 0.95, 0.95},
-        HardCase{"emitter_seen_only_through_glass",
-                 R"(<shape type="rectangle"><transform name="to_world"><scale value="0.6"/>
-                      <translate z="-0.3"/></transform><bsdf type="dielectric"/></shape>
-                    <shape type="rectangle"><transform name="to_world"><scale value="0.1"/>
-                      <translate z="-0.9"/></transform><emitter type="area"><rgb name="radiance" value="20"/></emitter></shape>)",
-                 R"(<lookat origin="0,0,0.95" target="0,0,-1" up="0,1,0"/>)", 1, 0.78, 0.95, 1.06, 128},
-        HardCase{"scale_1e_minus3",
-                 Sphere(R"(<bsdf type="ward"><float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.05"/></bsdf>)", 1e-3f),
-                 R"(<lookat origin="0,0.0003,0.00095" target="0,-0.001,-0.0006" up="0,1,0"/>)", 1e-3f, 0.95, 0.95},
-        HardCase{"scale_1e5",
-                 Sphere(R"(<bsdf type="ward"><float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.05"/></bsdf>)", 1e5f),
-                 R"(<lookat origin="0,30000,95000" target="0,-100000,-60000" up="0,1,0"/>)", 1e5f, 0.93, 0.94}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Cases, BdlcHardCase, ::testing::ValuesIn(test::HardCases()),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace bdlc

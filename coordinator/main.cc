@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     c->add_option("--set", r.sets, "setting override key=value (repeatable)");
     c->add_option("-D,--define", defines, "scene parameter name=value for $name (repeatable)");
     c->add_option("-o,--output", r.output, "output OpenEXR file")->capture_default_str();
-    c->add_option("--method", r.method, "rendering method: pt, vpl, bdlc, bdlc-kk (render_settings.h)");
+    c->add_option("--method", r.method, "rendering method: bdlc (default), bdlc-kk, vpl, pt, bdpt (render_settings.h)");
     c->add_option("--vpls", r.vpls, "vpl, bdlc: number of VPLs (default 1000000)");
     c->add_option("--eye-paths", r.eye_paths, "vpl, bdlc: eye paths per pixel (default 64)");
     c->add_option("--error", r.error, "vpl, bdlc: lightcut error threshold (default 0.02)");

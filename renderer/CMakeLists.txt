@@ -38,6 +38,8 @@ add_library(bdlc_renderer
   image/adaptation.cc
   image/image_io.cc
   image/metrics.cc
+  integrators/bdpt_weights.cc
+  integrators/bidir_path_tracer.cc
   integrators/path_tracer.cc
   integrators/vpl_exhaustive.cc
   integrators/vpl_lightcuts.cc

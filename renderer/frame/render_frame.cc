@@ -28,7 +28,11 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
     f.pt.max_depth = f.max_depth;
     f.pt.rr_depth = settings.rr_depth.value_or(hints.rr_depth);
     f.pt.seed = f.seed;
-    f.integrator = std::make_unique<PathTracer>(*scene, f.pt);
+    if (settings.method == "bdpt")
+      f.integrator = std::make_unique<BidirPathTracer>(
+          *scene, BdptSettings{f.pt.spp, f.pt.max_depth, f.pt.rr_depth, f.pt.seed});
+    else
+      f.integrator = std::make_unique<PathTracer>(*scene, f.pt);
   } else {
     if (make_vpls) {
       f.vpl = PrepareVplFrame(*scene, {.vpls = settings.vpls, .seed = f.seed,

@@ -11,6 +11,7 @@
 
 #include "renderer/frame/render_settings.h"
 #include "renderer/frame/vpl_frame.h"
+#include "renderer/integrators/bidir_path_tracer.h"
 #include "renderer/integrators/integrator.h"
 #include "renderer/integrators/path_tracer.h"
 #include "renderer/integrators/vpl_lightcuts.h"
@@ -24,7 +25,7 @@ struct RenderFrame {
   RenderSettings settings;
   uint64_t seed = 0;
   int max_depth = -1;
-  PathTracerSettings pt;           // method pt
+  PathTracerSettings pt;           // methods pt and bdpt: spp, depths, seed
   std::optional<VplFrame> vpl;     // method vpl: VPLs, tree, L_a, C_clamp
   std::unique_ptr<Integrator> integrator;
 

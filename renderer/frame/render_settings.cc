@@ -131,7 +131,7 @@ std::vector<std::pair<std::string, std::string>> RenderSettings::Pairs() const {
 }
 
 const std::vector<std::string>& RenderSettings::Methods() {
-  static const std::vector<std::string> kMethods = {"pt", "vpl", "bdlc", "bdlc-kk"};
+  static const std::vector<std::string> kMethods = {"pt", "bdpt", "vpl", "bdlc", "bdlc-kk"};
   return kMethods;
 }
 

@@ -1,12 +1,13 @@
 // Render settings: one struct, defaults in one place.
 //
 //   key         type     default            meaning
-//   method      string   bdlc               rendering method: pt (path tracing), vpl (standard
+//   method      string   bdlc               rendering method: pt (path tracing), bdpt
+//                                           (bidirectional path tracing), vpl (standard
 //                                           VPL: eye paths end at their first non-delta
 //                                           vertex), bdlc (bidirectional lightcuts: VPSs
 //                                           along eye paths, ALGORITHM.md §4), bdlc-kk
 //                                           (bdlc with Kollig–Keller weights: no w^μ)
-//   spp         int      scene's, else 64   camera samples per pixel (pt)
+//   spp         int      scene's, else 64   camera samples per pixel (pt, bdpt)
 //   max_depth   int      scene's, else -1   max path vertices, -1 unbounded (Mitsuba semantics)
 //   rr_depth    int      scene's, else 5    depth from which Russian roulette applies
 //   seed        uint64   scene's, else 0    frame seed; every random number derives from it
@@ -72,7 +73,7 @@ struct RenderSettings {
 
   // Every method, and whether one renders from VPLs (needs the VPL pass).
   static const std::vector<std::string>& Methods();
-  static bool UsesVpls(const std::string& method) { return method != "pt"; }
+  static bool UsesVpls(const std::string& method) { return method != "pt" && method != "bdpt"; }
 
   // Sets `key` from its text form; throws InputError naming `where`.
   void Set(const std::string& key, const std::string& value, const std::string& where);

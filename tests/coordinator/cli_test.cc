@@ -188,7 +188,7 @@ TEST(Cli, BadSettingsAreRejectedByNameWithTheirExitCode) {
   EXPECT_NE(r.output.find("setting 'error'"), std::string::npos) << r.output;
   r = Bdlc("render --method mlt -o /dev/null");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("'mlt' is not available (available: pt, vpl, bdlc, bdlc-kk"),
+  EXPECT_NE(r.output.find("'mlt' is not available (available: pt, bdpt, vpl, bdlc, bdlc-kk"),
             std::string::npos)
       << r.output;
   r = Bdlc("render --method bdlc --set c_mu=2 --res 8x8 -o /dev/null");

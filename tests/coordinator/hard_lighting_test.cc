@@ -1,7 +1,8 @@
 // The hard-lighting scenes (scenes/hard-lighting), CI-sized, through the
 // `bdlc` executable: `vpl` against the project's own `pt` on lighting that
 // real scenes have — a spot in a dark room, a point light by a wall, 225
-// point lights, a tiny bright area light, the sun through a window, a sky.
+// point lights, a tiny bright area light, the sun through a window, a sky —
+// and bdlc, bdlc-kk and bdpt beside it.
 //
 // Settings: 64², 2·10^5 VPLs, 16 eye paths, the paper's 2 % and max cut,
 // seeds fixed. The reference is `pt` at 1024 spp, rendered here with two
@@ -110,6 +111,13 @@ TEST_P(HardLighting, VplMatchesPathTracingUpToTheClampWithBoundedCuts) {
     EXPECT_LE(r, 1 + GetParam().unclamped_window) << method;
     EXPECT_LE(b.mean_cut, 2 * clamped.mean_cut) << method;
   }
+
+  // bdpt is unbiased: within vpl's unclamped window of the reference
+  // (its noise at 256 spp is below the VPL estimate's at these settings).
+  Outcome bdpt = Render(scene, "--method bdpt --spp 256 --seed 4", dir);
+  RecordProperty("bdpt_energy", std::to_string(bdpt.mean_luminance / reference));
+  EXPECT_EQ(bdpt.nonfinite, 0u);
+  EXPECT_NEAR(bdpt.mean_luminance / reference, 1, GetParam().unclamped_window);
   fs::remove_all(dir);
 }
 
@@ -127,10 +135,10 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HardLighting,
                            return n;
                          });
 
-TEST(VplLightTypes, BitmapEnvironmentLightMatchesPathTracingWithoutTheClamp) {
+TEST(BitmapEnvironmentLight, VplWithoutTheClampAndBdptMatchPathTracing) {
   // The one light whose VPLs the room set does not make: an importance-
   // sampled lat-long map (a sky gradient and a small, 200× brighter sun),
-  // over a floor and a sphere. Without the clamp, vpl is unbiased.
+  // over a floor and a sphere. Without the clamp, vpl is unbiased; so is bdpt.
   fs::path dir = test::TempDir("envmap_vpl");
   Image sky;
   sky.width = 64;
@@ -167,6 +175,8 @@ TEST(VplLightTypes, BitmapEnvironmentLightMatchesPathTracingWithoutTheClamp) {
   ASSERT_NEAR(pt1 / pt2, 1, 0.01);
   double vpl = render("--method vpl --vpls 100000 --eye-paths 16 --seed 3 --set clamp=off");
   EXPECT_NEAR(vpl / (0.5 * (pt1 + pt2)), 1, 0.02);
+  double bdpt = render("--method bdpt --spp 256 --seed 4");
+  EXPECT_NEAR(bdpt / (0.5 * (pt1 + pt2)), 1, 0.02);
   fs::remove_all(dir);
 }
 

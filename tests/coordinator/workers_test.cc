@@ -62,6 +62,9 @@ INSTANTIATE_TEST_SUITE_P(
     Methods, Workers,
     ::testing::Values(
         Case{"pt_builtin", "", "--method pt --spp 4 --res 40x24 --set tile_size=8"},
+        Case{"bdpt_builtin", "", "--method bdpt --spp 4 --res 40x24 --set tile_size=8"},
+        Case{"bdpt_scene_file", "scenes/hard-lighting/sun-window.xml",
+             "--method bdpt --spp 4 --res 32x32 --set tile_size=16"},
         Case{"vpl_builtin", "", "--method vpl --vpls 5000 --eye-paths 4 --res 40x24 --set tile_size=8"},
         Case{"vpl_scene_file", "scenes/hard-lighting/spot-dark-room.xml",
              "--method vpl --vpls 5000 --eye-paths 4 --res 32x32 --set tile_size=16"},

@@ -1,0 +1,387 @@
+#include "renderer/integrators/bidir_path_tracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "renderer/integrators/bdpt_weights.h"
+#include "renderer/integrators/camera_sample.h"
+#include "renderer/materials/bsdf.h"
+
+namespace bdlc {
+namespace {
+
+struct PathVertex {
+  enum class Kind : uint8_t { kCamera, kSurface, kLight, kEscaped };
+  Kind kind = Kind::kSurface;
+  // kSurface: the hit. kLight: p, p_error and ng (the emitter's normal) of
+  // the path's origin. kCamera: p, the ray's origin.
+  SurfaceHit hit;
+  const Light* light = nullptr;  // kLight: its light; kSurface: the emitter hit, if any
+  // Where a vertex at infinity lies, seen from the scene: an escaped eye
+  // ray's direction, or the direction toward a light at infinity.
+  Vec3 w;
+  Vec3 wo;     // toward the previous vertex of its own subpath (world, unit)
+  Color beta;  // the subpath's weight up to and including this vertex
+  // Densities of sampling this vertex from its own subpath's side (fwd) and
+  // from the other's (rev), as StrategyVertex holds them.
+  double pdf_fwd = 0, pdf_rev = 0;
+  bool delta = false;  // the subpath scattered here through a delta lobe
+
+  const Vec3& p() const { return hit.p; }
+  bool AtInfinity() const {
+    return kind == Kind::kEscaped || (kind == Kind::kLight && light->AtInfinity());
+  }
+  bool OnSurface() const {
+    return kind == Kind::kSurface || (kind == Kind::kLight && light->kind() == Light::Kind::kArea);
+  }
+};
+
+// A direction is usable at a surface only where shading and geometric
+// normals agree on its side (as pt and the VPL pass require).
+bool SameSide(const SurfaceHit& h, const Vec3& w_world, const Vec3& w_local) {
+  return Dot(w_world, h.ng) * w_local.z > 0;
+}
+
+Vec3 DirectionTo(const PathVertex& from, const PathVertex& to) {
+  return to.AtInfinity() ? to.w : Normalize(to.p() - from.p());
+}
+
+// A solid-angle density at `from` as a density of `next` over area.
+double ToArea(double pdf, const Vec3& from, const PathVertex& next) {
+  if (next.AtInfinity()) return pdf;
+  Vec3 d = next.p() - from;
+  double d2 = LengthSquared(d);
+  if (!(d2 > 0)) return 0;
+  double cos = next.OnSurface() ? AbsDot(next.hit.ng, d) / std::sqrt(d2) : 1;
+  return pdf * cos / d2;
+}
+
+// Density of `v`, a surface vertex, sampling `next` by its BSDF when
+// reached from `toward_prev`.
+double PdfScatter(const PathVertex& v, const Vec3& toward_prev, const PathVertex& next) {
+  const Frame& f = v.hit.frame;
+  BsdfContext ctx{v.hit.uv};
+  float pdf = v.hit.bsdf->Pdf(f.ToLocal(toward_prev), f.ToLocal(DirectionTo(v, next)), ctx);
+  return ToArea(pdf, v.p(), next);
+}
+
+// Density of `light` starting a path at `v` (its point, or its direction
+// for lights at infinity), light selection included.
+double LightOriginPdf(const Scene& scene, const Light* light, const PathVertex& v) {
+  double pmf = scene.LightPmf(light);
+  if (light->IsDelta()) return pmf;
+  if (light->AtInfinity()) return pmf * light->PdfBackground(v.w);
+  return pmf * light->PdfLe(v.hit.ng, {}).pos;
+}
+
+// Density of `next` as the first vertex after `v`, the origin of a path of `light`.
+double PdfFromLight(const Light* light, const PathVertex& v, const PathVertex& next) {
+  if (light->AtInfinity()) {
+    double cos = next.OnSurface() ? AbsDot(next.hit.ng, v.w) : 1;
+    return light->PdfLe({}, -v.w).pos * cos;
+  }
+  Vec3 d = Normalize(next.p() - v.p());
+  return ToArea(light->PdfLe(v.hit.ng, d).dir, v.p(), next);
+}
+
+// The weight of strategy (s, t): light vertices y[0 .. s−1] (for s = 1 the
+// light sample), eye vertices eye[1 .. t−1] (eye[0] is the camera). For
+// s = 0 eye[t−1] is on `emitter`. Each subpath's stored densities, then the
+// four the join changes: both endpoints' and their predecessors' from the
+// other side.
+double StrategyWeight(const Scene& scene, const std::vector<PathVertex>& eye, int t,
+                      const PathVertex* y, int s, const Light* emitter,
+                      std::vector<StrategyVertex>* mis) {
+  int k = s + t - 1;
+  mis->resize(size_t(k));
+  std::vector<StrategyVertex>& m = *mis;
+  for (int i = 0; i < s; ++i) m[i] = {y[i].pdf_fwd, y[i].pdf_rev, i == 0 || !y[i].delta};
+  for (int j = 1; j < t; ++j) m[s + t - 1 - j] = {eye[j].pdf_rev, eye[j].pdf_fwd, !eye[j].delta};
+  const PathVertex& z = eye[t - 1];
+  m[s].connectable = true;
+  if (s == 0) {
+    m[0].pdf_light = LightOriginPdf(scene, emitter, z);
+    if (t >= 3) m[1].pdf_light = PdfFromLight(emitter, z, eye[t - 2]);
+    return BalanceWeight(m, 0, true);
+  }
+  const PathVertex& q = y[s - 1];
+  m[s - 1].connectable = true;
+  m[s].pdf_light = s == 1 ? PdfFromLight(q.light, q, z) : PdfScatter(q, q.wo, z);
+  m[s - 1].pdf_eye = PdfScatter(z, z.wo, q);
+  if (t >= 3) m[s + 1].pdf_light = PdfScatter(z, DirectionTo(z, q), eye[t - 2]);
+  if (s >= 2) m[s - 2].pdf_eye = PdfScatter(q, DirectionTo(q, z), y[s - 2]);
+  return BalanceWeight(m, s, !y[0].light->IsDelta());
+}
+
+struct Subpaths {
+  std::vector<PathVertex> eye, light;
+  std::vector<StrategyVertex> mis;
+};
+
+}  // namespace
+
+BidirPathTracer::BidirPathTracer(const Scene& scene, BdptSettings settings)
+    : scene_(scene), s_(settings) {}
+
+namespace {
+
+class SampleTracer {
+ public:
+  SampleTracer(const Scene& scene, const BdptSettings& s, Sampler& sampler, Subpaths& paths,
+               RenderCounters* counters)
+      : scene_(scene), s_(s), sampler_(sampler), p_(paths), counters_(counters) {}
+
+  Color Li(const Ray& camera_ray) {
+    TraceEyeSubpath(camera_ray);
+    TraceLightSubpath();
+    Color L(0.f);
+    for (int t = 2; t <= int(p_.eye.size()); ++t) {
+      L += EmitterReached(t);
+      const PathVertex& z = p_.eye[t - 1];
+      if (z.kind != PathVertex::Kind::kSurface || !z.hit.bsdf->HasNonDelta()) continue;
+      if (s_.max_depth < 0 || t <= s_.max_depth) L += LightSampled(t);
+      for (int s = 2; s <= int(p_.light.size()); ++s) {
+        if (s_.max_depth >= 0 && s + t - 1 > s_.max_depth) break;
+        L += SubpathsJoined(t, s);
+      }
+    }
+    return L;
+  }
+
+ private:
+  // Whether a subpath may scatter at its vertex `depth` (segments so far).
+  bool MayContinue(int depth) const { return s_.max_depth < 0 || depth < s_.max_depth; }
+
+  void TraceEyeSubpath(Ray ray) {
+    std::vector<PathVertex>& eye = p_.eye;
+    eye.clear();
+    PathVertex cam;
+    cam.kind = PathVertex::Kind::kCamera;
+    cam.hit.p = ray.o;
+    cam.beta = Color(1.f);
+    eye.push_back(cam);
+    Color beta(1.f);
+    double pdf_dir = 0;  // solid angle; 1 after a delta bounce
+    bool after_delta = false;
+    float eta_scale = 1;
+    for (int depth = 1;; ++depth) {
+      ++counters_->rays;
+      std::optional<SurfaceHit> hit = scene_.Intersect(ray);
+      Vec3 d = Normalize(ray.d);
+      PathVertex v;
+      v.wo = -d;
+      v.beta = beta;
+      if (!hit) {
+        if (scene_.infinite_lights().empty()) break;
+        v.kind = PathVertex::Kind::kEscaped;
+        v.w = d;
+        v.pdf_fwd = pdf_dir;
+        eye.push_back(v);
+        break;
+      }
+      v.hit = *hit;
+      v.light = hit->light;
+      v.pdf_fwd = after_delta || depth == 1 ? pdf_dir : ToArea(pdf_dir, eye.back().p(), v);
+      eye.push_back(v);
+      if (!MayContinue(depth)) break;
+      PathVertex& cur = eye.back();
+      const Frame& frame = cur.hit.frame;
+      Vec3 wo = frame.ToLocal(cur.wo);
+      if (!SameSide(cur.hit, cur.wo, wo)) break;
+      BsdfContext ctx{cur.hit.uv, Transport::kRadiance};
+      float u_lobe = sampler_.Next1D();
+      Vec2 u_dir = sampler_.Next2D();
+      std::optional<BsdfSample> bs = cur.hit.bsdf->Sample(wo, u_lobe, u_dir, ctx);
+      if (!bs) break;
+      Vec3 wi_world = frame.ToWorld(bs->wi);
+      if (!SameSide(cur.hit, wi_world, bs->wi)) break;
+      cur.delta = bs->delta;
+      PathVertex& prev = eye[eye.size() - 2];
+      if (prev.kind != PathVertex::Kind::kCamera)
+        prev.pdf_rev = bs->delta ? 1 : ToArea(cur.hit.bsdf->Pdf(bs->wi, wo, ctx), cur.p(), prev);
+      pdf_dir = bs->delta ? 1 : bs->pdf;
+      after_delta = bs->delta;
+      beta *= bs->weight;
+      eta_scale *= bs->eta * bs->eta;
+      if (beta.IsBlack()) break;
+      if (depth >= s_.rr_depth) {
+        float q = std::min(beta.Max() * eta_scale, 0.95f);
+        if (sampler_.Next1D() >= q) break;
+        beta *= 1 / q;
+      }
+      ray = cur.hit.SpawnRay(wi_world);
+    }
+  }
+
+  void TraceLightSubpath() {
+    std::vector<PathVertex>& light = p_.light;
+    light.clear();
+    float u_light = sampler_.Next1D();
+    Vec2 u_pos = sampler_.Next2D(), u_dir = sampler_.Next2D();
+    // Light vertex j joins eye subpaths of ≥ 2 vertices: j ≤ max_depth − 2.
+    if (s_.max_depth >= 0 && s_.max_depth < 2) return;
+    float pmf;
+    const Light* emitter = scene_.SampleLight(u_light, &pmf);
+    if (!emitter || !(pmf > 0)) return;
+    EmissionSample e = emitter->SampleLe(u_pos, u_dir);
+    if (!e.valid || e.weight.IsBlack()) return;
+    PathVertex y0;
+    y0.kind = PathVertex::Kind::kLight;
+    y0.light = emitter;
+    y0.hit.p = e.p;
+    y0.hit.p_error = e.p_error;
+    y0.hit.ng = e.n;
+    y0.w = e.n;  // toward the light, for lights at infinity
+    y0.pdf_fwd = LightOriginPdf(scene_, emitter, y0);
+    light.push_back(y0);
+
+    Color start = e.weight / pmf, beta = start;
+    Vec3 origin = emitter->kind() == Light::Kind::kArea ? OffsetRayOrigin(e.p, e.p_error, e.n, e.d) : e.p;
+    Ray ray{origin, e.d};
+    for (int depth = 1; s_.max_depth < 0 || depth <= s_.max_depth - 2; ++depth) {
+      ++counters_->rays;
+      std::optional<SurfaceHit> hit = scene_.Intersect(ray);
+      if (!hit) break;
+      PathVertex v;
+      v.hit = *hit;
+      v.light = hit->light;
+      v.wo = -Normalize(ray.d);
+      v.beta = beta;
+      const PathVertex& before = light.back();
+      v.pdf_fwd = depth == 1 ? PdfFromLight(emitter, before, v)
+                  : before.delta ? 1
+                                 : ToArea(pdf_dir_, before.p(), v);
+      light.push_back(v);
+      if (s_.max_depth >= 0 && depth == s_.max_depth - 2) break;
+      PathVertex& cur = light.back();
+      const Frame& frame = cur.hit.frame;
+      Vec3 wo = frame.ToLocal(cur.wo);
+      if (!SameSide(cur.hit, cur.wo, wo)) break;
+      BsdfContext ctx{cur.hit.uv, Transport::kImportance};
+      float u_lobe = sampler_.Next1D();
+      Vec2 u = sampler_.Next2D();
+      std::optional<BsdfSample> bs = cur.hit.bsdf->Sample(wo, u_lobe, u, ctx);
+      if (!bs) break;
+      Vec3 wi_world = frame.ToWorld(bs->wi);
+      float cos_i_g = Dot(wi_world, cur.hit.ng);
+      if (cos_i_g * bs->wi.z <= 0) break;
+      cur.delta = bs->delta;
+      PathVertex& prev = light[light.size() - 2];
+      prev.pdf_rev = bs->delta ? 1 : ToArea(cur.hit.bsdf->Pdf(bs->wi, wo, ctx), cur.p(), prev);
+      pdf_dir_ = bs->pdf;
+      // Adjoint BSDF with shading normals (Veach 1997, eq. 5.19).
+      float correction = std::abs(wo.z * cos_i_g) / std::abs(Dot(cur.wo, cur.hit.ng) * bs->wi.z);
+      beta *= bs->weight * correction;
+      if (beta.IsBlack() || !beta.IsFinite()) break;
+      if (depth >= s_.rr_depth) {
+        // By the throughput since the light, as the eye subpath's.
+        float q = std::min(beta.Max() / start.Max(), 0.95f);
+        if (sampler_.Next1D() >= q) break;
+        beta *= 1 / q;
+      }
+      ray = cur.hit.SpawnRay(wi_world);
+    }
+  }
+
+  // s = 0: eye[t − 1] is on an emitter, or escaped to the lights at infinity.
+  Color EmitterReached(int t) {
+    const PathVertex& z = p_.eye[t - 1];
+    Color L(0.f);
+    if (z.kind == PathVertex::Kind::kEscaped) {
+      for (const Light* light : scene_.infinite_lights()) {
+        Color Le = light->Background(z.w);
+        if (Le.IsBlack()) continue;
+        L += z.beta * Le * float(StrategyWeight(scene_, p_.eye, t, nullptr, 0, light, &p_.mis));
+      }
+    } else if (z.kind == PathVertex::Kind::kSurface && z.light) {
+      Color Le = z.light->Emitted(z.hit, z.wo);
+      if (!Le.IsBlack())
+        L = z.beta * Le * float(StrategyWeight(scene_, p_.eye, t, nullptr, 0, z.light, &p_.mis));
+    }
+    return L;
+  }
+
+  // s = 1: a light sampled from eye[t − 1] (next-event estimation).
+  Color LightSampled(int t) {
+    const PathVertex& z = p_.eye[t - 1];
+    float u_light = sampler_.Next1D();
+    Vec2 u_point = sampler_.Next2D();
+    float pmf;
+    const Light* light = scene_.SampleLight(u_light, &pmf);
+    if (!light || !(pmf > 0)) return {};
+    LightSample ls = light->SampleLi(z.p(), u_point);
+    if (!(ls.pdf > 0) || ls.radiance.IsBlack()) return {};
+    const Frame& frame = z.hit.frame;
+    Vec3 wi = frame.ToLocal(ls.wi);
+    if (!SameSide(z.hit, ls.wi, wi)) return {};
+    BsdfContext ctx{z.hit.uv, Transport::kRadiance};
+    Color f = z.hit.bsdf->Eval(frame.ToLocal(z.wo), wi, ctx);
+    if (f.IsBlack()) return {};
+    ++counters_->shadow_rays;
+    if (scene_.Occluded(z.hit.SpawnRayTo(ls.p))) return {};
+    PathVertex y0;
+    y0.kind = PathVertex::Kind::kLight;
+    y0.light = light;
+    y0.hit.p = ls.p;
+    y0.hit.ng = ls.n;
+    y0.w = ls.wi;
+    y0.pdf_fwd = LightOriginPdf(scene_, light, y0);
+    float w = float(StrategyWeight(scene_, p_.eye, t, &y0, 1, nullptr, &p_.mis));
+    return z.beta * f * ls.radiance * (w / (pmf * ls.pdf));
+  }
+
+  // s ≥ 2: the segment from eye[t − 1] to light[s − 1].
+  Color SubpathsJoined(int t, int s) {
+    const PathVertex& z = p_.eye[t - 1];
+    const PathVertex& y = p_.light[s - 1];
+    if (!y.hit.bsdf->HasNonDelta()) return {};
+    Vec3 d = y.p() - z.p();
+    float d2 = LengthSquared(d);
+    if (!(d2 > 0)) return {};
+    Vec3 dir = d / std::sqrt(d2);
+    const Frame& fz = z.hit.frame;
+    const Frame& fy = y.hit.frame;
+    Vec3 wz = fz.ToLocal(dir), wy = fy.ToLocal(-dir), wo_y = fy.ToLocal(y.wo);
+    if (!SameSide(z.hit, dir, wz) || !SameSide(y.hit, -dir, wy)) return {};
+    Color f_z = z.hit.bsdf->Eval(fz.ToLocal(z.wo), wz, {z.hit.uv, Transport::kRadiance});
+    Color f_y = y.hit.bsdf->Eval(wo_y, wy, {y.hit.uv, Transport::kImportance});
+    float correction = std::abs(wo_y.z * Dot(-dir, y.hit.ng)) / std::abs(Dot(y.wo, y.hit.ng) * wy.z);
+    Color c = z.beta * f_z * f_y * y.beta * (correction / d2);
+    if (c.IsBlack()) return {};
+    ++counters_->shadow_rays;
+    Vec3 target = OffsetRayOrigin(y.p(), y.hit.p_error, y.hit.ng, -dir);
+    if (scene_.Occluded(z.hit.SpawnRayTo(target))) return {};
+    return c * float(StrategyWeight(scene_, p_.eye, t, p_.light.data(), s, nullptr, &p_.mis));
+  }
+
+  const Scene& scene_;
+  const BdptSettings& s_;
+  Sampler& sampler_;
+  Subpaths& p_;
+  RenderCounters* counters_;
+  float pdf_dir_ = 0;  // the light subpath's last BSDF sample's density
+};
+
+}  // namespace
+
+Color BidirPathTracer::RenderPixel(int x, int y, RenderCounters* counters) const {
+  const Camera& cam = scene_.camera();
+  uint64_t pixel = uint64_t(y) * cam.width() + x;
+  Subpaths paths;
+  double sum[3] = {0, 0, 0};
+  for (int i = 0; i < s_.spp; ++i) {
+    Sampler sampler(s_.seed, kCameraDomain, pixel, uint64_t(i));
+    Ray ray = CameraRay(scene_, x, y, sampler);
+    Color L = SampleTracer(scene_, s_, sampler, paths, counters).Li(ray);
+    ++counters->camera_samples;
+    // Never masked: a non-finite sample is a bug to fix at its source.
+    if (!L.IsFinite()) ++counters->nonfinite_samples;
+    for (int c = 0; c < 3; ++c) sum[c] += L[c];
+  }
+  float inv = 1.f / float(s_.spp);
+  return Color(float(sum[0]) * inv, float(sum[1]) * inv, float(sum[2]) * inv);
+}
+
+}  // namespace bdlc

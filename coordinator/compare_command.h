@@ -1,10 +1,13 @@
-// `bdlc compare IMAGE REFERENCE [--json]`: error metrics of an image.
+// `bdlc compare IMAGE... REFERENCE [--json]`: error metrics of an image
+// against a reference; given several renders that differ only in their
+// seed, their mean image's metrics and the error split into bias and noise.
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace bdlc {
 
-int RunCompare(const std::string& image, const std::string& reference, bool json);
+int RunCompare(const std::vector<std::string>& images, const std::string& reference, bool json);
 
 }  // namespace bdlc

@@ -73,11 +73,14 @@ int main(int argc, char** argv) {
   coordinator->add_option("--address-file", r.address_file,
                           "write the HOST:PORT listened on to this file once serving");
 
-  std::string image, reference;
+  std::vector<std::string> compared;
   bool json = false;
-  CLI::App* compare = app.add_subcommand("compare", "error metrics of an image against a reference");
-  compare->add_option("image", image, "image to evaluate (.exr or .hdr)")->required();
-  compare->add_option("reference", reference, "reference image")->required();
+  CLI::App* compare = app.add_subcommand(
+      "compare", "error metrics of an image against a reference; of several renders (seeds), "
+                 "their mean's and the error split into bias and noise");
+  compare->add_option("images", compared, "IMAGE... REFERENCE (.exr or .hdr), the reference last")
+      ->required()
+      ->expected(2, 1 << 16);
   compare->add_flag("--json", json, "print machine-readable JSON");
 
   try {
@@ -109,7 +112,11 @@ int main(int argc, char** argv) {
       }
       return bdlc::RunRender(r);
     }
-    if (*compare) return bdlc::RunCompare(image, reference, json);
+    if (*compare) {
+      std::string reference = compared.back();
+      compared.pop_back();
+      return bdlc::RunCompare(compared, reference, json);
+    }
   } catch (const bdlc::UsageError& e) {
     std::fprintf(stderr, "bdlc: usage error: %s\n", e.what());
     return 2;

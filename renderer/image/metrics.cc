@@ -59,4 +59,45 @@ ImageMetrics CompareImages(const Image& image, const Image& reference) {
   return m;
 }
 
+BiasNoise SplitBiasNoise(const std::vector<Image>& runs, const Image& reference) {
+  if (runs.size() < 2) ThrowInputError("", "a bias and noise split needs at least two runs, got {}", runs.size());
+  for (const Image& run : runs)
+    if (run.width != reference.width || run.height != reference.height)
+      ThrowInputError("", "images differ in size: {}x{} vs reference {}x{}", run.width, run.height,
+                      reference.width, reference.height);
+  constexpr double kEpsilon = 0.01;  // as CompareImages
+  double k = double(runs.size());
+  double sum_run = 0, sum_mean = 0, sum_var = 0;
+  size_t n = 0;
+  for (size_t i = 0; i < reference.pixels.size(); ++i) {
+    bool finite = reference.pixels[i].IsFinite();
+    for (const Image& run : runs) finite = finite && run.pixels[i].IsFinite();
+    if (!finite) continue;
+    ++n;
+    for (int c = 0; c < 3; ++c) {
+      double r = reference.pixels[i][c], w = 1 / (r * r + kEpsilon);
+      double mean = 0;
+      for (const Image& run : runs) mean += run.pixels[i][c];
+      mean /= k;
+      double var = 0;
+      for (const Image& run : runs) {
+        double x = run.pixels[i][c];
+        var += (x - mean) * (x - mean);
+        sum_run += (x - r) * (x - r) * w;
+      }
+      sum_var += var / (k - 1) * w;
+      sum_mean += (mean - r) * (mean - r) * w;
+    }
+  }
+  BiasNoise b;
+  b.runs = int(runs.size());
+  if (!n) return b;
+  double cells = 3.0 * double(n);
+  b.mean_rel_mse = sum_run / (cells * k);
+  b.rel_mse_of_mean = sum_mean / cells;
+  b.noise = sum_var / cells;
+  b.bias2 = std::max(0.0, b.rel_mse_of_mean - b.noise / k);
+  return b;
+}
+
 }  // namespace bdlc

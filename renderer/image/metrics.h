@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "renderer/image/image.h"
 
@@ -20,6 +21,22 @@ struct ImageMetrics {
 // Non-finite pixels in either image are counted and left out of the errors.
 // Throws InputError when the sizes differ.
 ImageMetrics CompareImages(const Image& image, const Image& reference);
+
+// K ≥ 2 renders of one estimator that differ only in their seed, against a
+// reference, in relMSE units (each pixel and channel's squares over r² + ε
+// as CompareImages weighs them). One render's expected relMSE is bias² +
+// noise; the mean image's is bias² + noise / K, from which bias² is read.
+// A reference's own noise counts as bias here: it must be well below it.
+struct BiasNoise {
+  int runs = 0;
+  double mean_rel_mse = 0;     // of each run, averaged
+  double rel_mse_of_mean = 0;  // of the runs' mean image
+  double noise = 0;            // the per-pixel variance across runs (K − 1 denominator)
+  double bias2 = 0;            // rel_mse_of_mean − noise / K, at least 0
+};
+// Pixels non-finite in any image are left out. Throws InputError when
+// fewer than two runs are given or the sizes differ.
+BiasNoise SplitBiasNoise(const std::vector<Image>& runs, const Image& reference);
 size_t CountNonFinite(const Image& image);
 double MeanLuminance(const Image& image);
 

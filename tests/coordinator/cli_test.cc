@@ -230,6 +230,29 @@ TEST(Cli, CompareReportsMetricsAndRefusesSizeMismatch) {
   fs::remove_all(d);
 }
 
+TEST(Cli, CompareOfSeveralRendersSplitsBiasFromNoise) {
+  // Two runs 1 ± 0.1 around a reference of 1, plus a bias of 0.2: their
+  // mean is 1.2 (bias² 0.04 / 1.01), their variance 0.02 (noise 0.02 / 1.01).
+  fs::path d = TempDir();
+  Image a(1, 1), b(1, 1), ref(1, 1);
+  ref.at(0, 0) = Color(1.f);
+  a.at(0, 0) = Color(1.3f);
+  b.at(0, 0) = Color(1.1f);
+  WriteExr((d / "a.exr").string(), a);
+  WriteExr((d / "b.exr").string(), b);
+  WriteExr((d / "ref.exr").string(), ref);
+  CommandResult r = Bdlc("compare --json " + (d / "a.exr").string() + " " + (d / "b.exr").string() +
+                         " " + (d / "ref.exr").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  nlohmann::json j = nlohmann::json::parse(r.output);
+  EXPECT_NEAR(j["energy_ratio"].get<double>(), 1.2, 1e-5);
+  EXPECT_EQ(j["bias_noise"]["runs"], 2);
+  EXPECT_NEAR(j["bias_noise"]["noise"].get<double>(), 0.02 / 1.01, 1e-5);
+  EXPECT_NEAR(j["bias_noise"]["bias2"].get<double>(), (0.04 - 0.01) / 1.01, 1e-5);
+  EXPECT_NEAR(j["bias_noise"]["mean_relmse"].get<double>(), (0.09 + 0.01) / 2 / 1.01, 1e-5);
+  fs::remove_all(d);
+}
+
 TEST(Cli, CompareOfTwoDifferentImagesPrintsTheirKnownMetrics) {
   // Grey pixels: the image is 1.1 and 0.1 where the reference is 1 and 0,
   // and one image pixel is NaN (left out of the errors, counted).

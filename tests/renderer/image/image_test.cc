@@ -1,10 +1,13 @@
+#include <cmath>
 #include <cstdio>
+#include <vector>
 #include <filesystem>
 
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/rng.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/metrics.h"
 
@@ -100,6 +103,34 @@ TEST(Metrics, CountsNonFiniteAndRefusesSizeMismatch) {
   EXPECT_EQ(m.nonfinite_pixels, 2u);
   EXPECT_TRUE(std::isfinite(m.rel_mse));
   EXPECT_THROW(CompareImages(a, c), InputError);
+}
+
+TEST(Metrics, SplitsBiasFromNoiseOverRuns) {
+  // Synthetic runs: reference 2 (r² + ε = 4.01), each run 2 + b + N(0, σ²)
+  // per pixel and channel, b = 0.1, σ = 0.3, over 128² pixels. Then bias² =
+  // b² / 4.01, noise = σ² / 4.01, one run's relMSE about their sum, and
+  // the mean image's bias² + noise / K; without bias, bias² ≈ 0.
+  Image ref(128, 128);
+  for (Color& c : ref.pixels) c = Color(2.f);
+  Sampler rng(1, 2, 3, 4);
+  auto gauss = [&] {  // Box–Muller
+    float u1 = std::max(rng.Next1D(), 1e-7f), u2 = rng.Next1D();
+    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * kPi * u2);
+  };
+  for (float b : {0.1f, 0.f}) {
+    std::vector<Image> runs(4, Image(128, 128));
+    for (Image& run : runs)
+      for (Color& c : run.pixels) c = Color(2 + b + 0.3f * gauss(), 2 + b + 0.3f * gauss(), 2 + b + 0.3f * gauss());
+    BiasNoise s = SplitBiasNoise(runs, ref);
+    double noise = 0.09 / 4.01, bias2 = b * b / 4.01;
+    EXPECT_EQ(s.runs, 4);
+    EXPECT_NEAR(s.noise, noise, 0.03 * noise) << b;
+    EXPECT_NEAR(s.bias2, bias2, 0.05 * noise) << b;
+    EXPECT_NEAR(s.mean_rel_mse, bias2 + noise, 0.03 * noise) << b;
+    EXPECT_NEAR(s.rel_mse_of_mean, bias2 + noise / 4, 0.03 * noise) << b;
+  }
+  EXPECT_THROW(SplitBiasNoise({ref}, ref), InputError);
+  EXPECT_THROW(SplitBiasNoise({ref, Image(2, 2)}, ref), InputError);
 }
 
 }  // namespace

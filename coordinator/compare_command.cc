@@ -14,7 +14,7 @@
 namespace bdlc {
 
 int RunCompare(const std::vector<std::string>& image_paths, const std::string& reference_path,
-               bool json) {
+               bool json, const std::string& mean_out) {
   Image reference = ReadImage(reference_path);
   std::vector<Image> runs;
   for (const std::string& path : image_paths) {
@@ -36,6 +36,7 @@ int RunCompare(const std::vector<std::string>& image_paths, const std::string& r
     }
     split = SplitBiasNoise(runs, reference);
   }
+  if (!mean_out.empty()) WriteExr(mean_out, image);
   std::string image_path = runs.size() > 1 ? fmt::format("mean of {} images", runs.size()) : image_paths[0];
   ImageMetrics m = CompareImages(image, reference);
   if (json) {

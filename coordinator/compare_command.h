@@ -8,6 +8,8 @@
 
 namespace bdlc {
 
-int RunCompare(const std::vector<std::string>& images, const std::string& reference, bool json);
+// `mean_out`, if not empty: where to write the images' mean (an EXR).
+int RunCompare(const std::vector<std::string>& images, const std::string& reference, bool json,
+               const std::string& mean_out = "");
 
 }  // namespace bdlc

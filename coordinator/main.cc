@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
       ->required()
       ->expected(2, 1 << 16);
   compare->add_flag("--json", json, "print machine-readable JSON");
+  std::string mean_out;
+  compare->add_option("--mean", mean_out, "write the images' mean to this EXR (e.g. a reference from halves)");
 
   try {
     app.parse(argc, argv);
@@ -115,7 +117,7 @@ int main(int argc, char** argv) {
     if (*compare) {
       std::string reference = compared.back();
       compared.pop_back();
-      return bdlc::RunCompare(compared, reference, json);
+      return bdlc::RunCompare(compared, reference, json, mean_out);
     }
   } catch (const bdlc::UsageError& e) {
     std::fprintf(stderr, "bdlc: usage error: %s\n", e.what());

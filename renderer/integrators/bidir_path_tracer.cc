@@ -347,13 +347,19 @@ class SampleTracer {
     if (!SameSide(z.hit, dir, wz) || !SameSide(y.hit, -dir, wy)) return {};
     Color f_z = z.hit.bsdf->Eval(fz.ToLocal(z.wo), wz, {z.hit.uv, Transport::kRadiance});
     Color f_y = y.hit.bsdf->Eval(wo_y, wy, {y.hit.uv, Transport::kImportance});
-    float correction = std::abs(wo_y.z * Dot(-dir, y.hit.ng)) / std::abs(Dot(y.wo, y.hit.ng) * wy.z);
-    Color c = z.beta * f_z * f_y * y.beta * (correction / d2);
-    if (c.IsBlack()) return {};
+    Color f = z.beta * f_z * f_y * y.beta;
+    if (f.IsBlack()) return {};
+    // The weight first, then 1/d² in double: as d → 0 the weight falls as
+    // d² (the neighbouring strategies' densities grow as 1/d²), so their
+    // product stays finite where 1/d² alone would overflow a float.
+    double w = StrategyWeight(scene_, p_.eye, t, p_.light.data(), s, nullptr, &p_.mis);
+    if (!(w > 0)) return {};
     ++counters_->shadow_rays;
     Vec3 target = OffsetRayOrigin(y.p(), y.hit.p_error, y.hit.ng, -dir);
     if (scene_.Occluded(z.hit.SpawnRayTo(target))) return {};
-    return c * float(StrategyWeight(scene_, p_.eye, t, p_.light.data(), s, nullptr, &p_.mis));
+    double correction =
+        std::abs(double(wo_y.z) * Dot(-dir, y.hit.ng)) / std::abs(double(Dot(y.wo, y.hit.ng)) * wy.z);
+    return f * float(w * correction / d2);
   }
 
   const Scene& scene_;

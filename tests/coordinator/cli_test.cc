@@ -242,7 +242,7 @@ TEST(Cli, CompareOfSeveralRendersSplitsBiasFromNoise) {
   WriteExr((d / "b.exr").string(), b);
   WriteExr((d / "ref.exr").string(), ref);
   CommandResult r = Bdlc("compare --json " + (d / "a.exr").string() + " " + (d / "b.exr").string() +
-                         " " + (d / "ref.exr").string());
+                         " " + (d / "ref.exr").string() + " --mean " + (d / "mean.exr").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   nlohmann::json j = nlohmann::json::parse(r.output);
   EXPECT_NEAR(j["energy_ratio"].get<double>(), 1.2, 1e-5);
@@ -250,6 +250,7 @@ TEST(Cli, CompareOfSeveralRendersSplitsBiasFromNoise) {
   EXPECT_NEAR(j["bias_noise"]["noise"].get<double>(), 0.02 / 1.01, 1e-5);
   EXPECT_NEAR(j["bias_noise"]["bias2"].get<double>(), (0.04 - 0.01) / 1.01, 1e-5);
   EXPECT_NEAR(j["bias_noise"]["mean_relmse"].get<double>(), (0.09 + 0.01) / 2 / 1.01, 1e-5);
+  EXPECT_NEAR(ReadExr((d / "mean.exr").string()).at(0, 0).g, 1.2f, 1e-6f);
   fs::remove_all(d);
 }
 

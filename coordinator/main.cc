@@ -6,6 +6,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "coordinator/bench_command.h"
 #include "coordinator/compare_command.h"
 #include "coordinator/render_command.h"
 #include "coordinator/serve_frame.h"
@@ -85,6 +86,15 @@ int main(int argc, char** argv) {
   std::string mean_out;
   compare->add_option("--mean", mean_out, "write the images' mean to this EXR (e.g. a reference from halves)");
 
+  bdlc::BenchOptions bench_options;
+  CLI::App* bench = app.add_subcommand(
+      "bench", "run a declared sweep of renders and record speed against error (bench_command.h)");
+  bench->add_option("config", bench_options.config, "the sweep's YAML (configs/bench/)")->required();
+  bench->add_option("-o,--output", bench_options.output_dir, "directory of the runs and results")->required();
+  bench->add_option("--workers", bench_options.workers, "render each run through N local bdlc-worker processes")
+      ->check(CLI::Range(0, 256));
+  bench->add_option("--threads", bench_options.threads, "render threads (0: all)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -114,6 +124,7 @@ int main(int argc, char** argv) {
       }
       return bdlc::RunRender(r);
     }
+    if (*bench) return bdlc::RunBench(bench_options);
     if (*compare) {
       std::string reference = compared.back();
       compared.pop_back();

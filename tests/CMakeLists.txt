@@ -26,7 +26,8 @@ bdlc_test(bsdf_test SOURCES renderer/materials/bsdf_test.cc)
 bdlc_test(layering_test SOURCES renderer/layering_test.cc)
 bdlc_test(albedo_test SOURCES renderer/materials/albedo_test.cc)
 target_sources(bdlc_test_support PRIVATE support/test_scenes.cc support/hard_cases.cc)
-target_compile_definitions(bdlc_test_support PUBLIC BDLC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_compile_definitions(bdlc_test_support PUBLIC BDLC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+                           PRIVATE BDLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bdlc_test(warp_test SOURCES renderer/sampling/warp_test.cc)
 bdlc_test(path_tracer_test SOURCES renderer/integrators/path_tracer_test.cc LABELS slow)
 bdlc_test(scene_loader_test SOURCES renderer/scene/scene_loader_test.cc)
@@ -38,6 +39,9 @@ bdlc_test(robustness_test SOURCES renderer/geometry/robustness_test.cc)
 bdlc_test(cli_test SOURCES coordinator/cli_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test bdlc)
+bdlc_test(bench_test SOURCES coordinator/bench_test.cc support/bdlc_process.cc
+          LIBS nlohmann_json::nlohmann_json)
+add_dependencies(bench_test bdlc)
 bdlc_test(tile_scheduler_test SOURCES coordinator/tile_scheduler_test.cc LIBS bdlc::coordinator)
 bdlc_test(journal_test SOURCES coordinator/journal_test.cc LIBS bdlc::coordinator)
 bdlc_test(workers_test SOURCES coordinator/workers_test.cc support/bdlc_process.cc

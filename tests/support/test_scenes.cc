@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
 
@@ -10,6 +12,24 @@
 #include "renderer/render/render_image.h"
 
 namespace bdlc::test {
+
+std::vector<std::unique_ptr<Scene>> FurnaceScenes() {
+  std::vector<std::unique_ptr<Scene>> scenes;
+  for (const char* shape :
+       {R"(<shape type="obj"><string name="filename" value=")" BDLC_SOURCE_DIR
+        R"(/tests/renderer/integrators/open-box.obj"/><boolean name="face_normals" value="true"/>
+          <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></bsdf></shape>)",
+        R"(<shape type="sphere"><bsdf type="dielectric"/></shape>)"})
+    scenes.push_back(LoadXml(SceneXml(
+        std::string(R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>)") + shape, 8,
+        8, R"(<lookat origin="0.3,0.4,4" target="0,0,0" up="0,1,0"/>)", 30)));
+  std::ifstream sphere(BDLC_SOURCE_DIR "/scenes/closed-sphere.xml");
+  std::string xml((std::istreambuf_iterator<char>(sphere)), std::istreambuf_iterator<char>());
+  xml.replace(xml.find("value=\"128\""), 11, "value=\"16\"");  // width
+  xml.replace(xml.find("value=\"128\""), 11, "value=\"16\"");  // height
+  scenes.push_back(LoadXml(xml));
+  return scenes;
+}
 
 std::string SceneXml(const std::string& body, int width, int height, const std::string& to_world,
                      float fov, const std::string& extra_sensor) {

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "renderer/image/image.h"
 #include "renderer/integrators/path_tracer.h"
@@ -32,6 +33,13 @@ const Scene& BuiltinScene(int size = 0);
 // energy is the light's own.
 std::unique_ptr<Scene> GlossyBox(int res);
 std::unique_ptr<Scene> DiffuseBox(int res);
+
+// The oracles every method must render as 1: under a uniform sky of
+// radiance 1, a unit-albedo open box seen from its open side (8²) and a
+// glass sphere (8²); inside the closed diffuse sphere of albedo 1/2 with a
+// point light at its centre (scenes/closed-sphere.xml, 16²), radiance 1
+// everywhere.
+std::vector<std::unique_ptr<Scene>> FurnaceScenes();
 
 // Directory of the public scenes, or "" when ../shared/scenes is missing.
 std::string SharedScenes();

@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
 #include "renderer/core/rng.h"
@@ -225,20 +223,7 @@ TEST(Bdlc, FurnacesAndTheClosedSphereRenderOne) {
   // 1/2, a point light at the centre (radiance 1 everywhere, path_tracer_
   // test). Without clamping every method gives 1; with the automatic clamp,
   // bdlc-kk still does (what a clamp removes a longer eye path takes).
-  std::vector<std::unique_ptr<Scene>> scenes;
-  for (const char* shape :
-       {R"(<shape type="obj"><string name="filename" value=")" BDLC_SOURCE_DIR
-        R"(/tests/renderer/integrators/open-box.obj"/><boolean name="face_normals" value="true"/>
-          <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></bsdf></shape>)",
-        R"(<shape type="sphere"><bsdf type="dielectric"/></shape>)"})
-    scenes.push_back(test::LoadXml(test::SceneXml(
-        std::string(R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>)") + shape, 8,
-        8, R"(<lookat origin="0.3,0.4,4" target="0,0,0" up="0,1,0"/>)", 30)));
-  std::ifstream sphere(BDLC_SOURCE_DIR "/scenes/closed-sphere.xml");
-  std::string xml((std::istreambuf_iterator<char>(sphere)), std::istreambuf_iterator<char>());
-  xml.replace(xml.find("value=\"128\""), 11, "value=\"16\"");  // width
-  xml.replace(xml.find("value=\"128\""), 11, "value=\"16\"");  // height
-  scenes.push_back(test::LoadXml(xml));
+  std::vector<std::unique_ptr<Scene>> scenes = test::FurnaceScenes();
   for (size_t k = 0; k < scenes.size(); ++k) {
     const Scene& scene = *scenes[k];
     VplFrame f = PrepareVplFrame(scene, {.vpls = 20000, .seed = 6});

@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
 #include "renderer/core/rng.h"
@@ -104,20 +102,7 @@ TEST(Bdpt, FurnacesAndTheClosedSphereRenderOne) {
   // of radiance 1, and the closed diffuse sphere of albedo 1/2 around a
   // point light (radiance 1 everywhere): bdpt renders 1 within 4 standard
   // errors of its own noise.
-  std::vector<std::unique_ptr<Scene>> scenes;
-  for (const char* shape :
-       {R"(<shape type="obj"><string name="filename" value=")" BDLC_SOURCE_DIR
-        R"(/tests/renderer/integrators/open-box.obj"/><boolean name="face_normals" value="true"/>
-          <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></bsdf></shape>)",
-        R"(<shape type="sphere"><bsdf type="dielectric"/></shape>)"})
-    scenes.push_back(test::LoadXml(test::SceneXml(
-        std::string(R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>)") + shape, 8,
-        8, R"(<lookat origin="0.3,0.4,4" target="0,0,0" up="0,1,0"/>)", 30)));
-  std::ifstream sphere(BDLC_SOURCE_DIR "/scenes/closed-sphere.xml");
-  std::string xml((std::istreambuf_iterator<char>(sphere)), std::istreambuf_iterator<char>());
-  xml.replace(xml.find("value=\"128\""), 11, "value=\"16\"");  // width
-  xml.replace(xml.find("value=\"128\""), 11, "value=\"16\"");  // height
-  scenes.push_back(test::LoadXml(xml));
+  std::vector<std::unique_ptr<Scene>> scenes = test::FurnaceScenes();
   for (size_t k = 0; k < scenes.size(); ++k) {
     Image img = RenderBdpt(*scenes[k], 64, 5);
     ASSERT_EQ(CountNonFinite(img), 0u) << "scene " << k;

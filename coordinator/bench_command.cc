@@ -1,0 +1,236 @@
+#include "coordinator/bench_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "coordinator/bench_config.h"
+#include "coordinator/render_command.h"
+#include "renderer/core/error.h"
+#include "renderer/image/image_io.h"
+#include "renderer/image/metrics.h"
+
+namespace bdlc {
+namespace {
+namespace fs = std::filesystem;
+
+std::string CpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+// A file-name-safe id of a run: scene, method, settings, seed.
+std::string RunId(const BenchScene& scene, const BenchPoint& p, uint64_t seed) {
+  std::string id = scene.name + "-" + p.method;
+  for (const auto& [k, v] : p.settings) id += "-" + k + "=" + v;
+  id += "-s" + std::to_string(seed);
+  for (char& c : id)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.' && c != '=') c = '_';
+  return id;
+}
+
+class Sweep {
+ public:
+  Sweep(const BenchOptions& o, size_t total) : o_(o), total_(total) {}
+
+  // The render's stats: from an earlier run of the sweep if it finished,
+  // else rendered now.
+  nlohmann::json Render(const BenchScene& scene, const std::string& method,
+                        const std::vector<std::pair<std::string, std::string>>& settings, uint64_t seed,
+                        const fs::path& stem) {
+    fs::path exr = stem.string() + ".exr", stats = stem.string() + ".json";
+    ++done_;
+    if (fs::exists(stats) && fs::exists(exr)) {
+      ++kept_;
+      return Read(stats);
+    }
+    RenderCommandOptions r;
+    r.scene = scene.scene;
+    if (!scene.res.empty()) r.resolution = scene.res;
+    r.method = method;
+    for (const auto& [k, v] : settings) r.sets.push_back(k + "=" + v);
+    r.seed = seed;
+    r.workers = o_.workers;
+    if (o_.threads > 0) r.threads = o_.threads;
+    r.output = exr.string();
+    // Written last, to a temporary name: a stats file means a finished run.
+    fs::path part = stats.string() + ".part";
+    r.stats_path = part.string();
+    auto t0 = std::chrono::steady_clock::now();
+    int rc = RunRender(r);
+    if (rc != 0) ThrowInputError(stem.filename().string(), "the render exited with {}", rc);
+    fs::rename(part, stats);
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++rendered_;
+    double eta = seconds_ / double(rendered_) * double(total_ - done_);
+    // Progress, whatever the log level: the sweep's own output.
+    fmt::print(stderr, "bench: {}/{} runs ({} kept from before), {} done, about {:.0f} s to go\n", done_,
+               total_, kept_, stem.filename().string(), eta);
+    return Read(stats);
+  }
+
+  size_t rendered() const { return rendered_; }
+  size_t kept() const { return kept_; }
+
+ private:
+  static nlohmann::json Read(const fs::path& p) {
+    std::ifstream in(p);
+    return nlohmann::json::parse(in);
+  }
+  const BenchOptions& o_;
+  size_t total_, done_ = 0, kept_ = 0, rendered_ = 0;
+  double seconds_ = 0;
+};
+
+struct Reference {
+  Image image;
+  double noise = 0;  // relMSE of the mean of the halves against the truth, estimated
+  std::string path;
+};
+
+// Two halves of the declared samples with their own seeds; their mean is
+// the reference and a quarter of their relMSE to each other its noise.
+Reference MakeReference(Sweep& sweep, const BenchScene& s, const fs::path& dir) {
+  int half = (s.reference_spp + 1) / 2;
+  std::string base = s.name + "-" + s.reference_method + "-" + std::to_string(2 * half) + "spp";
+  std::vector<Image> halves;
+  for (uint64_t h : {1, 2}) {
+    fs::path stem = dir / (base + "-half" + std::to_string(h));
+    sweep.Render(s, s.reference_method, {{"spp", std::to_string(half)}}, 1000 + h, stem);
+    halves.push_back(ReadExr(stem.string() + ".exr"));
+  }
+  Reference ref;
+  ref.noise = CompareImages(halves[0], halves[1]).rel_mse / 4;
+  ref.image = halves[0];
+  for (size_t i = 0; i < ref.image.pixels.size(); ++i)
+    ref.image.pixels[i] = (halves[0].pixels[i] + halves[1].pixels[i]) * 0.5f;
+  ref.path = (dir / (base + ".exr")).string();
+  WriteExr(ref.path, ref.image);
+  return ref;
+}
+
+double Mean(const std::vector<nlohmann::json>& runs, const nlohmann::json::json_pointer& p) {
+  double sum = 0;
+  for (const nlohmann::json& j : runs) sum += j.value(p, 0.0);
+  return sum / double(runs.size());
+}
+
+void WriteCsv(const fs::path& path, const nlohmann::json& rows) {
+  const std::vector<std::string> cols = {
+      "scene", "method", "budget_key", "budget_value", "runs", "seconds_total", "seconds_vpl_pass",
+      "seconds_tree", "seconds_pixel_pass", "rays", "pairs", "mean_cut", "max_cut", "relmse", "rmse",
+      "energy_ratio", "nonfinite_pixels", "bias2", "noise", "reference_noise", "refused"};
+  std::ofstream out(path);
+  for (size_t i = 0; i < cols.size(); ++i) out << (i ? "," : "") << cols[i];
+  out << "\n";
+  for (const nlohmann::json& r : rows) {
+    for (size_t i = 0; i < cols.size(); ++i) {
+      const nlohmann::json& v = r[cols[i]];
+      std::string s = v.is_null() ? "" : v.is_string() ? v.get<std::string>() : v.dump();
+      if (s.find_first_of(",\"") != std::string::npos) {
+        std::string q;
+        for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+        s = "\"" + q + "\"";
+      }
+      out << (i ? "," : "") << s;
+    }
+    out << "\n";
+  }
+}
+
+}  // namespace
+
+int RunBench(const BenchOptions& o) {
+  BenchConfig config = LoadBenchConfig(o.config);
+  fs::path dir = o.output_dir, runs_dir = dir / "runs", refs_dir = dir / "references";
+  fs::create_directories(runs_dir);
+  fs::create_directories(refs_dir);
+  size_t total = config.scenes.size() * (2 + config.points.size() * size_t(config.seeds));
+  Sweep sweep(o, total);
+  nlohmann::json rows = nlohmann::json::array(), refs = nlohmann::json::array();
+  for (const BenchScene& scene : config.scenes) {
+    Reference ref = MakeReference(sweep, scene, refs_dir);
+    refs.push_back({{"scene", scene.name}, {"method", scene.reference_method},
+                    {"spp", scene.reference_spp}, {"noise", ref.noise}, {"path", ref.path}});
+    for (const BenchPoint& p : config.points) {
+      std::vector<nlohmann::json> stats;
+      std::vector<Image> images;
+      for (int k = 1; k <= config.seeds; ++k) {
+        fs::path stem = runs_dir / RunId(scene, p, uint64_t(k));
+        stats.push_back(sweep.Render(scene, p.method, p.settings, uint64_t(k), stem));
+        images.push_back(ReadExr(stem.string() + ".exr"));
+      }
+      double relmse = 0, rmse = 0, energy = 0;
+      uint64_t nonfinite = 0, max_cut = 0;
+      for (const Image& img : images) {
+        ImageMetrics m = CompareImages(img, ref.image);
+        relmse += m.rel_mse / double(images.size());
+        rmse += m.rmse / double(images.size());
+        energy += m.energy_ratio / double(images.size());
+        nonfinite += m.nonfinite_pixels;
+      }
+      for (const nlohmann::json& j : stats) max_cut = std::max(max_cut, j["cut_size"].value("max", uint64_t(0)));
+      nlohmann::json settings = nlohmann::json::object();
+      for (const auto& [k, v] : p.settings) settings[k] = v;
+      using P = nlohmann::json::json_pointer;
+      nlohmann::json row = {
+          {"scene", scene.name},
+          {"method", p.method},
+          {"settings", settings},
+          {"budget_key", p.budget_key},
+          {"budget_value", p.budget_value},
+          {"runs", images.size()},
+          {"seconds_total", Mean(stats, P("/seconds/total"))},
+          {"seconds_vpl_pass", Mean(stats, P("/seconds/vpl_pass"))},
+          {"seconds_tree", Mean(stats, P("/seconds/tree_build"))},
+          {"seconds_pixel_pass", Mean(stats, P("/seconds/pixel_pass"))},
+          {"rays", Mean(stats, P("/rays"))},
+          {"pairs", Mean(stats, P("/pairs_evaluated"))},
+          {"mean_cut", Mean(stats, P("/cut_size/mean"))},
+          {"max_cut", max_cut},
+          {"nonfinite_pixels", nonfinite},
+          {"reference_noise", ref.noise},
+          {"relmse", relmse},
+          {"rmse", rmse},
+          {"energy_ratio", energy},
+          {"bias2", nullptr},
+          {"noise", nullptr},
+          {"refused", nullptr}};
+      if (images.size() >= 2) {
+        BiasNoise bn = SplitBiasNoise(images, ref.image);
+        row["bias2"] = bn.bias2;
+        row["noise"] = bn.noise;
+      }
+      if (ref.noise > relmse / 10) {
+        // No misleading number: the reference cannot resolve this error.
+        row["refused"] = fmt::format(
+            "the reference's own noise {:.3g} is above 1/10 of the relMSE {:.3g} it would measure: "
+            "give scene '{}' a reference of more samples",
+            ref.noise, relmse, scene.name);
+        for (const char* k : {"relmse", "rmse", "bias2", "noise"}) row[k] = nullptr;
+      }
+      rows.push_back(row);
+    }
+  }
+  nlohmann::json results = {
+      {"config", config.path},
+      {"machine", {{"cores", std::thread::hardware_concurrency()}, {"cpu", CpuModel()}}},
+      {"build", {{"version", BDLC_VERSION}, {"type", BDLC_BUILD_TYPE}}},
+      {"seeds", config.seeds},
+      {"references", refs},
+      {"rows", rows}};
+  std::ofstream(dir / "results.json") << results.dump(1) << "\n";
+  WriteCsv(dir / "results.csv", rows);
+  fmt::print(stderr, "bench: {} runs rendered, {} kept from before; {} rows in {}\n", sweep.rendered(),
+             sweep.kept(), rows.size(), (dir / "results.json").string());
+  return 0;
+}
+
+}  // namespace bdlc

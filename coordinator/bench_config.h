@@ -1,0 +1,48 @@
+// A `bdlc bench` sweep, as declared in YAML: scenes × methods × budgets ×
+// seeds, each run an ordinary render.
+//
+//   scenes:
+//     - name: builtin            # names the scene in results and file names
+//       scene: ""                # a Mitsuba XML path; "" = the built-in scene
+//       res: 64x64
+//       reference: {method: pt, spp: 4096}   # rendered as two halves
+//   runs:
+//     - method: pt
+//       spp: [16, 64, 256]       # one key may list values: the budget axis
+//     - method: bdlc
+//       vpls: 20000              # any render setting (render_settings.h)
+//       eye_paths: [4, 16]
+//   seeds: 4                     # K renders per budget, seeds 1 .. K
+//
+// Errors name the file and line.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace bdlc {
+
+struct BenchScene {
+  std::string name, scene, res;
+  std::string reference_method = "pt";
+  int reference_spp = 0;
+};
+
+// One point of the sweep: a method at one budget, rendered K times.
+struct BenchPoint {
+  std::string method;
+  std::vector<std::pair<std::string, std::string>> settings;  // key, value (the budget included)
+  std::string budget_key, budget_value;                        // empty key: no budget axis
+};
+
+struct BenchConfig {
+  std::string path;
+  std::vector<BenchScene> scenes;
+  std::vector<BenchPoint> points;
+  int seeds = 1;
+};
+
+BenchConfig LoadBenchConfig(const std::string& path);
+
+}  // namespace bdlc

@@ -1,0 +1,120 @@
+// `bdlc bench` through the executable: the CI sweep (configs/bench/ci.yaml)
+// gives a row per scene, method and budget with sane errors; an interrupted
+// sweep resumes without rendering its finished runs again; a reference too
+// noisy for the errors it would measure is refused; bad configs are errors
+// naming the file and line.
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/bdlc_process.h"
+
+namespace bdlc {
+namespace {
+namespace fs = std::filesystem;
+
+nlohmann::json Results(const fs::path& dir) {
+  std::ifstream in(dir / "results.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(Bench, TheCiSweepRecordsEveryMethodAndResumesWithoutRedoingRuns) {
+  fs::path d = test::TempDir("bench_ci");
+  std::string cmd = "bench " BDLC_SOURCE_DIR "/configs/bench/ci.yaml -o " + d.string() + " --log-level warn";
+  test::CommandResult r = test::Bdlc(cmd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  nlohmann::json j = Results(d);
+  EXPECT_GT(j["machine"]["cores"].get<int>(), 0);
+  EXPECT_FALSE(j["machine"]["cpu"].get<std::string>().empty());
+  ASSERT_EQ(j["references"].size(), 1u);
+  double ref_noise = j["references"][0]["noise"].get<double>();
+  EXPECT_GT(ref_noise, 0);
+  // 5 methods × 2 budgets, 2 seeds each, every one finite and measured.
+  ASSERT_EQ(j["rows"].size(), 10u);
+  std::map<std::string, double> relmse;
+  for (const nlohmann::json& row : j["rows"]) {
+    std::string key = row["method"].get<std::string>() + "@" + row["budget_value"].get<std::string>();
+    EXPECT_TRUE(row["refused"].is_null()) << key << ": " << row["refused"];
+    EXPECT_EQ(row["runs"], 2) << key;
+    EXPECT_EQ(row["nonfinite_pixels"], 0) << key;
+    EXPECT_NEAR(row["energy_ratio"].get<double>(), 1, 0.1) << key;
+    EXPECT_GT(row["seconds_total"].get<double>(), 0) << key;
+    EXPECT_GE(row["bias2"].get<double>(), 0) << key;
+    EXPECT_GT(row["noise"].get<double>(), 0) << key;
+    EXPECT_GT(row["relmse"].get<double>(), 10 * ref_noise) << key;
+    relmse[key] = row["relmse"].get<double>();
+  }
+  // Unbiased methods: 4× the samples, about a quarter of the error.
+  EXPECT_GT(relmse["pt@16"] / relmse["pt@64"], 2.0);
+  EXPECT_GT(relmse["bdpt@4"] / relmse["bdpt@16"], 2.0);
+  EXPECT_GT(relmse["bdlc@4"], relmse["bdlc@16"]);
+  std::ifstream csv(d / "results.csv");
+  int lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, 11);
+
+  // Interrupted: one run's stats and the results are gone. The sweep renders
+  // that run alone again, and its image is bit for bit the same.
+  fs::path lost = d / "runs" / "builtin-bdlc-vpls=20000-eye_paths=16-s2.json";
+  ASSERT_TRUE(fs::exists(lost));
+  fs::path kept = d / "runs" / "builtin-pt-spp=16-s1.json";
+  auto kept_time = fs::last_write_time(kept);
+  fs::remove(lost);
+  fs::remove(d / "results.json");
+  r = test::Bdlc(cmd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("21 kept from before"), std::string::npos) << r.output;
+  EXPECT_EQ(fs::last_write_time(kept), kept_time);
+  nlohmann::json again = Results(d);
+  for (size_t i = 0; i < j["rows"].size(); ++i)
+    EXPECT_EQ(again["rows"][i]["relmse"], j["rows"][i]["relmse"]) << i;
+  fs::remove_all(d);
+}
+
+TEST(Bench, RefusesAReferenceTooNoisyForTheErrorItWouldMeasure) {
+  fs::path d = test::TempDir("bench_refuse");
+  std::ofstream(d / "sweep.yaml") << R"(scenes:
+  - {name: tiny, scene: "", res: 16x16, reference: {method: pt, spp: 8}}
+runs:
+  - {method: pt, spp: 64}
+seeds: 2
+)";
+  test::CommandResult r = test::Bdlc("bench " + (d / "sweep.yaml").string() + " -o " + (d / "out").string() +
+                                     " --log-level warn");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  nlohmann::json row = Results(d / "out")["rows"][0];
+  ASSERT_TRUE(row["refused"].is_string());
+  EXPECT_NE(row["refused"].get<std::string>().find("scene 'tiny'"), std::string::npos) << row["refused"];
+  EXPECT_TRUE(row["relmse"].is_null());
+  EXPECT_TRUE(row["bias2"].is_null());
+  fs::remove_all(d);
+}
+
+TEST(Bench, BadConfigsNameTheFileAndLine) {
+  fs::path d = test::TempDir("bench_bad");
+  const std::pair<const char*, const char*> cases[] = {
+      {"scenes:\n  - {name: a, reference: {method: pt, spp: 8}}\nruns:\n  - {method: pt}\nsped: 2\n",
+       "sweep.yaml:5: unknown key 'sped'"},
+      {"scenes:\n  - {name: a, reference: {method: pt, spp: 8}}\nruns:\n  - {method: pt, spp: [1, 2], seed: [1, 2]}\n",
+       "one budget axis per run"},
+      {"scenes:\n  - {name: a, reference: {method: vpl, spp: 8}}\nruns:\n  - {method: pt}\n",
+       "a reference must be unbiased"},
+      {"scenes:\n  - {name: a, reference: {method: pt, spp: 8}}\nruns:\n  - {method: pt, spp: many}\n",
+       "sweep.yaml:4"},
+      {"scenes:\n  - {name: a, reference: {method: pt, spp: 8}}\nruns:\n  - {method: mlt}\n",
+       "'mlt' is not available"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    std::ofstream(d / "sweep.yaml") << yaml;
+    test::CommandResult r = test::Bdlc("bench " + (d / "sweep.yaml").string() + " -o " + (d / "out").string());
+    EXPECT_EQ(r.exit_code, 1) << yaml;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << yaml << "\n" << r.output;
+  }
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace bdlc

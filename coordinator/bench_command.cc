@@ -152,10 +152,23 @@ int RunBench(const BenchOptions& o) {
   fs::path dir = o.output_dir, runs_dir = dir / "runs", refs_dir = dir / "references";
   fs::create_directories(runs_dir);
   fs::create_directories(refs_dir);
-  size_t total = config.scenes.size() * (2 + config.points.size() * size_t(config.seeds));
+  size_t scenes = size_t(std::count_if(config.scenes.begin(), config.scenes.end(),
+                                       [](const BenchScene& s) { return !s.missing; }));
+  size_t total = scenes * (2 + config.points.size() * size_t(config.seeds));
+  if (o.dry_run) {
+    fmt::print("{}: {} scenes ({} present), {} points × {} seeds: {} renders with the references\n",
+               config.path, config.scenes.size(), scenes, config.points.size(), config.seeds, total);
+    return 0;
+  }
   Sweep sweep(o, total);
   nlohmann::json rows = nlohmann::json::array(), refs = nlohmann::json::array();
+  nlohmann::json skipped = nlohmann::json::array();
   for (const BenchScene& scene : config.scenes) {
+    if (scene.missing) {
+      fmt::print(stderr, "bench: skipping scene '{}': {} does not exist\n", scene.name, scene.scene);
+      skipped.push_back({{"scene", scene.name}, {"path", scene.scene}, {"reason", "the scene file does not exist"}});
+      continue;
+    }
     Reference ref = MakeReference(sweep, scene, refs_dir);
     refs.push_back({{"scene", scene.name}, {"method", scene.reference_method},
                     {"spp", scene.reference_spp}, {"noise", ref.noise}, {"path", ref.path}});
@@ -225,6 +238,7 @@ int RunBench(const BenchOptions& o) {
       {"build", {{"version", BDLC_VERSION}, {"type", BDLC_BUILD_TYPE}}},
       {"seeds", config.seeds},
       {"references", refs},
+      {"skipped", skipped},
       {"rows", rows}};
   std::ofstream(dir / "results.json") << results.dump(1) << "\n";
   WriteCsv(dir / "results.csv", rows);

@@ -8,7 +8,7 @@
 // DIR/results.json and DIR/results.csv are rewritten from the runs at the
 // end. A row whose reference is too noisy for it (its noise above 1/10 of
 // the row's relMSE) is refused: its error fields are empty and `refused`
-// says why.
+// says why. A scene whose file is missing is skipped and listed as such.
 #pragma once
 
 #include <string>
@@ -20,6 +20,7 @@ struct BenchOptions {
   std::string output_dir;
   int workers = 0;  // > 0: each render through that many local bdlc-worker processes
   int threads = 0;
+  bool dry_run = false;  // check the config and print the plan; render nothing
 };
 
 int RunBench(const BenchOptions& options);

@@ -1,5 +1,6 @@
 #include "coordinator/bench_config.h"
 
+#include <filesystem>
 #include <regex>
 
 #include <yaml-cpp/yaml.h>
@@ -55,7 +56,12 @@ BenchConfig LoadBenchConfig(const std::string& path) {
     for (const auto& kv : n) {
       std::string key = kv.first.as<std::string>();
       if (key == "name") s.name = Scalar(path, kv.second, key);
-      else if (key == "scene") s.scene = Scalar(path, kv.second, key);
+      else if (key == "scene") {
+        s.scene = Scalar(path, kv.second, key);
+        if (!s.scene.empty() && std::filesystem::path(s.scene).is_relative())
+          s.scene = (std::filesystem::path(path).parent_path() / s.scene).lexically_normal().string();
+        s.missing = !s.scene.empty() && !std::filesystem::exists(s.scene);
+      }
       else if (key == "res") s.res = Scalar(path, kv.second, key);
       else if (key == "reference") {
         if (!kv.second.IsMap()) ThrowInputError(Where(path, kv.second), "'reference' must be a mapping of method and spp");

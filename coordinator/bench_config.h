@@ -3,7 +3,7 @@
 //
 //   scenes:
 //     - name: builtin            # names the scene in results and file names
-//       scene: ""                # a Mitsuba XML path; "" = the built-in scene
+//       scene: ""                # a Mitsuba XML path, relative to this file; "" = the built-in scene
 //       res: 64x64
 //       reference: {method: pt, spp: 4096}   # rendered as two halves
 //   runs:
@@ -14,7 +14,8 @@
 //       eye_paths: [4, 16]
 //   seeds: 4                     # K renders per budget, seeds 1 .. K
 //
-// Errors name the file and line.
+// A scene whose file is missing (public scenes outside the project, say) is
+// skipped with a message, not an error. Other errors name the file and line.
 #pragma once
 
 #include <string>
@@ -24,7 +25,8 @@
 namespace bdlc {
 
 struct BenchScene {
-  std::string name, scene, res;
+  std::string name, scene, res;  // scene: resolved against the config's directory
+  bool missing = false;          // its file does not exist: skipped
   std::string reference_method = "pt";
   int reference_spp = 0;
 };

@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
   bench->add_option("--workers", bench_options.workers, "render each run through N local bdlc-worker processes")
       ->check(CLI::Range(0, 256));
   bench->add_option("--threads", bench_options.threads, "render threads (0: all)");
+  bench->add_flag("--dry-run", bench_options.dry_run, "check the sweep and print its size; render nothing");
 
   try {
     app.parse(argc, argv);

@@ -1,8 +1,9 @@
 // `bdlc bench` through the executable: the CI sweep (configs/bench/ci.yaml)
 // gives a row per scene, method and budget with sane errors; an interrupted
 // sweep resumes without rendering its finished runs again; a reference too
-// noisy for the errors it would measure is refused; bad configs are errors
-// naming the file and line.
+// noisy for the errors it would measure is refused; every preset is valid
+// and a missing scene is skipped; bad configs are errors naming the file
+// and line.
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -90,6 +91,34 @@ seeds: 2
   EXPECT_NE(row["refused"].get<std::string>().find("scene 'tiny'"), std::string::npos) << row["refused"];
   EXPECT_TRUE(row["relmse"].is_null());
   EXPECT_TRUE(row["bias2"].is_null());
+  fs::remove_all(d);
+}
+
+TEST(Bench, EveryPresetIsValidAndAMissingSceneIsSkipped) {
+  for (const char* preset : {"ci", "paper", "public"}) {
+    test::CommandResult r = test::Bdlc(std::string("bench " BDLC_SOURCE_DIR "/configs/bench/") + preset +
+                                       ".yaml -o /tmp/unused --dry-run");
+    EXPECT_EQ(r.exit_code, 0) << preset << ": " << r.output;
+    EXPECT_NE(r.output.find("renders with the references"), std::string::npos) << r.output;
+  }
+  // A scene path relative to the sweep's file that is not there: skipped,
+  // listed, and the other scene still measured.
+  fs::path d = test::TempDir("bench_missing");
+  std::ofstream(d / "sweep.yaml") << R"(scenes:
+  - {name: gone, scene: no/such/scene.xml, res: 8x8, reference: {method: pt, spp: 64}}
+  - {name: here, scene: "", res: 8x8, reference: {method: pt, spp: 64}}
+runs:
+  - {method: pt, spp: 1}
+)";
+  test::CommandResult r = test::Bdlc("bench " + (d / "sweep.yaml").string() + " -o " + (d / "out").string() +
+                                     " --log-level warn");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("skipping scene 'gone'"), std::string::npos) << r.output;
+  nlohmann::json j = Results(d / "out");
+  ASSERT_EQ(j["skipped"].size(), 1u);
+  EXPECT_EQ(j["skipped"][0]["path"], (d / "no/such/scene.xml").string());
+  ASSERT_EQ(j["rows"].size(), 1u);
+  EXPECT_EQ(j["rows"][0]["scene"], "here");
   fs::remove_all(d);
 }
 

@@ -92,6 +92,14 @@ Estimate Combine(const Image& a, const Image& b) {
   return {sum / double(n), std::sqrt(diff2) / (2 * double(n))};
 }
 
+// The path tracer's estimate at `spp` from seeds `seed` and `seed + 1`.
+Estimate PtEstimate(const Scene& scene, int spp, uint64_t seed) {
+  PathTracerSettings pts{.spp = spp, .max_depth = -1, .rr_depth = 5, .seed = seed};
+  Image a = test::RenderPt(scene, pts);
+  pts.seed = seed + 1;
+  return Combine(a, test::RenderPt(scene, pts));
+}
+
 // |bdpt / pt − 1| allowed: `slack` plus 4 standard errors of both.
 double Window(const Estimate& ref, const Estimate& got, double slack) {
   return slack + 4 * std::hypot(ref.se, got.se) / ref.mean;
@@ -142,13 +150,9 @@ TEST_P(BdptLight, MatchesThePathTracer) {
   // means agree within 0.5 % plus 4 standard errors. (Measured: within
   // 0.4 % for every light.)
   auto scene = LitRoom(GetParam().xml, 12);
-  PathTracerSettings pts{.spp = 4096, .max_depth = -1, .rr_depth = 5, .seed = 1};
-  Image pt1 = test::RenderPt(*scene, pts);
-  pts.seed = 2;
-  Image pt2 = test::RenderPt(*scene, pts);
   Image a = RenderBdpt(*scene, 256, 4), b = RenderBdpt(*scene, 256, 5);
   ASSERT_EQ(CountNonFinite(a) + CountNonFinite(b), 0u);
-  Estimate ref = Combine(pt1, pt2), got = Combine(a, b);
+  Estimate ref = PtEstimate(*scene, 4096, 1), got = Combine(a, b);
   ASSERT_GT(ref.mean, 0);
   RecordProperty("energy", std::to_string(got.mean / ref.mean));
   EXPECT_NEAR(got.mean / ref.mean, 1, Window(ref, got, 0.005));
@@ -203,13 +207,9 @@ TEST_P(BdptHardCase, RendersFiniteAndNearThePathTracer) {
   // (each two seeds) within 1 % plus 4 standard errors.
   const test::HardCase& c = GetParam();
   auto scene = test::HardScene(c, 12);
-  PathTracerSettings pts{.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 4};
-  Image pt1 = test::RenderPt(*scene, pts);
-  pts.seed = 5;
-  Image pt2 = test::RenderPt(*scene, pts);
   Image a = RenderBdpt(*scene, 128, 6), b = RenderBdpt(*scene, 128, 7);
   ASSERT_EQ(CountNonFinite(a) + CountNonFinite(b), 0u);
-  Estimate ref = Combine(pt1, pt2), got = Combine(a, b);
+  Estimate ref = PtEstimate(*scene, 1024, 4), got = Combine(a, b);
   ASSERT_GT(ref.mean, 0) << "the reference is black";
   RecordProperty("energy", std::to_string(got.mean / ref.mean));
   EXPECT_NEAR(got.mean / ref.mean, 1, Window(ref, got, 0.01));

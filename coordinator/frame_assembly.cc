@@ -14,6 +14,12 @@ void FrameAssembly::Keep(const TileResult& r) {
   size_t i = 0;
   for (int y = r.tile.y0; y < r.tile.y1; ++y)
     for (int x = r.tile.x0; x < r.tile.x1; ++x) image_.at(x, y) = r.pixels[i++];
+  if (!r.cut_sizes.empty()) {
+    if (cut_sizes_.empty()) cut_sizes_.resize(size_t(image_.width) * image_.height);
+    i = 0;
+    for (int y = r.tile.y0; y < r.tile.y1; ++y)
+      for (int x = r.tile.x0; x < r.tile.x1; ++x) cut_sizes_[size_t(y) * image_.width + x] = r.cut_sizes[i++];
+  }
   held_[index] = true;
 }
 

@@ -29,6 +29,9 @@ class FrameAssembly {
   const std::vector<Tile>& tiles() const { return tiles_; }
   const Image& image() const { return image_; }
   Image& image() { return image_; }
+  // Per pixel (row-major), the summed size of its cuts; empty until a tile
+  // that made cuts arrives.
+  const std::vector<uint32_t>& cut_sizes() const { return cut_sizes_; }
   size_t restored() const { return restored_; }  // tiles from the journal
   size_t rendered() const { return rendered_; }  // tiles added by this run
   // The work of this run's tiles (journalled tiles are not counted again).
@@ -41,6 +44,7 @@ class FrameAssembly {
   std::vector<bool> held_;
   Journal* journal_;
   Image image_;
+  std::vector<uint32_t> cut_sizes_;
   size_t restored_ = 0, rendered_ = 0;
   RenderCounters counters_;
 };

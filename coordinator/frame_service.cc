@@ -165,6 +165,12 @@ grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResu
       return reject_as("nonfinite", grpc::StatusCode::INVALID_ARGUMENT, "non-finite pixel " + std::to_string(i));
     result.pixels[i] = Color(v[0], v[1], v[2]);
   }
+  if (!req->cut_sizes().empty() && req->cut_sizes().size() != n * 4)
+    return reject_as("wrong_size", grpc::StatusCode::INVALID_ARGUMENT,
+                     "expected 0 or " + std::to_string(n * 4) + " cut-size bytes, got " +
+                         std::to_string(req->cut_sizes().size()));
+  result.cut_sizes.resize(req->cut_sizes().size() / 4);
+  std::memcpy(result.cut_sizes.data(), req->cut_sizes().data(), req->cut_sizes().size());
   switch (scheduler_.Check(req->lease_id(), index, req->worker_id())) {
     case TileScheduler::Outcome::kUnknown:
       return reject_as("unknown_lease", grpc::StatusCode::FAILED_PRECONDITION, "no such lease");

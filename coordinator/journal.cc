@@ -24,9 +24,9 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr char kMagic[8] = {'B', 'D', 'L', 'C', 'J', 'R', 'N', 'L'};
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;  // 2: per-pixel cut sizes
 constexpr size_t kCounters = 11;
-constexpr size_t kFixedPayload = 4 + 4 * 4 + kCounters * 8 + 8;
+constexpr size_t kFixedPayload = 4 + 4 * 4 + kCounters * 8 + 8 + 4;
 
 uint32_t Crc(const char* p, size_t n) {
   return uint32_t(crc32(0, reinterpret_cast<const Bytef*>(p), uInt(n)));
@@ -100,6 +100,8 @@ std::string Record(const TileResult& r) {
     w.Put(v);
   w.Put(r.seconds);
   for (const Color& p : r.pixels) w.Put(p);
+  w.Put(uint32_t(r.cut_sizes.size()));
+  for (uint32_t c : r.cut_sizes) w.Put(c);
   ByteWriter framed;
   framed.Put(uint32_t(w.out.size()));
   framed.Put(Crc(w.out.data(), w.out.size()));
@@ -118,7 +120,8 @@ std::string DecodeRecord(const std::string& bytes, size_t at, size_t n,
   int32_t x0 = in.Get<int32_t>(), y0 = in.Get<int32_t>(), x1 = in.Get<int32_t>(), y1 = in.Get<int32_t>();
   if (x0 != t.x0 || y0 != t.y0 || x1 != t.x1 || y1 != t.y1)
     return "tile " + std::to_string(index) + " has another rectangle than the frame's";
-  if (n != kFixedPayload + size_t(t.width()) * t.height() * 12)
+  size_t pixels = size_t(t.width()) * t.height();
+  if (n < kFixedPayload + pixels * 12)
     return "tile " + std::to_string(index) + " has the wrong number of pixels";
   r->tile = t;
   RenderCounters& c = r->counters;
@@ -131,6 +134,12 @@ std::string DecodeRecord(const std::string& bytes, size_t at, size_t n,
     p = in.GetColor();
     if (!p.IsFinite()) return "tile " + std::to_string(index) + " has a non-finite pixel";
   }
+  uint32_t cut_sizes = in.Get<uint32_t>();
+  if (cut_sizes != 0 && cut_sizes != pixels) return "tile " + std::to_string(index) + " has the wrong number of cut sizes";
+  if (n != kFixedPayload + pixels * 12 + size_t(cut_sizes) * 4)
+    return "tile " + std::to_string(index) + " has the wrong length";
+  r->cut_sizes.resize(cut_sizes);
+  for (uint32_t& c : r->cut_sizes) c = in.Get<uint32_t>();
   return {};
 }
 

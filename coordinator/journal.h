@@ -8,7 +8,8 @@
 //   header: "BDLCJRNL", u32 version, u64 length, job text, u32 CRC-32 of all before
 //   record: u32 payload length, u32 CRC-32 of the payload, payload:
 //           u32 index, 4 × i32 rectangle, 10 × u64 RenderCounters, f64 seconds,
-//           width × height × 3 float32 pixels
+//           width × height × 3 float32 pixels,
+//           u32 n (0, or width × height), n × u32 per-pixel cut sizes
 #pragma once
 
 #include <memory>

@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
     c->add_option("--seed", r.seed, "frame seed");
     c->add_option("--stats", r.stats_path, "write statistics as JSON to this file");
     c->add_flag("--png", r.png, "also write a tone-mapped PNG preview beside the EXR");
+    c->add_option("--cuts", r.cuts_output,
+                  "vpl, bdlc: write each pixel's summed cut size (pairs evaluated) to this EXR");
     c->add_flag("--lenient", r.lenient, "warn about and skip unsupported scene elements");
     c->add_option("--journal", r.journal,
                   "append every finished tile to DIR/tiles.journal (fsync'd), to resume from");

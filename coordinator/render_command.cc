@@ -105,6 +105,8 @@ std::string DescribeOutput(const std::string& exr) {
 int RunRender(const RenderCommandOptions& o) {
   auto t0 = std::chrono::steady_clock::now();
   RenderSettings settings = ResolveSettings(o);
+  if (!o.cuts_output.empty() && !RenderSettings::UsesVpls(settings.method))
+    ThrowInputError("--cuts", "method {} makes no lightcuts: there are no cut sizes to write", settings.method);
 
   std::unique_ptr<Scene> loaded;
   if (o.scene.empty()) {
@@ -262,6 +264,13 @@ int RunRender(const RenderCommandOptions& o) {
   if (o.png) {
     WritePng(DescribeOutput(o.output), image);
     spdlog::info("wrote {}", DescribeOutput(o.output));
+  }
+  if (!o.cuts_output.empty()) {
+    Image cuts(w, h);
+    const std::vector<uint32_t>& sizes = assembly.cut_sizes();
+    for (size_t i = 0; i < sizes.size(); ++i) cuts.pixels[i] = Color(float(sizes[i]));
+    WriteExr(o.cuts_output, cuts, {{"method", integrator->name()}, {"aov", "cut size: pairs evaluated per pixel, summed over its cuts"}});
+    spdlog::info("wrote {}", o.cuts_output);
   }
   if (!o.stats_path.empty()) {
     unsigned hw = std::thread::hardware_concurrency();

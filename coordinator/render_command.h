@@ -23,6 +23,9 @@ struct RenderCommandOptions {
   std::optional<std::string> vpls, eye_paths, error, max_cut;  // as typed: validated by settings
   std::optional<uint64_t> seed;
   std::string stats_path;
+  // Lightcut methods: an EXR of each pixel's summed cut size (its pairs
+  // evaluated), the same value in R, G and B; empty: none.
+  std::string cuts_output;
   bool png = false;
   bool lenient = false;
   int workers = 0;  // > 0: render through that many local bdlc-worker processes

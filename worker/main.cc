@@ -165,6 +165,8 @@ class Worker {
         float v[3] = {result.pixels[i].r, result.pixels[i].g, result.pixels[i].b};
         std::memcpy(px->data() + 12 * i, v, 12);
       }
+      msg.mutable_cut_sizes()->assign(reinterpret_cast<const char*>(result.cut_sizes.data()),
+                                      result.cut_sizes.size() * 4);
       bdlc::wire::TileCounters* c = msg.mutable_counters();
       const bdlc::RenderCounters& k = result.counters;
       c->set_camera_samples(k.camera_samples);

@@ -1,6 +1,7 @@
 // Image tiles: the unit of work that threads, and later workers, render.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "renderer/core/vec.h"
@@ -18,6 +19,9 @@ struct Tile {
 struct TileResult {
   Tile tile;
   std::vector<Color> pixels;  // row-major within the tile
+  // Per pixel, the summed size of its cuts (pairs evaluated): where the
+  // solver spent its work. Empty when the method makes no cuts.
+  std::vector<uint32_t> cut_sizes;
   RenderCounters counters;
   double seconds = 0;
 };

@@ -27,6 +27,9 @@ TileResult Rendered(const Tile& t) {
   r.counters.camera_samples = uint64_t(t.index) * 10 + 1;
   r.counters.pairs = 12345;
   r.counters.cut_max = uint64_t(t.index);
+  // Odd tiles made cuts (a lightcut method), even ones none (pt).
+  if (t.index % 2)
+    for (int i = 0; i < t.width() * t.height(); ++i) r.cut_sizes.push_back(uint32_t(1000 * t.index + i));
   r.seconds = 0.5;
   return r;
 }
@@ -62,6 +65,7 @@ TEST_F(JournalTest, ReplaysEveryTileAsWritten) {
     const TileResult& got = replay.tiles[size_t(i)];
     EXPECT_EQ(got.tile.index, i);
     EXPECT_EQ(got.pixels, want.pixels);
+    EXPECT_EQ(got.cut_sizes, want.cut_sizes);
     EXPECT_EQ(got.counters, want.counters);
     EXPECT_EQ(got.seconds, want.seconds);
   }

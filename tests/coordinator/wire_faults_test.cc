@@ -89,12 +89,13 @@ class WireFaults : public ::testing::Test {
     return r.worker_id();
   }
   grpc::Status Submit(const std::string& worker, uint64_t lease, const wire::TileRect& tile,
-                      std::string pixels) {
+                      std::string pixels, std::string cut_sizes = "") {
     wire::TileResult req;
     req.set_worker_id(worker);
     req.set_lease_id(lease);
     *req.mutable_tile() = tile;
     req.set_pixels(std::move(pixels));
+    req.set_cut_sizes(std::move(cut_sizes));
     wire::SubmitReply reply;
     return stub_->Submit(Context().get(), req, &reply);
   }
@@ -140,6 +141,10 @@ TEST_F(WireFaults, EveryBadRequestIsRefusedAndTheFrameStillComesOutRight) {
   wire::TileRect t0;
   t0.set_index(0), t0.set_x0(0), t0.set_y0(0), t0.set_x1(16), t0.set_y1(16);
   EXPECT_EQ(Submit(w1, 999, t0, Pixels(256)).error_code(), StatusCode::FAILED_PRECONDITION);
+  // Cut sizes, when sent, are 4 bytes a pixel.
+  grpc::Status cuts = Submit(w1, 999, t0, Pixels(256), std::string(4 * 256 - 1, '\0'));
+  EXPECT_EQ(cuts.error_code(), StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(cuts.error_message().find("cut-size bytes"), std::string::npos) << cuts.error_message();
 
   // A leased tile sent wrong three ways: the worker is then dropped.
   std::string w2 = JoinOk();
@@ -189,7 +194,7 @@ TEST_F(WireFaults, EveryBadRequestIsRefusedAndTheFrameStillComesOutRight) {
   EXPECT_EQ(by["build"], 1) << by.dump();
   EXPECT_EQ(by["unknown_worker"], 1) << by.dump();
   EXPECT_EQ(by["unknown_lease"], 1) << by.dump();
-  EXPECT_EQ(by["wrong_size"], 1) << by.dump();
+  EXPECT_EQ(by["wrong_size"], 2) << by.dump();
   EXPECT_EQ(by["nonfinite"], 1) << by.dump();
   EXPECT_EQ(by["wrong_tile"], 1) << by.dump();
   EXPECT_EQ(by["blocked"], 1) << by.dump();

@@ -25,6 +25,9 @@ class Workers : public ::testing::TestWithParam<Case> {};
 TEST_P(Workers, AnyNumberOfWorkersRendersTheInProcessImageBitForBit) {
   fs::path d = test::TempDir(std::string("workers_") + GetParam().name);
   nlohmann::json work0;  // the in-process render's work counts
+  bool cuts = std::string(GetParam().args).find("--method pt") == std::string::npos &&
+              std::string(GetParam().args).find("--method bdpt") == std::string::npos;
+  auto cut_image = [&](int workers) { return (d / fmt::format("w{}.cuts.exr", workers)).string(); };
   auto render = [&](int workers) {
     std::string exr = (d / fmt::format("w{}.exr", workers)).string();
     std::string stats = (d / "stats.json").string();
@@ -32,7 +35,7 @@ TEST_P(Workers, AnyNumberOfWorkersRendersTheInProcessImageBitForBit) {
     test::CommandResult r = test::Bdlc("render " + scene + " " + GetParam().args +
                                        " --log-level warn --workers " +
                                        std::to_string(workers) + " --threads 1 -o " + exr +
-                                       " --stats " + stats);
+                                       " --stats " + stats + (cuts ? " --cuts " + cut_image(workers) : ""));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     std::ifstream in(stats);
     nlohmann::json j = nlohmann::json::parse(in);
@@ -54,6 +57,13 @@ TEST_P(Workers, AnyNumberOfWorkersRendersTheInProcessImageBitForBit) {
     ASSERT_EQ(img.pixels.size(), reference.pixels.size());
     for (size_t i = 0; i < img.pixels.size(); ++i)
       ASSERT_EQ(img.pixels[i], reference.pixels[i]) << n << " workers, pixel " << i;
+    if (cuts) {  // where the solver worked, pixel by pixel, came over the wire too
+      Image a = ReadExr(cut_image(0)), b = ReadExr(cut_image(n));
+      EXPECT_EQ(a.pixels, b.pixels) << n << " workers";
+      double sum = 0;
+      for (const Color& c : a.pixels) sum += c.r;
+      EXPECT_GT(sum, 0);
+    }
   }
   fs::remove_all(d);
 }

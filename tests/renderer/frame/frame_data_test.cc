@@ -2,6 +2,7 @@
 // coordinator would, bit for bit, without the VPL pass or the tree build.
 #include "renderer/frame/frame_data.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -76,6 +77,19 @@ TEST_P(FrameDataTest, ATileRenderedOnAllThreadsHasTheSamePixelsAndCounters) {
   EXPECT_EQ(parallel.pixels, serial.pixels);
   EXPECT_EQ(parallel.counters, serial.counters);
   EXPECT_GT(serial.counters.camera_samples, 0u);
+  // Per-pixel cut sizes: the same both ways, and they add up to the counters.
+  EXPECT_EQ(parallel.cut_sizes, serial.cut_sizes);
+  if (GetParam() == std::string("pt")) {
+    EXPECT_TRUE(serial.cut_sizes.empty()) << "a method without cuts pays nothing for them";
+  } else {
+    ASSERT_EQ(serial.cut_sizes.size(), serial.pixels.size());
+    uint64_t sum = 0;
+    for (uint32_t c : serial.cut_sizes) sum += c;
+    EXPECT_EQ(sum, serial.counters.cut_total);
+    EXPECT_GT(*std::max_element(serial.cut_sizes.begin(), serial.cut_sizes.end()),
+              *std::min_element(serial.cut_sizes.begin(), serial.cut_sizes.end()))
+        << "the work differs from pixel to pixel";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, FrameDataTest, ::testing::Values("pt", "vpl"));

@@ -5,6 +5,9 @@ add_library(bdlc_coordinator
   compare_command.cc
   bench_config.cc
   bench_command.cc
+  bench_tradeoff.cc
+  bench_report.cc
+  svg_plot.cc
   tile_scheduler.cc
   frame_service.cc
   local_workers.cc
@@ -18,7 +21,7 @@ add_library(bdlc_coordinator
 add_library(bdlc::coordinator ALIAS bdlc_coordinator)
 target_link_libraries(bdlc_coordinator
   PUBLIC bdlc::renderer bdlc::proto
-  PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB yaml-cpp)
+  PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB yaml-cpp OpenSSL::Crypto)
 target_compile_definitions(bdlc_coordinator PRIVATE
   BDLC_VERSION="${PROJECT_VERSION}" BDLC_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 

@@ -10,8 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "coordinator/bench_config.h"
+#include "coordinator/bench_report.h"
 #include "coordinator/render_command.h"
 #include "renderer/core/error.h"
+#include "renderer/frame/render_settings.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/metrics.h"
 
@@ -60,6 +62,8 @@ class Sweep {
     r.workers = o_.workers;
     if (o_.threads > 0) r.threads = o_.threads;
     r.output = exr.string();
+    // Where the solver worked, for the report's heat maps.
+    if (RenderSettings::UsesVpls(method)) r.cuts_output = stem.string() + ".cuts.exr";
     // Written last, to a temporary name: a stats file means a finished run.
     fs::path part = stats.string() + ".part";
     r.stats_path = part.string();
@@ -93,6 +97,7 @@ struct Reference {
   Image image;
   double noise = 0;  // relMSE of the mean of the halves against the truth, estimated
   std::string path;
+  std::string name;  // relative to the sweep's directory
 };
 
 // Two halves of the declared samples with their own seeds; their mean is
@@ -112,6 +117,7 @@ Reference MakeReference(Sweep& sweep, const BenchScene& s, const fs::path& dir) 
   for (size_t i = 0; i < ref.image.pixels.size(); ++i)
     ref.image.pixels[i] = (halves[0].pixels[i] + halves[1].pixels[i]) * 0.5f;
   ref.path = (dir / (base + ".exr")).string();
+  ref.name = dir.filename().string() + "/" + base + ".exr";
   WriteExr(ref.path, ref.image);
   return ref;
 }
@@ -171,7 +177,8 @@ int RunBench(const BenchOptions& o) {
     }
     Reference ref = MakeReference(sweep, scene, refs_dir);
     refs.push_back({{"scene", scene.name}, {"method", scene.reference_method},
-                    {"spp", scene.reference_spp}, {"noise", ref.noise}, {"path", ref.path}});
+                    {"spp", scene.reference_spp}, {"noise", ref.noise}, {"path", ref.path},
+                    {"image", ref.name}});
     for (const BenchPoint& p : config.points) {
       std::vector<nlohmann::json> stats;
       std::vector<Image> images;
@@ -215,7 +222,11 @@ int RunBench(const BenchOptions& o) {
           {"energy_ratio", energy},
           {"bias2", nullptr},
           {"noise", nullptr},
-          {"refused", nullptr}};
+          {"refused", nullptr},
+          // Seed 1's render and cut sizes, relative to DIR: the report's close-ups.
+          {"image", "runs/" + RunId(scene, p, 1) + ".exr"},
+          {"cuts", RenderSettings::UsesVpls(p.method) ? nlohmann::json("runs/" + RunId(scene, p, 1) + ".cuts.exr")
+                                                      : nlohmann::json(nullptr)}};
       if (images.size() >= 2) {
         BiasNoise bn = SplitBiasNoise(images, ref.image);
         row["bias2"] = bn.bias2;
@@ -242,8 +253,11 @@ int RunBench(const BenchOptions& o) {
       {"rows", rows}};
   std::ofstream(dir / "results.json") << results.dump(1) << "\n";
   WriteCsv(dir / "results.csv", rows);
-  fmt::print(stderr, "bench: {} runs rendered, {} kept from before; {} rows in {}\n", sweep.rendered(),
-             sweep.kept(), rows.size(), (dir / "results.json").string());
+  std::vector<std::string> headlines = WriteBenchReport(dir.string(), config);
+  fmt::print(stderr, "bench: {} runs rendered, {} kept from before; {} rows in {}, the report in {}\n",
+             sweep.rendered(), sweep.kept(), rows.size(), (dir / "results.json").string(),
+             (dir / "report.html").string());
+  for (const std::string& h : headlines) fmt::print(stderr, "bench: {}\n", h);
   return 0;
 }
 

@@ -73,8 +73,22 @@ BenchConfig LoadBenchConfig(const std::string& path) {
         if (!std::regex_match(spp, std::regex("[1-9][0-9]{0,7}")))
           ThrowInputError(Where(path, kv.second), "'reference.spp' must be a positive count, got '{}'", spp);
         s.reference_spp = std::stoi(spp);
+      } else if (key == "crops") {
+        if (!kv.second.IsSequence()) ThrowInputError(Where(path, kv.second), "'crops' must be a list of [x, y, w, h]");
+        for (const YAML::Node& c : kv.second) {
+          std::vector<int> v;
+          if (c.IsSequence() && c.size() == 4)
+            for (const YAML::Node& e : c) {
+              std::string t = e.IsScalar() ? e.as<std::string>() : "";
+              if (std::regex_match(t, std::regex("[0-9]{1,5}"))) v.push_back(std::stoi(t));
+            }
+          if (v.size() != 4 || v[2] == 0 || v[3] == 0)
+            ThrowInputError(Where(path, c), "a crop must be [x, y, w, h] in pixels, w and h positive");
+          s.crops.push_back({v[0], v[1], v[2], v[3]});
+        }
       } else {
-        ThrowInputError(Where(path, kv.first), "unknown scene key '{}' (known: name, scene, res, reference)", key);
+        ThrowInputError(Where(path, kv.first), "unknown scene key '{}' (known: name, scene, res, reference, crops)",
+                        key);
       }
     }
     if (!std::regex_match(s.name, std::regex("[A-Za-z0-9_.-]+")))

@@ -6,6 +6,7 @@
 //       scene: ""                # a Mitsuba XML path, relative to this file; "" = the built-in scene
 //       res: 64x64
 //       reference: {method: pt, spp: 4096}   # rendered as two halves
+//       crops: [[8, 40, 16, 16]] # report regions x, y, w, h (default: the worst)
 //   runs:
 //     - method: pt
 //       spp: [16, 64, 256]       # one key may list values: the budget axis
@@ -24,11 +25,17 @@
 
 namespace bdlc {
 
+// A region of the image the report shows close up.
+struct BenchCrop {
+  int x = 0, y = 0, w = 0, h = 0;
+};
+
 struct BenchScene {
   std::string name, scene, res;  // scene: resolved against the config's directory
   bool missing = false;          // its file does not exist: skipped
   std::string reference_method = "pt";
   int reference_spp = 0;
+  std::vector<BenchCrop> crops;
 };
 
 // One point of the sweep: a method at one budget, rendered K times.

@@ -21,6 +21,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # cluster submission, tested on a private single-node Slurm (deploy/slurm/)
   munge slurmctld slurmd slurm-client
+  # the bench report's screenshot test opens report.html in headless Chromium
+  chromium fonts-dejavu-core
 )
 # The fuzz target is built with clang's libFuzzer; optional for a plain build.
 if [[ "${BDLC_WITH_FUZZ:-1}" == 1 ]]; then

@@ -38,6 +38,7 @@ add_library(bdlc_renderer
   image/adaptation.cc
   image/image_io.cc
   image/metrics.cc
+  image/false_color.cc
   integrators/bdpt_weights.cc
   integrators/bidir_path_tracer.cc
   integrators/path_tracer.cc

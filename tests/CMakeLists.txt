@@ -42,6 +42,11 @@ add_dependencies(cli_test bdlc)
 bdlc_test(bench_test SOURCES coordinator/bench_test.cc support/bdlc_process.cc
           LIBS nlohmann_json::nlohmann_json)
 add_dependencies(bench_test bdlc)
+bdlc_test(report_screenshot_test SOURCES coordinator/report_screenshot_test.cc support/bdlc_process.cc
+          LIBS nlohmann_json::nlohmann_json PkgConfig::STB LABELS slow)
+target_compile_definitions(report_screenshot_test PRIVATE BDLC_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(report_screenshot_test bdlc)
+bdlc_test(bench_tradeoff_test SOURCES coordinator/bench_tradeoff_test.cc LIBS bdlc::coordinator)
 bdlc_test(tile_scheduler_test SOURCES coordinator/tile_scheduler_test.cc LIBS bdlc::coordinator)
 bdlc_test(journal_test SOURCES coordinator/journal_test.cc LIBS bdlc::coordinator)
 bdlc_test(workers_test SOURCES coordinator/workers_test.cc support/bdlc_process.cc

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -113,20 +114,34 @@ Image ReadImage(const std::string& path) {
   ThrowInputError(path, "unsupported image format '{}' (expected .exr or .hdr)", ext);
 }
 
-void WritePng(const std::string& path, const Image& image, float exposure_stops) {
+std::vector<uint8_t> ToneMap(const Image& image, float exposure_stops) {
   float scale = std::exp2(exposure_stops);
-  std::vector<unsigned char> bytes(image.pixels.size() * 3);
+  std::vector<uint8_t> bytes(image.pixels.size() * 3);
   for (size_t i = 0; i < image.pixels.size(); ++i) {
     for (int c = 0; c < 3; ++c) {
       float v = image.pixels[i][c] * scale;
       if (!std::isfinite(v)) v = 0;
-      bytes[3 * i + c] = static_cast<unsigned char>(std::lround(ToSrgb(v) * 255.f));
+      bytes[3 * i + c] = static_cast<uint8_t>(std::lround(ToSrgb(v) * 255.f));
     }
   }
+  return bytes;
+}
+
+void WritePng(const std::string& path, const Image& image, float exposure_stops) {
+  std::vector<uint8_t> bytes = ToneMap(image, exposure_stops);
   std::string tmp = TempPath(path);
   if (!stbi_write_png(tmp.c_str(), image.width, image.height, 3, bytes.data(), image.width * 3))
     ThrowInputError(path, "cannot write PNG image");
   CommitFile(tmp, path);
+}
+
+std::string EncodePng(int width, int height, const std::vector<uint8_t>& rgb) {
+  std::string png;
+  auto append = [](void* out, void* data, int size) { static_cast<std::string*>(out)->append(static_cast<const char*>(data), size_t(size)); };
+  if (rgb.size() != size_t(width) * height * 3 ||
+      !stbi_write_png_to_func(append, &png, width, height, 3, rgb.data(), width * 3))
+    throw std::runtime_error("cannot encode a " + std::to_string(width) + "x" + std::to_string(height) + " PNG");
+  return png;
 }
 
 }  // namespace bdlc

@@ -56,6 +56,21 @@ TEST(Bench, TheCiSweepRecordsEveryMethodAndResumesWithoutRedoingRuns) {
   int lines = 0;
   for (std::string line; std::getline(csv, line);) ++lines;
   EXPECT_EQ(lines, 11);
+  // The report: one file, its images inline. (report_screenshot_test opens
+  // it in a browser.)
+  std::ifstream html_in(d / "report.html");
+  std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
+  auto count = [&](const std::string& what) {
+    size_t n = 0;
+    for (size_t at = html.find(what); at != std::string::npos; at = html.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("<section class=\"scene\""), 1u);
+  EXPECT_EQ(count("<img src=\"data:image/png;base64,"), 1 + 2 * 5 + 3u) << "reference, 5 methods and their errors, 3 cut maps";
+  EXPECT_EQ(count("src=\"http"), 0u) << "nothing from the network";
+  EXPECT_NE(r.output.find("bench: builtin: at equal time"), std::string::npos) << r.output;
+  for (const char* m : {"vpl", "bdlc", "bdlc-kk"})  // where the lightcut solver worked, per pixel
+    EXPECT_TRUE(fs::exists(d / "runs" / (std::string("builtin-") + m + "-vpls=20000-eye_paths=16-s1.cuts.exr"))) << m;
 
   // Interrupted: one run's stats and the results are gone. The sweep renders
   // that run alone again, and its image is bit for bit the same.

@@ -1,13 +1,15 @@
 #include <cmath>
 #include <cstdio>
-#include <vector>
 #include <filesystem>
+#include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
 #include "renderer/core/error.h"
 #include "renderer/core/rng.h"
+#include "renderer/image/false_color.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/metrics.h"
 
@@ -78,6 +80,44 @@ TEST(Png, WritesWhatItDecodesToAndMasksNothingButNonFinite) {
   EXPECT_EQ(at(2, 0, 0), 0);
   stbi_image_free(px);
   std::remove(path.c_str());
+}
+
+TEST(Png, EncodedInMemoryDecodesToTheToneMappedBytes) {
+  Image img(5, 2);
+  for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = Color(0.1f * float(i), 0.5f, 2.f);
+  std::vector<uint8_t> rgb = ToneMap(img, -1);  // one stop down: 2 → 1, still white
+  EXPECT_EQ(rgb[2], 255);
+  std::string png = EncodePng(5, 2, rgb);
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(png.data()), int(png.size()),
+                                            &w, &h, &n, 3);
+  ASSERT_NE(px, nullptr);
+  ASSERT_EQ(w * h, 10);
+  EXPECT_EQ(std::vector<uint8_t>(px, px + 30), rgb);
+  stbi_image_free(px);
+  EXPECT_THROW(EncodePng(5, 3, rgb), std::runtime_error) << "bytes for another size";
+}
+
+TEST(FalseColorMap, RunsDarkToBrightAndClampsOnLinearAndLogScales) {
+  auto luma = [](Rgb8 c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; };
+  double last = -1;
+  for (int i = 0; i <= 64; ++i) {  // perceptually ordered: brightness rises throughout
+    double l = luma(Viridis(i / 64.0));
+    EXPECT_GT(l, last) << i;
+    last = l;
+  }
+  EXPECT_EQ(Viridis(-3), Viridis(0));
+  EXPECT_EQ(Viridis(7), Viridis(1));
+  EXPECT_EQ(Viridis(NAN), Viridis(0));
+  std::vector<uint8_t> lin = FalseColor({0, 5, 10, 20}, 0, 10, false);
+  ASSERT_EQ(lin.size(), 12u);
+  EXPECT_EQ(Rgb8({lin[3], lin[4], lin[5]}), Viridis(0.5));
+  EXPECT_EQ(Rgb8({lin[9], lin[10], lin[11]}), Viridis(1));
+  std::vector<uint8_t> lg = FalseColor({1e-3, 1e-2, 1, 0}, 1e-3, 1, true);
+  EXPECT_EQ(Rgb8({lg[0], lg[1], lg[2]}), Viridis(0));
+  EXPECT_EQ(Rgb8({lg[3], lg[4], lg[5]}), Viridis(1.0 / 3));  // a third of the decades
+  EXPECT_EQ(Rgb8({lg[6], lg[7], lg[8]}), Viridis(1));
+  EXPECT_EQ(Rgb8({lg[9], lg[10], lg[11]}), Viridis(0)) << "zero on a log scale: the low end";
 }
 
 TEST(Metrics, KnownValues) {

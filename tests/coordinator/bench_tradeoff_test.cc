@@ -1,0 +1,71 @@
+// Reading speed-against-error curves: exact on power laws between budgets,
+// extrapolated only for unbiased methods, and the two readings inverse.
+#include "coordinator/bench_tradeoff.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace bdlc {
+namespace {
+
+// relMSE = a · t^-k at the given times.
+std::vector<TradeoffPoint> PowerLaw(double a, double k, std::vector<double> times) {
+  std::vector<TradeoffPoint> c;
+  for (double t : times) c.push_back({t, a * std::pow(t, -k)});
+  return c;
+}
+
+TEST(Tradeoff, BetweenBudgetsAPowerLawIsReadExactly) {
+  // Out of order on purpose: the curve is sorted by the reader.
+  std::vector<TradeoffPoint> c = PowerLaw(0.3, 0.8, {40, 2, 10});
+  for (double t : {2.0, 3.7, 10.0, 25.0, 40.0}) {
+    auto r = RelMseAtTime(c, t, false);
+    ASSERT_TRUE(r) << t;
+    EXPECT_NEAR(r->value, 0.3 * std::pow(t, -0.8), 1e-12 * r->value) << t;
+    EXPECT_FALSE(r->extrapolated);
+    auto back = TimeAtRelMse(c, r->value, false);
+    ASSERT_TRUE(back);
+    EXPECT_NEAR(back->value, t, 1e-9 * t);
+  }
+}
+
+TEST(Tradeoff, OnlyUnbiasedMethodsAreExtrapolatedAndAsOneOverTime) {
+  std::vector<TradeoffPoint> c = PowerLaw(1.0, 1.0, {4, 16});
+  EXPECT_FALSE(RelMseAtTime(c, 64, false)) << "a biased method's error levels off: no reading";
+  EXPECT_FALSE(TimeAtRelMse(c, 1e-3, false));
+  auto far = RelMseAtTime(c, 64, true);
+  ASSERT_TRUE(far);
+  EXPECT_TRUE(far->extrapolated);
+  EXPECT_NEAR(far->value, 1.0 / 64, 1e-12);
+  auto near = RelMseAtTime(c, 1, true);
+  ASSERT_TRUE(near);
+  EXPECT_NEAR(near->value, 1.0, 1e-12);
+  auto slow = TimeAtRelMse(c, 1e-3, true);  // 16 s for 1/16: 1000 s for 1e-3
+  ASSERT_TRUE(slow);
+  EXPECT_TRUE(slow->extrapolated);
+  EXPECT_NEAR(slow->value, 1000, 1e-9);
+}
+
+TEST(Tradeoff, ABudgetThatMeasuredMoreErrorIsNotReadBackwards) {
+  // 4 s: 1e-2; 8 s: 1.2e-2 (noise); 16 s: 2e-3. The 8 s budget took longer
+  // for more error: the time to an error is read from 4 s and 16 s alone.
+  std::vector<TradeoffPoint> c = {{4, 1e-2}, {8, 1.2e-2}, {16, 2e-3}};
+  auto r = TimeAtRelMse(c, 5e-3, false);
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->value, 4 * std::pow(4.0, std::log(2.0) / std::log(5.0)), 1e-9) << "log-log between 4 s and 16 s";
+  EXPECT_FALSE(TimeAtRelMse(c, 1.1e-2, false)) << "above every kept point's error";
+}
+
+TEST(Tradeoff, EmptyOrNonPositiveInputGivesNoReading) {
+  EXPECT_FALSE(RelMseAtTime({}, 1, true));
+  EXPECT_FALSE(RelMseAtTime({{0, 1}, {-1, 2}, {3, 0}}, 1, true));
+  EXPECT_FALSE(RelMseAtTime(PowerLaw(1, 1, {1, 2}), 0, true));
+  EXPECT_FALSE(TimeAtRelMse(PowerLaw(1, 1, {1, 2}), -1, true));
+  auto single = RelMseAtTime({{5, 0.01}}, 5, false);
+  ASSERT_TRUE(single);
+  EXPECT_DOUBLE_EQ(single->value, 0.01);
+}
+
+}  // namespace
+}  // namespace bdlc

@@ -7,6 +7,8 @@ add_library(bdlc_coordinator
   bench_command.cc
   bench_tradeoff.cc
   bench_report.cc
+  reference_cache.cc
+  sweep_progress.cc
   svg_plot.cc
   tile_scheduler.cc
   frame_service.cc

@@ -8,12 +8,16 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include "coordinator/bench_config.h"
 #include "coordinator/bench_report.h"
+#include "coordinator/reference_cache.h"
 #include "coordinator/render_command.h"
+#include "coordinator/sweep_progress.h"
 #include "renderer/core/error.h"
 #include "renderer/frame/render_settings.h"
+#include "renderer/frame/scene_bundle.h"
 #include "renderer/image/image_io.h"
 #include "renderer/image/metrics.h"
 
@@ -40,7 +44,7 @@ std::string RunId(const BenchScene& scene, const BenchPoint& p, uint64_t seed) {
 
 class Sweep {
  public:
-  Sweep(const BenchOptions& o, size_t total) : o_(o), total_(total) {}
+  Sweep(const BenchOptions& o, size_t total) : o_(o), progress_(total) {}
 
   // The render's stats: from an earlier run of the sweep if it finished,
   // else rendered now.
@@ -48,9 +52,8 @@ class Sweep {
                         const std::vector<std::pair<std::string, std::string>>& settings, uint64_t seed,
                         const fs::path& stem) {
     fs::path exr = stem.string() + ".exr", stats = stem.string() + ".json";
-    ++done_;
     if (fs::exists(stats) && fs::exists(exr)) {
-      ++kept_;
+      progress_.Kept();
       return Read(stats);
     }
     RenderCommandOptions r;
@@ -62,35 +65,45 @@ class Sweep {
     r.workers = o_.workers;
     if (o_.threads > 0) r.threads = o_.threads;
     r.output = exr.string();
+    r.progress = false;  // the sweep's own progress stands for it
     // Where the solver worked, for the report's heat maps.
     if (RenderSettings::UsesVpls(method)) r.cuts_output = stem.string() + ".cuts.exr";
     // Written last, to a temporary name: a stats file means a finished run.
     fs::path part = stats.string() + ".part";
     r.stats_path = part.string();
+    progress_.Start(stem.filename().string());
     auto t0 = std::chrono::steady_clock::now();
-    int rc = RunRender(r);
+    int rc;
+    {
+      // A render's info lines would bury the sweep's progress; debug shows them.
+      QuietLogs quiet;
+      rc = RunRender(r);
+    }
     if (rc != 0) ThrowInputError(stem.filename().string(), "the render exited with {}", rc);
     fs::rename(part, stats);
-    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ++rendered_;
-    double eta = seconds_ / double(rendered_) * double(total_ - done_);
-    // Progress, whatever the log level: the sweep's own output.
-    fmt::print(stderr, "bench: {}/{} runs ({} kept from before), {} done, about {:.0f} s to go\n", done_,
-               total_, kept_, stem.filename().string(), eta);
+    progress_.Done(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     return Read(stats);
   }
 
-  size_t rendered() const { return rendered_; }
-  size_t kept() const { return kept_; }
+  size_t rendered() const { return progress_.rendered(); }
+  size_t kept() const { return progress_.kept(); }
+  void Finish() { progress_.Finish(); }
+  void Note(const std::string& text) { progress_.Note(text); }
 
  private:
+  struct QuietLogs {
+    spdlog::level::level_enum was = spdlog::get_level();
+    QuietLogs() {
+      if (was == spdlog::level::info) spdlog::set_level(spdlog::level::warn);
+    }
+    ~QuietLogs() { spdlog::set_level(was); }
+  };
   static nlohmann::json Read(const fs::path& p) {
     std::ifstream in(p);
     return nlohmann::json::parse(in);
   }
   const BenchOptions& o_;
-  size_t total_, done_ = 0, kept_ = 0, rendered_ = 0;
-  double seconds_ = 0;
+  SweepProgress progress_;
 };
 
 struct Reference {
@@ -100,17 +113,7 @@ struct Reference {
   std::string name;  // relative to the sweep's directory
 };
 
-// Two halves of the declared samples with their own seeds; their mean is
-// the reference and a quarter of their relMSE to each other its noise.
-Reference MakeReference(Sweep& sweep, const BenchScene& s, const fs::path& dir) {
-  int half = (s.reference_spp + 1) / 2;
-  std::string base = s.name + "-" + s.reference_method + "-" + std::to_string(2 * half) + "spp";
-  std::vector<Image> halves;
-  for (uint64_t h : {1, 2}) {
-    fs::path stem = dir / (base + "-half" + std::to_string(h));
-    sweep.Render(s, s.reference_method, {{"spp", std::to_string(half)}}, 1000 + h, stem);
-    halves.push_back(ReadExr(stem.string() + ".exr"));
-  }
+Reference FromHalves(const std::vector<Image>& halves, const fs::path& dir, const std::string& base) {
   Reference ref;
   ref.noise = CompareImages(halves[0], halves[1]).rel_mse / 4;
   ref.image = halves[0];
@@ -120,6 +123,48 @@ Reference MakeReference(Sweep& sweep, const BenchScene& s, const fs::path& dir) 
   ref.name = dir.filename().string() + "/" + base + ".exr";
   WriteExr(ref.path, ref.image);
   return ref;
+}
+
+// Two halves of the declared samples with their own seeds (or the two
+// given); their mean is the reference and a quarter of their relMSE to
+// each other its noise. Rendered halves come from, and go to, the cache.
+Reference MakeReference(Sweep& sweep, const BenchScene& s, const fs::path& dir, const ReferenceCache& cache,
+                        bool* from_cache) {
+  *from_cache = false;
+  if (!s.reference_images.empty()) {
+    std::vector<Image> halves;
+    for (const std::string& path : s.reference_images) halves.push_back(ReadImage(path));
+    if (halves[0].width != halves[1].width || halves[0].height != halves[1].height)
+      ThrowInputError(s.reference_images[1], "the reference halves of scene '{}' differ in size", s.name);
+    return FromHalves(halves, dir, s.name + "-given");
+  }
+  int half = (s.reference_spp + 1) / 2;
+  std::string base = s.name + "-" + s.reference_method + "-" + std::to_string(2 * half) + "spp";
+  std::vector<fs::path> files;
+  for (int h : {1, 2})
+    for (const char* ext : {".exr", ".json"}) files.push_back(dir / (base + "-half" + std::to_string(h) + ext));
+  std::vector<std::pair<std::string, std::string>> key_fields = {
+      {"build", ExecutableDigest()},
+      {"scene", s.scene.empty() ? "builtin" : BundleScene(s.scene).Digest()},
+      {"res", s.res.empty() ? "the scene's" : s.res},
+      {"method", s.reference_method},
+      {"spp_per_half", std::to_string(half)},
+      {"seeds", "1001,1002"}};
+  std::string key = ReferenceCache::Key(key_fields);
+  bool present = fs::exists(files[0]) && fs::exists(files[1]) && fs::exists(files[2]) && fs::exists(files[3]);
+  if (!present && cache.Fetch(key, files)) *from_cache = true;
+  std::vector<Image> halves;
+  for (uint64_t h : {1, 2}) {
+    fs::path stem = dir / (base + "-half" + std::to_string(h));
+    sweep.Render(s, s.reference_method, {{"spp", std::to_string(half)}}, 1000 + h, stem);
+    halves.push_back(ReadExr(stem.string() + ".exr"));
+  }
+  if (!*from_cache) {
+    std::string text;
+    for (const auto& [name, value] : key_fields) text += name + "=" + value + "\n";
+    cache.Store(key, text, files);
+  }
+  return FromHalves(halves, dir, base);
 }
 
 double Mean(const std::vector<nlohmann::json>& runs, const nlohmann::json::json_pointer& p) {
@@ -160,23 +205,28 @@ int RunBench(const BenchOptions& o) {
   fs::create_directories(refs_dir);
   size_t scenes = size_t(std::count_if(config.scenes.begin(), config.scenes.end(),
                                        [](const BenchScene& s) { return !s.missing; }));
-  size_t total = scenes * (2 + config.points.size() * size_t(config.seeds));
+  size_t total = 0;
+  for (const BenchScene& s : config.scenes)
+    if (!s.missing) total += (s.reference_images.empty() ? 2 : 0) + config.points.size() * size_t(config.seeds);
   if (o.dry_run) {
     fmt::print("{}: {} scenes ({} present), {} points × {} seeds: {} renders with the references\n",
                config.path, config.scenes.size(), scenes, config.points.size(), config.seeds, total);
     return 0;
   }
   Sweep sweep(o, total);
+  ReferenceCache cache(o.reference_cache);
   nlohmann::json rows = nlohmann::json::array(), refs = nlohmann::json::array();
   nlohmann::json skipped = nlohmann::json::array();
   for (const BenchScene& scene : config.scenes) {
     if (scene.missing) {
-      fmt::print(stderr, "bench: skipping scene '{}': {} does not exist\n", scene.name, scene.scene);
+      sweep.Note(fmt::format("skipping scene '{}': {} does not exist", scene.name, scene.scene));
       skipped.push_back({{"scene", scene.name}, {"path", scene.scene}, {"reason", "the scene file does not exist"}});
       continue;
     }
-    Reference ref = MakeReference(sweep, scene, refs_dir);
-    refs.push_back({{"scene", scene.name}, {"method", scene.reference_method},
+    bool cached = false;
+    Reference ref = MakeReference(sweep, scene, refs_dir, cache, &cached);
+    if (cached) sweep.Note(fmt::format("scene '{}': the reference's halves came from {}", scene.name, cache.dir()));
+    refs.push_back({{"scene", scene.name}, {"method", scene.reference_method}, {"from_cache", cached},
                     {"spp", scene.reference_spp}, {"noise", ref.noise}, {"path", ref.path},
                     {"image", ref.name}});
     for (const BenchPoint& p : config.points) {
@@ -253,6 +303,7 @@ int RunBench(const BenchOptions& o) {
       {"rows", rows}};
   std::ofstream(dir / "results.json") << results.dump(1) << "\n";
   WriteCsv(dir / "results.csv", rows);
+  sweep.Finish();
   std::vector<std::string> headlines = WriteBenchReport(dir.string(), config);
   fmt::print(stderr, "bench: {} runs rendered, {} kept from before; {} rows in {}, the report in {}\n",
              sweep.rendered(), sweep.kept(), rows.size(), (dir / "results.json").string(),

@@ -4,7 +4,8 @@
 //
 // DIR/runs/ holds each render (EXR and stats JSON) and DIR/references/ each
 // reference's two halves and their mean. A run whose stats exist is kept,
-// not rendered again: an interrupted sweep resumes where it stopped.
+// not rendered again: an interrupted sweep resumes where it stopped. A
+// rendered reference is also kept in the reference cache, for later sweeps.
 // DIR/results.json and DIR/results.csv are rewritten from the runs at the
 // end. A row whose reference is too noisy for it (its noise above 1/10 of
 // the row's relMSE) is refused: its error fields are empty and `refused`
@@ -21,6 +22,7 @@ struct BenchOptions {
   int workers = 0;  // > 0: each render through that many local bdlc-worker processes
   int threads = 0;
   bool dry_run = false;  // check the config and print the plan; render nothing
+  std::string reference_cache;  // references kept across sweeps (reference_cache.h); empty: none
 };
 
 int RunBench(const BenchOptions& options);

@@ -10,6 +10,7 @@
 
 namespace bdlc {
 namespace {
+namespace fs = std::filesystem;
 
 std::string Where(const std::string& path, const YAML::Node& node) {
   return path + ":" + std::to_string(node.Mark().line + 1);
@@ -64,14 +65,31 @@ BenchConfig LoadBenchConfig(const std::string& path) {
       }
       else if (key == "res") s.res = Scalar(path, kv.second, key);
       else if (key == "reference") {
-        if (!kv.second.IsMap()) ThrowInputError(Where(path, kv.second), "'reference' must be a mapping of method and spp");
-        s.reference_method = Scalar(path, kv.second["method"], "reference.method");
+        const YAML::Node& r = kv.second;
+        if (!r.IsMap())
+          ThrowInputError(Where(path, r), "'reference' must be a mapping: {{method, spp}} or {{images: [a, b]}}");
+        if (r["images"]) {
+          if (r["method"] || r["spp"])
+            ThrowInputError(Where(path, r), "a reference is rendered (method, spp) or given (images), not both");
+          if (!r["images"].IsSequence() || r["images"].size() != 2)
+            ThrowInputError(Where(path, r["images"]),
+                            "'reference.images' must list two independent halves (their noise is measured from "
+                            "each other)");
+          for (const YAML::Node& i : r["images"]) {
+            fs::path image = Scalar(path, i, "reference.images");
+            if (image.is_relative()) image = (fs::path(path).parent_path() / image).lexically_normal();
+            if (!fs::exists(image)) ThrowInputError(Where(path, i), "reference image {} does not exist", image.string());
+            s.reference_images.push_back(image.string());
+          }
+          s.reference_method = "given";
+          continue;
+        }
+        s.reference_method = Scalar(path, r["method"], "reference.method");
         if (s.reference_method != "pt" && s.reference_method != "bdpt")
-          ThrowInputError(Where(path, kv.second), "a reference must be unbiased: pt or bdpt, got '{}'",
-                          s.reference_method);
-        std::string spp = Scalar(path, kv.second["spp"], "reference.spp");
+          ThrowInputError(Where(path, r), "a reference must be unbiased: pt or bdpt, got '{}'", s.reference_method);
+        std::string spp = Scalar(path, r["spp"], "reference.spp");
         if (!std::regex_match(spp, std::regex("[1-9][0-9]{0,7}")))
-          ThrowInputError(Where(path, kv.second), "'reference.spp' must be a positive count, got '{}'", spp);
+          ThrowInputError(Where(path, r), "'reference.spp' must be a positive count, got '{}'", spp);
         s.reference_spp = std::stoi(spp);
       } else if (key == "crops") {
         if (!kv.second.IsSequence()) ThrowInputError(Where(path, kv.second), "'crops' must be a list of [x, y, w, h]");
@@ -93,7 +111,7 @@ BenchConfig LoadBenchConfig(const std::string& path) {
     }
     if (!std::regex_match(s.name, std::regex("[A-Za-z0-9_.-]+")))
       ThrowInputError(Where(path, n), "a scene needs a 'name' of letters, digits, '_', '.', '-'");
-    if (s.reference_spp == 0) ThrowInputError(Where(path, n), "scene '{}' needs a reference", s.name);
+    if (s.reference_spp == 0 && s.reference_images.empty()) ThrowInputError(Where(path, n), "scene '{}' needs a reference", s.name);
     for (const BenchScene& o : c.scenes)
       if (o.name == s.name) ThrowInputError(Where(path, n), "two scenes are named '{}'", s.name);
     c.scenes.push_back(s);

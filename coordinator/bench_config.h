@@ -5,7 +5,9 @@
 //     - name: builtin            # names the scene in results and file names
 //       scene: ""                # a Mitsuba XML path, relative to this file; "" = the built-in scene
 //       res: 64x64
-//       reference: {method: pt, spp: 4096}   # rendered as two halves
+//       reference: {method: pt, spp: 4096}   # rendered as two halves (cached, see bench_command.h)
+//       # or given: two independent halves, their noise measured from each other
+//       # reference: {images: [half1.exr, half2.exr]}   (relative to this file)
 //       crops: [[8, 40, 16, 16]] # report regions x, y, w, h (default: the worst)
 //   runs:
 //     - method: pt
@@ -35,6 +37,7 @@ struct BenchScene {
   bool missing = false;          // its file does not exist: skipped
   std::string reference_method = "pt";
   int reference_spp = 0;
+  std::vector<std::string> reference_images;  // given halves: nothing rendered
   std::vector<BenchCrop> crops;
 };
 

@@ -178,10 +178,14 @@ class SceneReport {
   std::string Html() const {
     std::string s = fmt::format("<section class=\"scene\" id=\"scene-{0}\">\n<h2>{0}</h2>\n", bdlc::Html(name()));
     s += fmt::format("<p class=\"headline\">{}</p>\n", bdlc::Html(Headline()));
-    s += fmt::format("<p class=\"ref\">Reference: {} at {} samples per pixel, as two independent halves; its own "
-                     "noise (relMSE against the truth, estimated from the halves) is {}. A row whose relMSE is "
-                     "under 10× that is refused.</p>\n",
-                     bdlc::Html(ref_["method"].get<std::string>()), ref_["spp"].get<int>(), Sci(ref_["noise"]));
+    std::string made = ref_["method"] == "given"
+                           ? std::string("given as two independent halves")
+                           : fmt::format("{} at {} samples per pixel, as two independent halves{}",
+                                         bdlc::Html(ref_["method"].get<std::string>()), ref_["spp"].get<int>(),
+                                         ref_.value("from_cache", false) ? " (from the reference cache)" : "");
+    s += fmt::format("<p class=\"ref\">Reference: {}; its own noise (relMSE against the truth, estimated from the "
+                     "halves) is {}. A row whose relMSE is under 10× that is refused.</p>\n",
+                     made, Sci(ref_["noise"]));
     s += Plots();
     s += TimingTable();
     s += RowsTable();

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "coordinator/bench_command.h"
+#include "coordinator/reference_cache.h"
 #include "coordinator/compare_command.h"
 #include "coordinator/render_command.h"
 #include "coordinator/serve_frame.h"
@@ -97,6 +98,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 256));
   bench->add_option("--threads", bench_options.threads, "render threads (0: all)");
   bench->add_flag("--dry-run", bench_options.dry_run, "check the sweep and print its size; render nothing");
+  bench_options.reference_cache = bdlc::ReferenceCache::DefaultDir();
+  bench->add_option("--reference-cache", bench_options.reference_cache,
+                    "keep and reuse references here, by build, scene, size, method and samples (\"\": none)")
+      ->capture_default_str();
 
   try {
     app.parse(argc, argv);

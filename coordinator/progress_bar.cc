@@ -10,12 +10,14 @@
 
 namespace bdlc {
 
-ProgressBar::ProgressBar()
-    : terminal_(isatty(STDERR_FILENO) != 0),
+ProgressBar::ProgressBar(bool enabled)
+    : enabled_(enabled),
+      terminal_(isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
 void ProgressBar::Update(size_t done, size_t total, uint64_t rays, int workers, size_t restored) {
+  if (!enabled_) return;
   auto now = std::chrono::steady_clock::now();
   // A terminal redraws at most ten times a second, a log every 10 s; both
   // show the last update.
@@ -42,7 +44,7 @@ void ProgressBar::Update(size_t done, size_t total, uint64_t rays, int workers, 
 }
 
 void ProgressBar::Finish() {
-  if (terminal_) std::fprintf(stderr, "\n");
+  if (enabled_ && terminal_) std::fprintf(stderr, "\n");
 }
 
 }  // namespace bdlc

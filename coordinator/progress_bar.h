@@ -11,7 +11,8 @@ namespace bdlc {
 
 class ProgressBar {
  public:
-  ProgressBar();  // a bar iff stderr is a terminal
+  // A bar iff stderr is a terminal; nothing at all unless `enabled`.
+  explicit ProgressBar(bool enabled = true);
   // `done` of `total` tiles, `restored` of them from a journal (the ETA
   // counts this run's pace only); `rays` traced by this run; `workers`
   // active, or -1 for an in-process render.
@@ -19,7 +20,7 @@ class ProgressBar {
   void Finish();
 
  private:
-  bool terminal_;
+  bool enabled_, terminal_;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

@@ -174,7 +174,7 @@ int RunRender(const RenderCommandOptions& o) {
                    "rendered again", journal->path(), replay.stopped, replay.dropped_bytes);
   }
 
-  ProgressBar bar;
+  ProgressBar bar(o.progress);
   Preview preview(o.preview);
   auto pixel_start = std::chrono::steady_clock::now();
   std::optional<ServedFrame> served;

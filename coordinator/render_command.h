@@ -27,6 +27,7 @@ struct RenderCommandOptions {
   // evaluated), the same value in R, G and B; empty: none.
   std::string cuts_output;
   bool png = false;
+  bool progress = true;  // the tile progress bar (or its log lines)
   bool lenient = false;
   int workers = 0;  // > 0: render through that many local bdlc-worker processes
   int lease_seconds = 30;  // with workers: a tile's lease without renewal

@@ -24,7 +24,8 @@ nlohmann::json Results(const fs::path& dir) {
 
 TEST(Bench, TheCiSweepRecordsEveryMethodAndResumesWithoutRedoingRuns) {
   fs::path d = test::TempDir("bench_ci");
-  std::string cmd = "bench " BDLC_SOURCE_DIR "/configs/bench/ci.yaml -o " + d.string() + " --log-level warn";
+  std::string cmd = "bench " BDLC_SOURCE_DIR "/configs/bench/ci.yaml -o " + d.string() +
+                    " --log-level warn --reference-cache " + (d / "cache").string();
   test::CommandResult r = test::Bdlc(cmd);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   nlohmann::json j = Results(d);
@@ -99,13 +100,53 @@ runs:
 seeds: 2
 )";
   test::CommandResult r = test::Bdlc("bench " + (d / "sweep.yaml").string() + " -o " + (d / "out").string() +
-                                     " --log-level warn");
+                                     " --log-level warn --reference-cache ''");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   nlohmann::json row = Results(d / "out")["rows"][0];
   ASSERT_TRUE(row["refused"].is_string());
   EXPECT_NE(row["refused"].get<std::string>().find("scene 'tiny'"), std::string::npos) << row["refused"];
   EXPECT_TRUE(row["relmse"].is_null());
   EXPECT_TRUE(row["bias2"].is_null());
+  fs::remove_all(d);
+}
+
+TEST(Bench, ReferencesAreCachedAcrossSweepsAndGivenHalvesAreUsedAsTheyAre) {
+  fs::path d = test::TempDir("bench_cache");
+  auto sweep = [&](const std::string& name, const std::string& reference) {
+    std::ofstream(d / (name + ".yaml")) << "scenes:\n  - {name: tiny, scene: \"\", res: 16x16, reference: " << reference
+                                        << "}\nruns:\n  - {method: pt, spp: 4}\nseeds: 2\n";
+    test::CommandResult r = test::Bdlc("bench " + (d / (name + ".yaml")).string() + " -o " + (d / name).string() +
+                                       " --log-level warn --reference-cache " + (d / "cache").string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return std::make_pair(r.output, Results(d / name));
+  };
+  auto entries = [&] {
+    size_t n = 0;
+    for (const auto& e : fs::directory_iterator(d / "cache")) n += fs::exists(e.path() / "key.txt");
+    return n;
+  };
+  auto [out_a, a] = sweep("a", "{method: pt, spp: 256}");
+  EXPECT_FALSE(a["references"][0]["from_cache"].get<bool>());
+  ASSERT_EQ(entries(), 1u);
+  // Another sweep of the same reference renders none of it.
+  auto [out_b, b] = sweep("b", "{method: pt, spp: 256}");
+  EXPECT_NE(out_b.find("the reference's halves came from"), std::string::npos) << out_b;
+  EXPECT_TRUE(b["references"][0]["from_cache"].get<bool>());
+  EXPECT_EQ(b["references"][0]["noise"], a["references"][0]["noise"]);
+  EXPECT_EQ(b["rows"][0]["relmse"], a["rows"][0]["relmse"]);
+  EXPECT_EQ(entries(), 1u);
+  // Other samples: another reference.
+  auto [out_c, c] = sweep("c", "{method: pt, spp: 512}");
+  EXPECT_FALSE(c["references"][0]["from_cache"].get<bool>());
+  EXPECT_EQ(entries(), 2u);
+  // Given as two halves (the first sweep's): the same reference, nothing rendered for it.
+  fs::path h = d / "a" / "references";
+  auto [out_g, g] = sweep("g", "{images: [" + (h / "tiny-pt-256spp-half1.exr").string() + ", " +
+                                   (h / "tiny-pt-256spp-half2.exr").string() + "]}");
+  EXPECT_EQ(g["references"][0]["method"], "given");
+  EXPECT_EQ(g["references"][0]["noise"], a["references"][0]["noise"]);
+  EXPECT_EQ(g["rows"][0]["relmse"], a["rows"][0]["relmse"]);
+  EXPECT_NE(out_g.find("2 runs rendered"), std::string::npos) << "the two seeds alone: " << out_g;
   fs::remove_all(d);
 }
 
@@ -126,7 +167,7 @@ runs:
   - {method: pt, spp: 1}
 )";
   test::CommandResult r = test::Bdlc("bench " + (d / "sweep.yaml").string() + " -o " + (d / "out").string() +
-                                     " --log-level warn");
+                                     " --log-level warn --reference-cache ''");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("skipping scene 'gone'"), std::string::npos) << r.output;
   nlohmann::json j = Results(d / "out");
@@ -150,6 +191,12 @@ TEST(Bench, BadConfigsNameTheFileAndLine) {
        "sweep.yaml:4"},
       {"scenes:\n  - {name: a, reference: {method: pt, spp: 8}}\nruns:\n  - {method: mlt}\n",
        "'mlt' is not available"},
+      {"scenes:\n  - {name: a, reference: {images: [x.exr]}}\nruns:\n  - {method: pt}\n",
+       "must list two independent halves"},
+      {"scenes:\n  - {name: a, reference: {images: [x.exr, y.exr]}}\nruns:\n  - {method: pt}\n",
+       "sweep.yaml:2: reference image"},
+      {"scenes:\n  - {name: a, crops: [[1, 2, 0, 4]], reference: {method: pt, spp: 8}}\nruns:\n  - {method: pt}\n",
+       "a crop must be [x, y, w, h]"},
   };
   for (const auto& [yaml, expected] : cases) {
     std::ofstream(d / "sweep.yaml") << yaml;

@@ -90,7 +90,8 @@ TEST(ReportScreenshot, EveryPlotAndImageOfTheCiSweepRendersInChromium) {
       << "chromium is not installed: deploy/install-deps.sh installs it (Debian's chromium package)";
   fs::path d = test::TempDir("report_screenshot");
   test::CommandResult bench =
-      test::Bdlc("bench " BDLC_SOURCE_DIR "/configs/bench/ci.yaml -o " + d.string() + " --log-level warn");
+      test::Bdlc("bench " BDLC_SOURCE_DIR "/configs/bench/ci.yaml -o " + d.string() +
+                 " --log-level warn --reference-cache ''");
   ASSERT_EQ(bench.exit_code, 0) << bench.output;
   std::ifstream in(d / "results.json");
   json results = json::parse(in);

@@ -1,0 +1,45 @@
+// References kept across sweeps. A reference takes the longest of any run
+// in a sweep, and the same scene, size, method and samples under the same
+// build give the same pixels bit for bit: so its files are kept under
+// CACHE/<key>/, the key the SHA-256 of everything that decides them — the
+// build (the bdlc executable's own SHA-256: any change of code is another
+// build), the scene's digest (its XML and every file it names), the size,
+// the method, the samples and the seeds. CACHE/<key>/key.txt says which.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace bdlc {
+
+class ReferenceCache {
+ public:
+  // `dir` empty: no cache (Fetch finds nothing, Store keeps nothing).
+  explicit ReferenceCache(std::string dir) : dir_(std::move(dir)) {}
+  // $XDG_CACHE_HOME/bdlc/references, else ~/.cache/bdlc/references.
+  static std::string DefaultDir();
+
+  // The key of these (name, value) fields, and their text.
+  static std::string Key(const std::vector<std::pair<std::string, std::string>>& fields);
+
+  // Copies the entry's files named as `files`' file names to `files`;
+  // false (nothing copied) unless the entry holds them all.
+  bool Fetch(const std::string& key, const std::vector<std::filesystem::path>& files) const;
+  // Keeps `files` as the entry `key`, whole or not at all (a temporary
+  // directory renamed into place). Failing to store only warns: the
+  // sweep's own files are intact.
+  void Store(const std::string& key, const std::string& description,
+             const std::vector<std::filesystem::path>& files) const;
+
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+};
+
+// SHA-256 of this process's executable.
+std::string ExecutableDigest();
+
+}  // namespace bdlc

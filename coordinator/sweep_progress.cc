@@ -1,0 +1,98 @@
+#include "coordinator/sweep_progress.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include <fmt/format.h>
+
+namespace bdlc {
+namespace {
+
+std::string Clock(double seconds) {
+  int s = int(seconds + 0.5);
+  return s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, s / 60 % 60, s % 60)
+                   : fmt::format("{}:{:02d}", s / 60, s % 60);
+}
+
+}  // namespace
+
+SweepProgress::SweepProgress(size_t total) : terminal_(isatty(STDERR_FILENO) != 0), total_(total) {
+  if (!terminal_) return;
+  ticker_ = std::thread([this] {
+    std::unique_lock<std::mutex> lock(mu_);
+    while (!stop_) {
+      wake_.wait_for(lock, std::chrono::seconds(1));
+      if (!stop_ && !current_.empty()) Draw();
+    }
+  });
+}
+
+void SweepProgress::Finish() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (stop_) return;
+    stop_ = true;
+  }
+  wake_.notify_all();
+  if (ticker_.joinable()) ticker_.join();
+  if (terminal_) std::fprintf(stderr, "\n");
+}
+
+void SweepProgress::Note(const std::string& text) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (terminal_) std::fprintf(stderr, "\r\033[K");
+  fmt::print(stderr, "bench: {}\n", text);
+  if (terminal_) Draw();
+}
+
+void SweepProgress::Kept() {
+  std::lock_guard<std::mutex> lock(mu_);
+  ++kept_;
+  if (terminal_) Draw();
+}
+
+void SweepProgress::Start(const std::string& run) {
+  std::lock_guard<std::mutex> lock(mu_);
+  current_ = run;
+  current_start_ = std::chrono::steady_clock::now();
+  if (terminal_) Draw();
+}
+
+void SweepProgress::Done(double seconds) {
+  std::lock_guard<std::mutex> lock(mu_);
+  ++rendered_;
+  rendered_seconds_ += seconds;
+  if (!terminal_)
+    fmt::print(stderr, "bench: {}/{} runs ({} kept from before), {} done in {:.1f} s{}\n", kept_ + rendered_, total_,
+               kept_, current_, seconds, ToGo(0));
+  current_.clear();
+  if (terminal_) Draw();
+}
+
+// The runs rendered so far set the pace, the one in progress included
+// once it has run longer than that.
+std::string SweepProgress::ToGo(double running) const {
+  size_t done = kept_ + rendered_, left = total_ - std::min(done, total_);
+  if (!rendered_ || !left) return "";
+  double pace = rendered_seconds_ / double(rendered_);
+  return ", about " + Clock(std::max(pace * double(left) - std::min(running, pace), 0.0)) + " to go";
+}
+
+void SweepProgress::Draw() {
+  constexpr size_t kWidth = 24;
+  size_t filled = total_ ? (kept_ + rendered_) * kWidth / total_ : kWidth;
+  std::string bar(std::min(filled, kWidth), '#');
+  bar.resize(kWidth, ' ');
+  // \033[K: clear what a longer earlier line left.
+  double running =
+      current_.empty() ? 0 : std::chrono::duration<double>(std::chrono::steady_clock::now() - current_start_).count();
+  std::string line = fmt::format("{}/{} runs ({} kept from before)", kept_ + rendered_, total_, kept_);
+  if (!current_.empty()) line += fmt::format(", {} {}", current_, Clock(running));
+  line += ToGo(running);
+  std::fprintf(stderr, "\r[%s] %s\033[K", bar.c_str(), line.c_str());
+  std::fflush(stderr);
+}
+
+}  // namespace bdlc

@@ -151,7 +151,7 @@ TEST(Bench, ReferencesAreCachedAcrossSweepsAndGivenHalvesAreUsedAsTheyAre) {
 }
 
 TEST(Bench, EveryPresetIsValidAndAMissingSceneIsSkipped) {
-  for (const char* preset : {"ci", "paper", "public"}) {
+  for (const char* preset : {"ci", "paper", "boxes", "public"}) {
     test::CommandResult r = test::Bdlc(std::string("bench " BDLC_SOURCE_DIR "/configs/bench/") + preset +
                                        ".yaml -o /tmp/unused --dry-run");
     EXPECT_EQ(r.exit_code, 0) << preset << ": " << r.output;

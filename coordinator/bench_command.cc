@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -44,7 +46,7 @@ std::string RunId(const BenchScene& scene, const BenchPoint& p, uint64_t seed) {
 
 class Sweep {
  public:
-  Sweep(const BenchOptions& o, size_t total) : o_(o), progress_(total) {}
+  Sweep(const BenchOptions& o, std::vector<PlannedRun> plan) : o_(o), progress_(std::move(plan)) {}
 
   // The render's stats: from an earlier run of the sweep if it finished,
   // else rendered now.
@@ -198,6 +200,31 @@ void WriteCsv(const fs::path& path, const nlohmann::json& rows) {
 
 }  // namespace
 
+// Every run the sweep takes, in its order (RunBench's loops): the
+// references' halves, then each point's seeds, scene by scene.
+std::vector<PlannedRun> Plan(const BenchConfig& config) {
+  auto number = [](const std::vector<std::pair<std::string, std::string>>& settings, const char* key, double def) {
+    for (const auto& [k, v] : settings)
+      if (k == key) return std::atof(v.c_str());
+    return def;
+  };
+  std::vector<PlannedRun> plan;
+  for (const BenchScene& s : config.scenes) {
+    if (s.missing) continue;
+    int w = 0, h = 0;
+    double pixels = std::sscanf(s.res.c_str(), "%dx%d", &w, &h) == 2 ? double(w) * h : 1;
+    if (s.reference_images.empty())
+      for (int half = 0; half < 2; ++half)
+        plan.push_back({s.name + "/" + s.reference_method, pixels * double((s.reference_spp + 1) / 2)});
+    for (const BenchPoint& p : config.points) {
+      bool lightcuts = RenderSettings::UsesVpls(p.method);
+      double samples = number(p.settings, lightcuts ? "eye_paths" : "spp", 64);
+      for (int k = 0; k < config.seeds; ++k) plan.push_back({s.name + "/" + p.method, pixels * samples});
+    }
+  }
+  return plan;
+}
+
 int RunBench(const BenchOptions& o) {
   BenchConfig config = LoadBenchConfig(o.config);
   fs::path dir = o.output_dir, runs_dir = dir / "runs", refs_dir = dir / "references";
@@ -205,15 +232,14 @@ int RunBench(const BenchOptions& o) {
   fs::create_directories(refs_dir);
   size_t scenes = size_t(std::count_if(config.scenes.begin(), config.scenes.end(),
                                        [](const BenchScene& s) { return !s.missing; }));
-  size_t total = 0;
-  for (const BenchScene& s : config.scenes)
-    if (!s.missing) total += (s.reference_images.empty() ? 2 : 0) + config.points.size() * size_t(config.seeds);
+  std::vector<PlannedRun> plan = Plan(config);
+  size_t total = plan.size();
   if (o.dry_run) {
     fmt::print("{}: {} scenes ({} present), {} points × {} seeds: {} renders with the references\n",
                config.path, config.scenes.size(), scenes, config.points.size(), config.seeds, total);
     return 0;
   }
-  Sweep sweep(o, total);
+  Sweep sweep(o, std::move(plan));
   ReferenceCache cache(o.reference_cache);
   nlohmann::json rows = nlohmann::json::array(), refs = nlohmann::json::array();
   nlohmann::json skipped = nlohmann::json::array();

@@ -164,15 +164,22 @@ class SceneReport {
     if (!anchor_) return name() + ": no comparison (every row was refused)";
     double t = (*anchor_)["seconds_total"];
     std::vector<std::pair<double, std::string>> at;
-    for (const MethodCurve& c : curves_)
-      if (auto r = RelMseAtTime(c.points, t, Unbiased(c.method))) at.push_back({r->value, c.method});
+    std::string unread;
+    for (const MethodCurve& c : curves_) {
+      auto r = RelMseAtTime(c.points, t, Unbiased(c.method));
+      if (r) at.push_back({r->value, c.method + (r->extrapolated ? " (extrapolated)" : "")});
+      else unread += (unread.empty() ? "" : ", ") + c.method;
+    }
     std::sort(at.begin(), at.end());
+    // A biased method is not read outside its budgets: say who is left out.
+    std::string left_out = unread.empty() ? "" : "; no reading at that time for " + unread;
     if (at.size() < 2)
-      return fmt::format("{}: at {:.1f} s only {} has a reading", name(), t, at.empty() ? "no method" : at[0].second);
+      return fmt::format("{}: at {:.1f} s only {} has a reading{}", name(), t,
+                         at.empty() ? "no method" : at[0].second, left_out);
     return fmt::format("{}: at equal time ({:.1f} s, {}'s largest budget), {} has the least relMSE, {:.3g}: "
-                       "{:.2f}× less than the next, {} ({:.3g})",
+                       "{:.2f}× less than the next, {} ({:.3g}){}",
                        name(), t, anchor_method_, at[0].second, at[0].first, at[1].first / at[0].first,
-                       at[1].second, at[1].first);
+                       at[1].second, at[1].first, left_out);
   }
 
   std::string Html() const {

@@ -18,7 +18,8 @@ std::string Clock(double seconds) {
 
 }  // namespace
 
-SweepProgress::SweepProgress(size_t total) : terminal_(isatty(STDERR_FILENO) != 0), total_(total) {
+SweepProgress::SweepProgress(std::vector<PlannedRun> plan)
+    : terminal_(isatty(STDERR_FILENO) != 0), plan_(std::move(plan)), total_(plan_.size()) {
   if (!terminal_) return;
   ticker_ = std::thread([this] {
     std::unique_lock<std::mutex> lock(mu_);
@@ -62,6 +63,12 @@ void SweepProgress::Start(const std::string& run) {
 
 void SweepProgress::Done(double seconds) {
   std::lock_guard<std::mutex> lock(mu_);
+  size_t index = kept_ + rendered_;
+  if (index < plan_.size()) {
+    auto& [s, w] = rates_[plan_[index].kind];
+    s += seconds;
+    w += plan_[index].work;
+  }
   ++rendered_;
   rendered_seconds_ += seconds;
   if (!terminal_)
@@ -71,13 +78,19 @@ void SweepProgress::Done(double seconds) {
   if (terminal_) Draw();
 }
 
-// The runs rendered so far set the pace, the one in progress included
-// once it has run longer than that.
+// Each run left at its kind's measured rate, else at the mean run's time;
+// the one in progress less the time it has run.
 std::string SweepProgress::ToGo(double running) const {
-  size_t done = kept_ + rendered_, left = total_ - std::min(done, total_);
-  if (!rendered_ || !left) return "";
-  double pace = rendered_seconds_ / double(rendered_);
-  return ", about " + Clock(std::max(pace * double(left) - std::min(running, pace), 0.0)) + " to go";
+  size_t next = kept_ + rendered_;
+  if (!rendered_ || next >= total_) return "";
+  double mean = rendered_seconds_ / double(rendered_), left = 0;
+  for (size_t i = next; i < total_; ++i) {
+    auto it = rates_.find(plan_[i].kind);
+    double t = it != rates_.end() && it->second.second > 0 ? it->second.first / it->second.second * plan_[i].work
+                                                              : mean;
+    left += i == next ? std::max(t - running, 0.0) : t;
+  }
+  return ", about " + Clock(left) + " to go";
 }
 
 void SweepProgress::Draw() {

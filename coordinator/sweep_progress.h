@@ -1,5 +1,6 @@
 // Progress over a `bdlc bench` sweep: runs done of all, those kept from
-// before, the run in progress and the time left. On a terminal a one-line
+// before, the run in progress and the time left (from each kind of run's
+// measured pace: a sweep's runs differ in cost by 1000×). On a terminal a one-line
 // bar, redrawn every second (a reference's halves can take many minutes);
 // otherwise a log line as each run finishes, so CI output stays readable.
 #pragma once
@@ -8,23 +9,37 @@
 #include <condition_variable>
 #include <cstddef>
 #include <mutex>
+#include <map>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 namespace bdlc {
 
+// A run of the sweep as the time left is estimated: runs of one kind (a
+// scene and method) take time in proportion to their work (pixels ×
+// samples or eye paths), at the rate the kind's finished runs showed.
+struct PlannedRun {
+  std::string kind;
+  double work = 1;
+};
+
 class SweepProgress {
  public:
-  explicit SweepProgress(size_t total);  // a bar iff stderr is a terminal
+  // The runs in the order they are taken; a bar iff stderr is a terminal.
+  explicit SweepProgress(std::vector<PlannedRun> plan);
   ~SweepProgress() { Finish(); }
   void Finish();  // stops redrawing and ends the bar's line; once
   SweepProgress(const SweepProgress&) = delete;
   SweepProgress& operator=(const SweepProgress&) = delete;
 
   void Note(const std::string& text);  // a line of its own, above the bar
-  void Kept();                         // a run finished before: not rendered
-  void Start(const std::string& run);  // rendering `run`
-  void Done(double seconds);           // the run in progress finished
+  // The next run of the plan: finished before (not rendered), or rendered
+  // now (Start, then Done).
+  void Kept();
+  void Start(const std::string& run);
+  void Done(double seconds);
 
   size_t kept() const { return kept_; }
   size_t rendered() const { return rendered_; }
@@ -34,9 +49,11 @@ class SweepProgress {
   void Draw();                                     // under mu_
 
   const bool terminal_;
+  const std::vector<PlannedRun> plan_;
   const size_t total_;
   size_t kept_ = 0, rendered_ = 0;
   double rendered_seconds_ = 0;
+  std::map<std::string, std::pair<double, double>> rates_;  // kind: seconds, work rendered
   std::string current_;
   std::chrono::steady_clock::time_point current_start_;
   std::mutex mu_;

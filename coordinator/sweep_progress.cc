@@ -18,6 +18,18 @@ std::string Clock(double seconds) {
 
 }  // namespace
 
+double SecondsLeft(const std::vector<PlannedRun>& plan, size_t next,
+                   const std::map<std::string, std::pair<double, double>>& rates, double mean_run, double running) {
+  double left = 0;
+  for (size_t i = next; i < plan.size(); ++i) {
+    auto it = rates.find(plan[i].kind);
+    double t = it != rates.end() && it->second.second > 0 ? it->second.first / it->second.second * plan[i].work
+                                                           : mean_run;
+    left += i == next ? std::max(t - running, 0.0) : t;
+  }
+  return left;
+}
+
 SweepProgress::SweepProgress(std::vector<PlannedRun> plan)
     : terminal_(isatty(STDERR_FILENO) != 0), plan_(std::move(plan)), total_(plan_.size()) {
   if (!terminal_) return;
@@ -78,19 +90,11 @@ void SweepProgress::Done(double seconds) {
   if (terminal_) Draw();
 }
 
-// Each run left at its kind's measured rate, else at the mean run's time;
-// the one in progress less the time it has run.
 std::string SweepProgress::ToGo(double running) const {
   size_t next = kept_ + rendered_;
   if (!rendered_ || next >= total_) return "";
-  double mean = rendered_seconds_ / double(rendered_), left = 0;
-  for (size_t i = next; i < total_; ++i) {
-    auto it = rates_.find(plan_[i].kind);
-    double t = it != rates_.end() && it->second.second > 0 ? it->second.first / it->second.second * plan_[i].work
-                                                              : mean;
-    left += i == next ? std::max(t - running, 0.0) : t;
-  }
-  return ", about " + Clock(left) + " to go";
+  return ", about " + Clock(SecondsLeft(plan_, next, rates_, rendered_seconds_ / double(rendered_), running)) +
+         " to go";
 }
 
 void SweepProgress::Draw() {

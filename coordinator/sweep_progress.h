@@ -25,6 +25,13 @@ struct PlannedRun {
   double work = 1;
 };
 
+// The seconds the runs from `next` on will take: each at its kind's rate
+// in `rates` (kind: seconds, work of its finished runs), else at
+// `mean_run` seconds; the run `next`, in progress for `running` seconds,
+// less that.
+double SecondsLeft(const std::vector<PlannedRun>& plan, size_t next,
+                   const std::map<std::string, std::pair<double, double>>& rates, double mean_run, double running);
+
 class SweepProgress {
  public:
   // The runs in the order they are taken; a bar iff stderr is a terminal.

@@ -47,6 +47,7 @@ bdlc_test(report_screenshot_test SOURCES coordinator/report_screenshot_test.cc s
 target_compile_definitions(report_screenshot_test PRIVATE BDLC_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(report_screenshot_test bdlc)
 bdlc_test(bench_tradeoff_test SOURCES coordinator/bench_tradeoff_test.cc LIBS bdlc::coordinator)
+bdlc_test(sweep_progress_test SOURCES coordinator/sweep_progress_test.cc LIBS bdlc::coordinator)
 bdlc_test(tile_scheduler_test SOURCES coordinator/tile_scheduler_test.cc LIBS bdlc::coordinator)
 bdlc_test(journal_test SOURCES coordinator/journal_test.cc LIBS bdlc::coordinator)
 bdlc_test(workers_test SOURCES coordinator/workers_test.cc support/bdlc_process.cc

@@ -39,12 +39,12 @@ std::optional<TradeoffReading> YAt(const std::vector<LogPoint>& p, double x, boo
 
 }  // namespace
 
-std::optional<TradeoffReading> RelMseAtTime(std::vector<TradeoffPoint> curve, double seconds, bool unbiased) {
+std::optional<TradeoffReading> RelMseAtTime(const std::vector<TradeoffPoint>& curve, double seconds, bool unbiased) {
   if (!(seconds > 0)) return std::nullopt;
   return YAt(ToLog(curve), std::log(seconds), unbiased);
 }
 
-std::optional<TradeoffReading> TimeAtRelMse(std::vector<TradeoffPoint> curve, double relmse, bool unbiased) {
+std::optional<TradeoffReading> TimeAtRelMse(const std::vector<TradeoffPoint>& curve, double relmse, bool unbiased) {
   if (!(relmse > 0)) return std::nullopt;
   // The curve with the axes swapped, over the budgets no faster one beat:
   // a budget that took longer for more error (noise) says nothing about

@@ -22,7 +22,7 @@ struct TradeoffReading {
 };
 
 // `curve` in any order; points with a non-positive value are ignored.
-std::optional<TradeoffReading> RelMseAtTime(std::vector<TradeoffPoint> curve, double seconds, bool unbiased);
-std::optional<TradeoffReading> TimeAtRelMse(std::vector<TradeoffPoint> curve, double relmse, bool unbiased);
+std::optional<TradeoffReading> RelMseAtTime(const std::vector<TradeoffPoint>& curve, double seconds, bool unbiased);
+std::optional<TradeoffReading> TimeAtRelMse(const std::vector<TradeoffPoint>& curve, double relmse, bool unbiased);
 
 }  // namespace bdlc

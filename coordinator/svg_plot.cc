@@ -26,7 +26,7 @@ std::string Escape(const std::string& s) {
 std::string Number(double v) {
   double a = std::abs(v);
   if (a != 0 && (a < 1e-2 || a >= 1e4)) return fmt::format("{:.0e}", v);
-  return fmt::format("{:g}", v);
+  return fmt::format("{:.3g}", v);
 }
 
 // A log axis over whole decades that holds [lo, hi].

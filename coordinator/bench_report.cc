@@ -50,7 +50,7 @@ std::string Sci(const json& v) { return v.is_number() ? Sci(v.get<double>()) : "
 std::string Seconds(double v) { return fmt::format("{:.2f}", v); }
 std::string Reading(const std::optional<TradeoffReading>& r, bool time) {
   if (!r) return "—";
-  return (r->extrapolated ? "≈" : "") + (time ? Seconds(r->value) : Sci(r->value));
+  return std::string(r->extrapolated ? "≈" : r->at_most ? "≤" : "") + (time ? Seconds(r->value) : Sci(r->value));
 }
 
 std::string PngUri(const std::string& png) {
@@ -167,7 +167,10 @@ class SceneReport {
     std::string unread;
     for (const MethodCurve& c : curves_) {
       auto r = RelMseAtTime(c.points, t, Unbiased(c.method));
-      if (r) at.push_back({r->value, c.method + (r->extrapolated ? " (extrapolated)" : "")});
+      if (r)
+        at.push_back({r->value, c.method + (r->extrapolated ? " (extrapolated)"
+                                            : r->at_most   ? " (at most: its largest budget is faster)"
+                                                           : "")});
       else unread += (unread.empty() ? "" : ", ") + c.method;
     }
     std::sort(at.begin(), at.end());
@@ -222,14 +225,14 @@ class SceneReport {
       plot.y_guide = e;
       for (const MethodCurve& c : curves_) {
         if (auto r = RelMseAtTime(c.points, t, Unbiased(c.method)))
-          plot.marks.push_back({t, r->value, MethodColor(c.method), r->extrapolated, false});
+          plot.marks.push_back({t, r->value, MethodColor(c.method), r->extrapolated || r->at_most, false});
         if (auto r = TimeAtRelMse(c.points, e, Unbiased(c.method)))
-          plot.marks.push_back({r->value, e, MethodColor(c.method), r->extrapolated, true});
+          plot.marks.push_back({r->value, e, MethodColor(c.method), r->extrapolated || r->at_most, true});
       }
       legend = fmt::format(
           "Dashed: {}'s time ({:.2f} s) and error ({:.3g}) at its largest budget. Circles: each method's relMSE "
-          "at that time; squares: its time to that error; hollow: extrapolated as relMSE ∝ 1/time (unbiased "
-          "methods only).",
+          "at that time; squares: its time to that error; hollow: outside its budgets, extrapolated as relMSE ∝ "
+          "1/time (pt, bdpt) or a bound (biased methods: at most the nearest budget's value).",
           anchor_method_, t, e);
     }
     std::string s = "<div class=\"figures\">\n<figure class=\"tradeoff\">" + LogLogSvg(plot, 620, 380) +

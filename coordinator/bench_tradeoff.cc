@@ -19,22 +19,26 @@ std::vector<LogPoint> ToLog(const std::vector<TradeoffPoint>& curve) {
   return p;
 }
 
-// y at x on the polyline through `p` (sorted by x). Outside it, slope −1
-// from the nearest end when `extrapolate`, else nothing.
+// y at x on the polyline through `p` (sorted by x, y falling). Outside it,
+// slope −1 from the nearest end when `extrapolate`; else past the end the
+// end's y as a bound, and before the start nothing.
 std::optional<TradeoffReading> YAt(const std::vector<LogPoint>& p, double x, bool extrapolate) {
   if (p.empty()) return std::nullopt;
   if (x < p.front().x || x > p.back().x) {
-    if (!extrapolate) return std::nullopt;
+    if (!extrapolate) {
+      if (x < p.front().x) return std::nullopt;
+      return TradeoffReading{std::exp(p.back().y), false, true};
+    }
     const LogPoint& end = x < p.front().x ? p.front() : p.back();
-    return TradeoffReading{std::exp(end.y - (x - end.x)), true};
+    return TradeoffReading{std::exp(end.y - (x - end.x)), true, false};
   }
   for (size_t i = 1; i < p.size(); ++i)
     if (x <= p[i].x) {
       double span = p[i].x - p[i - 1].x;
       double t = span > 0 ? (x - p[i - 1].x) / span : 0;
-      return TradeoffReading{std::exp(p[i - 1].y + t * (p[i].y - p[i - 1].y)), false};
+      return TradeoffReading{std::exp(p[i - 1].y + t * (p[i].y - p[i - 1].y)), false, false};
     }
-  return TradeoffReading{std::exp(p.front().y), false};  // a single point at x
+  return TradeoffReading{std::exp(p.front().y), false, false};  // a single point at x
 }
 
 }  // namespace

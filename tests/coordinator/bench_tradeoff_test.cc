@@ -32,8 +32,22 @@ TEST(Tradeoff, BetweenBudgetsAPowerLawIsReadExactly) {
 
 TEST(Tradeoff, OnlyUnbiasedMethodsAreExtrapolatedAndAsOneOverTime) {
   std::vector<TradeoffPoint> c = PowerLaw(1.0, 1.0, {4, 16});
-  EXPECT_FALSE(RelMseAtTime(c, 64, false)) << "a biased method's error levels off: no reading";
+  // A biased method's error levels off at its bias: past its largest
+  // budget, at most that budget's error; to an error its smallest budget
+  // beat, at most that budget's time; nothing short of its smallest budget
+  // or below its least error.
+  auto longer = RelMseAtTime(c, 64, false);
+  ASSERT_TRUE(longer);
+  EXPECT_TRUE(longer->at_most);
+  EXPECT_FALSE(longer->extrapolated);
+  EXPECT_DOUBLE_EQ(longer->value, 1.0 / 16);
+  EXPECT_FALSE(RelMseAtTime(c, 1, false));
   EXPECT_FALSE(TimeAtRelMse(c, 1e-3, false));
+  auto easy = TimeAtRelMse(c, 0.5, false);
+  ASSERT_TRUE(easy);
+  EXPECT_TRUE(easy->at_most);
+  EXPECT_NEAR(easy->value, 4, 1e-12);
+  EXPECT_FALSE(RelMseAtTime(c, 8, false)->at_most) << "inside the budgets: a reading, not a bound";
   auto far = RelMseAtTime(c, 64, true);
   ASSERT_TRUE(far);
   EXPECT_TRUE(far->extrapolated);
@@ -54,7 +68,10 @@ TEST(Tradeoff, ABudgetThatMeasuredMoreErrorIsNotReadBackwards) {
   auto r = TimeAtRelMse(c, 5e-3, false);
   ASSERT_TRUE(r);
   EXPECT_NEAR(r->value, 4 * std::pow(4.0, std::log(2.0) / std::log(5.0)), 1e-9) << "log-log between 4 s and 16 s";
-  EXPECT_FALSE(TimeAtRelMse(c, 1.1e-2, false)) << "above every kept point's error";
+  auto above = TimeAtRelMse(c, 1.1e-2, false);  // above every kept point's error: the 4 s budget beat it
+  ASSERT_TRUE(above);
+  EXPECT_TRUE(above->at_most);
+  EXPECT_NEAR(above->value, 4, 1e-12);
 }
 
 TEST(Tradeoff, EmptyOrNonPositiveInputGivesNoReading) {

@@ -13,6 +13,7 @@
 
 #include "coordinator/bench_tradeoff.h"
 #include "coordinator/svg_plot.h"
+#include "coordinator/xml_escape.h"
 #include "renderer/core/error.h"
 #include "renderer/image/false_color.h"
 #include "renderer/image/image_io.h"
@@ -33,18 +34,6 @@ std::string MethodColor(const std::string& method) {
 // Unbiased methods' error is all variance: extrapolated as 1/time.
 bool Unbiased(const std::string& method) { return method == "pt" || method == "bdpt"; }
 
-std::string Html(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '&') o += "&amp;";
-    else if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
-  }
-  return o;
-}
-
 std::string Sci(double v) { return fmt::format("{:.3g}", v); }
 std::string Sci(const json& v) { return v.is_number() ? Sci(v.get<double>()) : "—"; }
 std::string Seconds(double v) { return fmt::format("{:.2f}", v); }
@@ -64,7 +53,7 @@ std::string PngUri(const std::string& png) {
 // An <img> of RGB bytes, shown `scale`× with crisp pixels.
 std::string Img(int w, int h, const std::vector<uint8_t>& rgb, double scale, const std::string& alt) {
   return fmt::format("<img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{}\">", PngUri(EncodePng(w, h, rgb)),
-                     int(std::lround(w * scale)), int(std::lround(h * scale)), Html(alt));
+                     int(std::lround(w * scale)), int(std::lround(h * scale)), XmlEscape(alt));
 }
 
 Image Crop(const Image& image, const BenchCrop& c) {
@@ -185,13 +174,13 @@ class SceneReport {
                        at[1].second, at[1].first, left_out);
   }
 
-  std::string Html() const {
-    std::string s = fmt::format("<section class=\"scene\" id=\"scene-{0}\">\n<h2>{0}</h2>\n", bdlc::Html(name()));
-    s += fmt::format("<p class=\"headline\">{}</p>\n", bdlc::Html(Headline()));
+  std::string Section() const {
+    std::string s = fmt::format("<section class=\"scene\" id=\"scene-{0}\">\n<h2>{0}</h2>\n", XmlEscape(name()));
+    s += fmt::format("<p class=\"headline\">{}</p>\n", XmlEscape(Headline()));
     std::string made = ref_["method"] == "given"
                            ? std::string("given as two independent halves")
                            : fmt::format("{} at {} samples per pixel, as two independent halves{}",
-                                         bdlc::Html(ref_["method"].get<std::string>()), ref_["spp"].get<int>(),
+                                         XmlEscape(ref_["method"].get<std::string>()), ref_["spp"].get<int>(),
                                          ref_.value("from_cache", false) ? " (from the reference cache)" : "");
     s += fmt::format("<p class=\"ref\">Reference: {}; its own noise (relMSE against the truth, estimated from the "
                      "halves) is {}. A row whose relMSE is under 10× that is refused.</p>\n",
@@ -236,7 +225,7 @@ class SceneReport {
           anchor_method_, t, e);
     }
     std::string s = "<div class=\"figures\">\n<figure class=\"tradeoff\">" + LogLogSvg(plot, 620, 380) +
-                    "<figcaption>Speed against error. " + bdlc::Html(legend) + "</figcaption></figure>\n";
+                    "<figcaption>Speed against error. " + XmlEscape(legend) + "</figcaption></figure>\n";
     if (!bars.empty())
       s += "<figure class=\"biasnoise\">" + BiasNoiseSvg(bars, 520) +
            "<figcaption>One render's relMSE split over the seeds into bias² (the mean image's error less its "
@@ -268,7 +257,7 @@ class SceneReport {
       double t = (*b)["seconds_total"];
       std::string cells = fmt::format(
           "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.2f}×</td><td>{}</td><td>{}</td>",
-          bdlc::Html(Budget(*b)), Seconds((*b)["seconds_vpl_pass"]), Seconds((*b)["seconds_tree"]),
+          XmlEscape(Budget(*b)), Seconds((*b)["seconds_vpl_pass"]), Seconds((*b)["seconds_tree"]),
           Seconds((*v)["seconds_pixel_pass"]), Seconds((*b)["seconds_pixel_pass"]),
           (*b)["seconds_pixel_pass"].get<double>() / std::max((*v)["seconds_pixel_pass"].get<double>(), 1e-9),
           Seconds(t), Sci((*b)["relmse"]));
@@ -304,12 +293,12 @@ class SceneReport {
         s += fmt::format(
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}"
             "</td><td>{}</td>",
-            bdlc::Html(c.method), bdlc::Html(Budget(*r)), Seconds((*r)["seconds_total"]),
+            XmlEscape(c.method), XmlEscape(Budget(*r)), Seconds((*r)["seconds_total"]),
             Seconds((*r)["seconds_vpl_pass"]), Seconds((*r)["seconds_tree"]), Seconds((*r)["seconds_pixel_pass"]),
             Sci((*r)["rays"]), Sci((*r)["pairs"]), fmt::format("{:.0f}", (*r)["mean_cut"].get<double>()),
             (*r)["max_cut"].dump());
         if ((*r)["refused"].is_string())
-          s += "<td colspan=\"3\" class=\"refused\">refused: " + bdlc::Html((*r)["refused"].get<std::string>()) +
+          s += "<td colspan=\"3\" class=\"refused\">refused: " + XmlEscape((*r)["refused"].get<std::string>()) +
                "</td>";
         else
           s += "<td>" + Sci((*r)["relmse"]) + "</td><td>" + Sci((*r)["bias2"]) + "</td><td>" + Sci((*r)["noise"]) +
@@ -381,7 +370,7 @@ class SceneReport {
         Image mc = Crop(image, c);
         s += "<figure>" + Img(c.w, c.h, ToneMap(mc, exposure), scale, name) + "<br>" +
              Img(c.w, c.h, FalseColor(RelativeError(mc, rc), 1e-3, 1, true), scale, name + " error") +
-             "<figcaption>" + bdlc::Html(name) + "</figcaption></figure>\n";
+             "<figcaption>" + XmlEscape(name) + "</figcaption></figure>\n";
       }
       s += "<figure class=\"legend\">" + ColorScaleSvg(1e-3, 1, true, "relative error", 200) + "</figure></div>\n";
     }
@@ -404,7 +393,7 @@ class SceneReport {
       double scale = std::max(1.0, 256.0 / image.width);
       s += "<figure>" + Img(image.width, image.height, FalseColor(v, 1, hi, true), scale, name + " cut size") +
            fmt::format("<figcaption>{}: mean {:.0f}, max {:.0f} pairs per pixel</figcaption></figure>\n",
-                       bdlc::Html(name), total / double(std::max<size_t>(v.size(), 1)),
+                       XmlEscape(name), total / double(std::max<size_t>(v.size(), 1)),
                        *std::max_element(v.begin(), v.end()));
     }
     s += "<figure class=\"legend\">" + ColorScaleSvg(1, hi, true, "pairs per pixel", 240) + "</figure>\n";
@@ -456,12 +445,12 @@ std::vector<std::string> WriteBenchReport(const std::string& dir_name, const Ben
       if (s.name == ref["scene"]) scene = &s;
     SceneReport report(dir, ref, rows, scene);
     headlines.push_back(report.Headline());
-    body += report.Html();
+    body += report.Section();
   }
   std::string skipped;
   for (const json& s : results["skipped"])
-    skipped += "<li>" + Html(s["scene"].get<std::string>()) + ": " + Html(s["path"].get<std::string>()) + " — " +
-               Html(s["reason"].get<std::string>()) + "</li>";
+    skipped += "<li>" + XmlEscape(s["scene"].get<std::string>()) + ": " + XmlEscape(s["path"].get<std::string>()) + " — " +
+               XmlEscape(s["reason"].get<std::string>()) + "</li>";
   std::string html = fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>bdlc bench: {0}</title>\n"
       "<style>{1}</style></head>\n<body>\n<h1>bdlc bench: {0}</h1>\n"
@@ -470,13 +459,13 @@ std::vector<std::string> WriteBenchReport(const std::string& dir_name, const Ben
       "<footer class=\"note\"><p>Written by <code>bdlc bench</code>: plots are inline SVG made by bdlc's own code "
       "(svg_plot.cc); images are PNG encoded by stb_image_write (Debian's libstb) and inlined as base64 (OpenSSL), "
       "so this one file needs nothing else.</p></footer>\n</body></html>\n",
-      Html(fs::path(results.value("config", "")).filename().string()), kStyle,
-      results["machine"]["cores"].dump(), Html(results["machine"]["cpu"].get<std::string>()),
-      Html(results["build"]["version"].get<std::string>()), Html(results["build"]["type"].get<std::string>()),
+      XmlEscape(fs::path(results.value("config", "")).filename().string()), kStyle,
+      results["machine"]["cores"].dump(), XmlEscape(results["machine"]["cpu"].get<std::string>()),
+      XmlEscape(results["build"]["version"].get<std::string>()), XmlEscape(results["build"]["type"].get<std::string>()),
       results["seeds"].dump(),
       [&] {
         std::string li;
-        for (const std::string& h : headlines) li += "<li>" + Html(h) + "</li>";
+        for (const std::string& h : headlines) li += "<li>" + XmlEscape(h) + "</li>";
         return li;
       }(),
       skipped.empty() ? "" : "<p>Skipped:</p><ul class=\"skipped\">" + skipped + "</ul>\n", body);

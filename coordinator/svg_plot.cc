@@ -6,22 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "coordinator/xml_escape.h"
 #include "renderer/image/false_color.h"
 
 namespace bdlc {
 namespace {
-
-std::string Escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '&') o += "&amp;";
-    else if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
-  }
-  return o;
-}
 
 std::string Number(double v) {
   double a = std::abs(v);
@@ -92,9 +81,9 @@ std::string LogLogSvg(const LogLogPlot& plot, int width, int height) {
                        left - 5, y, Number(v));
   }
   s += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", (left + right) / 2, height - 8,
-                   Escape(plot.x_label));
+                   XmlEscape(plot.x_label));
   s += fmt::format("<text transform=\"translate(14 {}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n",
-                   (top + bottom) / 2, Escape(plot.y_label));
+                   (top + bottom) / 2, XmlEscape(plot.y_label));
   if (plot.x_guide)
     s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1}\" x2=\"{0:.1f}\" y2=\"{2}\" stroke=\"#555\" "
                      "stroke-dasharray=\"4 3\"/>\n",
@@ -117,7 +106,7 @@ std::string LogLogSvg(const LogLogPlot& plot, int width, int height) {
       s += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"{}\"/>\n", X(x), Y(y), series.color);
     s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"14\" height=\"4\" fill=\"{}\"/>"
                      "<text x=\"{}\" y=\"{}\" dominant-baseline=\"middle\">{}</text>\n",
-                     right + 12, legend_y - 2, series.color, right + 32, legend_y, Escape(series.name));
+                     right + 12, legend_y - 2, series.color, right + 32, legend_y, XmlEscape(series.name));
     legend_y += 16;
   }
   for (const PlotMark& m : plot.marks) {
@@ -163,7 +152,7 @@ std::string BiasNoiseSvg(const std::vector<BiasNoiseBar>& bars, int width) {
   for (const BiasNoiseBar& b : bars) {
     double total = b.bias2 + b.noise;
     s += fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\" dominant-baseline=\"middle\">{}</text>\n",
-                     left - 6, y + row / 2, Escape(b.label));
+                     left - 6, y + row / 2, XmlEscape(b.label));
     if (total > 0) {
       double end = ax.At(total, left, right), dark = left + (end - left) * std::max(b.bias2, 0.0) / total;
       s += fmt::format("<rect class=\"bias\" x=\"{}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{}\" fill=\"{}\"/>"
@@ -192,7 +181,7 @@ std::string ColorScaleSvg(double lo, double hi, bool log, const std::string& lab
   s += fmt::format("\n<text x=\"10\" y=\"24\">{}</text><text x=\"{}\" y=\"24\" text-anchor=\"middle\">{}</text>"
                    "<text x=\"{}\" y=\"24\" text-anchor=\"end\">{}</text>"
                    "<text x=\"{}\" y=\"36\" text-anchor=\"middle\">{}</text>\n</svg>\n",
-                   Number(lo), 10 + bar_w / 2, Number(mid), 10 + bar_w, Number(hi), 10 + bar_w / 2, Escape(label));
+                   Number(lo), 10 + bar_w / 2, Number(mid), 10 + bar_w, Number(hi), 10 + bar_w / 2, XmlEscape(label));
   return s;
 }
 

@@ -145,27 +145,26 @@ Reference MakeReference(Sweep& sweep, const BenchScene& s, const fs::path& dir, 
   std::vector<fs::path> files;
   for (int h : {1, 2})
     for (const char* ext : {".exr", ".json"}) files.push_back(dir / (base + "-half" + std::to_string(h) + ext));
-  std::vector<std::pair<std::string, std::string>> key_fields = {
-      {"build", ExecutableDigest()},
-      {"scene", s.scene.empty() ? "builtin" : BundleScene(s.scene).Digest()},
-      {"res", s.res.empty() ? "the scene's" : s.res},
-      {"method", s.reference_method},
-      {"spp_per_half", std::to_string(half)},
-      {"seeds", "1001,1002"}};
-  std::string key = ReferenceCache::Key(key_fields);
+  // The key costs a hash of the executable and of the scene's files: made
+  // only when the sweep's own directory lacks the halves.
   bool present = fs::exists(files[0]) && fs::exists(files[1]) && fs::exists(files[2]) && fs::exists(files[3]);
-  if (!present && cache.Fetch(key, files)) *from_cache = true;
+  ReferenceCache::Fields key_fields;
+  if (!present && !cache.dir().empty()) {
+    key_fields = {{"build", ExecutableDigest()},
+                  {"scene", s.scene.empty() ? "builtin" : BundleScene(s.scene).Digest()},
+                  {"res", s.res.empty() ? "the scene's" : s.res},
+                  {"method", s.reference_method},
+                  {"spp_per_half", std::to_string(half)},
+                  {"seeds", "1001,1002"}};
+    *from_cache = cache.Fetch(ReferenceCache::Key(key_fields), files);
+  }
   std::vector<Image> halves;
   for (uint64_t h : {1, 2}) {
     fs::path stem = dir / (base + "-half" + std::to_string(h));
     sweep.Render(s, s.reference_method, {{"spp", std::to_string(half)}}, 1000 + h, stem);
     halves.push_back(ReadExr(stem.string() + ".exr"));
   }
-  if (!*from_cache) {
-    std::string text;
-    for (const auto& [name, value] : key_fields) text += name + "=" + value + "\n";
-    cache.Store(key, text, files);
-  }
+  if (!key_fields.empty() && !*from_cache) cache.Store(key_fields, files);  // rendered just now
   return FromHalves(halves, dir, base);
 }
 
@@ -200,6 +199,8 @@ void WriteCsv(const fs::path& path, const nlohmann::json& rows) {
 
 }  // namespace
 
+namespace {
+
 // Every run the sweep takes, in its order (RunBench's loops): the
 // references' halves, then each point's seeds, scene by scene.
 std::vector<PlannedRun> Plan(const BenchConfig& config) {
@@ -224,6 +225,8 @@ std::vector<PlannedRun> Plan(const BenchConfig& config) {
   }
   return plan;
 }
+
+}  // namespace
 
 int RunBench(const BenchOptions& o) {
   BenchConfig config = LoadBenchConfig(o.config);

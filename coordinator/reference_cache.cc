@@ -19,11 +19,17 @@ std::string ReferenceCache::DefaultDir() {
   return "";
 }
 
-std::string ReferenceCache::Key(const std::vector<std::pair<std::string, std::string>>& fields) {
+namespace {
+
+std::string Text(const ReferenceCache::Fields& fields) {
   std::string text;
   for (const auto& [name, value] : fields) text += name + "=" + value + "\n";
-  return Sha256Hex(text);
+  return text;
 }
+
+}  // namespace
+
+std::string ReferenceCache::Key(const Fields& fields) { return Sha256Hex(Text(fields)); }
 
 bool ReferenceCache::Fetch(const std::string& key, const std::vector<fs::path>& files) const {
   if (dir_.empty()) return false;
@@ -34,15 +40,15 @@ bool ReferenceCache::Fetch(const std::string& key, const std::vector<fs::path>& 
   return true;
 }
 
-void ReferenceCache::Store(const std::string& key, const std::string& description,
-                           const std::vector<fs::path>& files) const {
+void ReferenceCache::Store(const Fields& fields, const std::vector<fs::path>& files) const {
   if (dir_.empty()) return;
+  std::string key = Key(fields);
   fs::path entry = fs::path(dir_) / key, tmp = fs::path(dir_) / (key + ".part-" + std::to_string(getpid()));
   std::error_code ec;
   fs::create_directories(tmp, ec);
   for (const fs::path& f : files)
     if (!ec) fs::copy_file(f, tmp / f.filename(), fs::copy_options::overwrite_existing, ec);
-  if (!ec) std::ofstream(tmp / "key.txt") << description;
+  if (!ec) std::ofstream(tmp / "key.txt") << Text(fields);
   if (!ec) fs::rename(tmp, entry, ec);  // another sweep may have stored it first: theirs is as good
   if (ec) {
     if (!fs::exists(entry)) spdlog::warn("could not keep the reference in {}: {}", dir_, ec.message());

@@ -21,17 +21,18 @@ class ReferenceCache {
   // $XDG_CACHE_HOME/bdlc/references, else ~/.cache/bdlc/references.
   static std::string DefaultDir();
 
-  // The key of these (name, value) fields, and their text.
-  static std::string Key(const std::vector<std::pair<std::string, std::string>>& fields);
+  using Fields = std::vector<std::pair<std::string, std::string>>;
+  // The key of these (name, value) fields: the SHA-256 of their text.
+  static std::string Key(const Fields& fields);
 
   // Copies the entry's files named as `files`' file names to `files`;
   // false (nothing copied) unless the entry holds them all.
   bool Fetch(const std::string& key, const std::vector<std::filesystem::path>& files) const;
-  // Keeps `files` as the entry `key`, whole or not at all (a temporary
+  // Keeps `files` as the entry of `fields`, whole or not at all (a temporary
   // directory renamed into place). Failing to store only warns: the
   // sweep's own files are intact.
-  void Store(const std::string& key, const std::string& description,
-             const std::vector<std::filesystem::path>& files) const;
+  // The entry's key.txt holds the fields' text.
+  void Store(const Fields& fields, const std::vector<std::filesystem::path>& files) const;
 
   const std::string& dir() const { return dir_; }
 

@@ -72,7 +72,7 @@ float RoughConductor::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
   Cone h;
   if (!HalfVectorCone(wo, c, &h)) return kInfinity;
   // F G ≤ 1: Eval ≤ ks D(h) / (4 cosθo).
-  return ks_->Eval(ctx.uv).Max() * MaxDBeyond(mf_, MinAngleTo(h, Vec3(0, 0, 1))) / (4 * wo.z);
+  return ks_->Eval(ctx.uv).Max() * MaxDOverCone(mf_, h) / (4 * wo.z);
 }
 
 }  // namespace bdlc

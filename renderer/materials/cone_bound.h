@@ -183,9 +183,5 @@ inline float MaxGaussianLobeOverCos4FromTan2(float tan2_min, float alpha) {
   float t = std::max(tan2_min, 2 * alpha * alpha - 1);
   return std::exp(-t / (alpha * alpha)) * Sqr(1 + t);
 }
-inline float MaxGaussianLobeOverCos4(float theta_min, float alpha) {
-  if (theta_min >= 0.5f * kPi) return 0;
-  return MaxGaussianLobeOverCos4FromTan2(Sqr(std::tan(theta_min)), alpha);
-}
 
 }  // namespace bdlc

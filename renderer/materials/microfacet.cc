@@ -93,14 +93,21 @@ float Microfacet::Pdf(const Vec3& wo, const Vec3& m) const {
 
 namespace bdlc {
 
-float MaxDBeyond(const Microfacet& mf, float theta_min) {
-  if (theta_min >= 0.5f * kPi) return 0;
+float MaxDOverCone(const Microfacet& mf, const Cone& normals) {
+  // θmin, the smallest angle from the normal to the cone, as its cosine and
+  // sine: no trigonometry (this runs for every glossy VPL and map cell).
+  float c = 1, s = 0;
+  if (GapToCone(normals, Vec3(0, 0, 1), &c, &s)) {
+    if (!(c > 0)) return 0;  // θmin ≥ π/2: no normal of the upper hemisphere
+    s = std::max(0.f, s);
+  }
   float a_max = std::max(mf.alpha_u(), mf.alpha_v());
   float norm = 1 / (kPi * mf.alpha_u() * mf.alpha_v());
-  if (mf.type() == MicrofacetType::kBeckmann) return norm * MaxGaussianLobeOverCos4(theta_min, a_max);
-  // GGX: 1 / (π αu αv cos⁴θ (1 + tan²θ · A)²), A ≥ 1/α_max²: decreasing in θ.
-  float c2 = Sqr(std::cos(theta_min)), t2 = Sqr(std::tan(theta_min));
-  return norm / (c2 * c2 * Sqr(1 + t2 / (a_max * a_max)));
+  if (mf.type() == MicrofacetType::kBeckmann)
+    return norm * MaxGaussianLobeOverCos4FromTan2(Sqr(s / c), a_max);
+  // GGX: 1 / (π αu αv cos⁴θ (1 + tan²θ · A)²), A ≥ 1/α_max²: decreasing in
+  // θ; cos⁴θ (1 + tan²θ/α²)² = (cos²θ + sin²θ/α²)².
+  return norm / Sqr(c * c + s * s / (a_max * a_max));
 }
 
 DistributionBound BoundOfD(const Microfacet& mf) {

@@ -46,10 +46,11 @@ class Microfacet {
 
 namespace bdlc {
 
-// Upper bound of D(m) over microfacet normals at least `theta_min` from the
-// normal: D decreases with θ for GGX (any α) and for Beckmann with α ≤ 1/√2;
-// beyond, the Beckmann bound uses the maximum of its θ profile.
-float MaxDBeyond(const Microfacet& mf, float theta_min);
+// Upper bound of D(m) over the microfacet normals m of a cone (shading
+// frame), from the smallest angle θ between the cone and the normal: D
+// decreases with θ for GGX (any α) and for Beckmann with α ≤ 1/√2; beyond,
+// the Beckmann bound uses the maximum of its θ profile.
+float MaxDOverCone(const Microfacet& mf, const Cone& normals);
 
 // D(m) ≤ scale · LobeFalloff(shape, rate, tan²θm) for every m: Gaussian for
 // Beckmann, rational for GGX.

@@ -97,7 +97,7 @@ float Plastic::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
     if (!HalfVectorCone(wo, c, &h, &cos_d_min)) return kInfinity;
     float f_max = FresnelDielectric(cos_d_min, p_.eta);
     bound += p_.specular->Eval(ctx.uv).Max() * f_max *
-             MaxDBeyond(*mf_, MinAngleTo(h, Vec3(0, 0, 1))) / (4 * wo.z);
+             MaxDOverCone(*mf_, h) / (4 * wo.z);
   }
   return bound;
 }

@@ -82,6 +82,7 @@ if(BDLC_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(render_bench benchmarks/render_bench.cc)
   target_link_libraries(render_bench PRIVATE bdlc_test_support benchmark::benchmark TBB::tbb)
+  target_compile_definitions(render_bench PRIVATE BDLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(lease_rate_bench benchmarks/lease_rate_bench.cc support/bdlc_process.cc)
   target_link_libraries(lease_rate_bench PRIVATE bdlc_test_support bdlc::proto benchmark::benchmark
                         nlohmann_json::nlohmann_json)

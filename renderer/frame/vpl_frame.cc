@@ -38,8 +38,15 @@ float EstimateAdaptationLuminance(const Scene& scene, uint64_t seed, int max_dep
 
 LightTree BuildLightTree(const Scene& scene, const VplSet& vpls, float c_d, uint32_t map_members) {
   std::vector<uint8_t> glossy = GlossyFlags(scene, vpls);
-  auto bound = [&](uint32_t i, const Cone& world) {
-    return MaxVplDirectionalityOverCone(scene, vpls.vpls[i], world, c_d);
+  auto bound = [&](const std::vector<uint32_t>& members) {
+    std::vector<VplDirectionalityBound> each;
+    each.reserve(members.size());
+    for (uint32_t i : members) each.emplace_back(scene, vpls.vpls[i]);
+    return [each = std::move(each), c_d](const Cone& world) {
+      float m = 0;
+      for (const VplDirectionalityBound& b : each) m = std::max(m, b.MaxOverCone(world, c_d));
+      return m;
+    };
   };
   return LightTree(vpls.vpls, c_d, &glossy, bound, map_members);
 }

@@ -103,13 +103,7 @@ void LightTree::BuildMaps(const GlossyBound& bound, uint32_t map_members) {
     std::vector<uint32_t> members;
     for (uint32_t k = from_members[t]; k < end[from_members[t]]; ++k)
       if (nodes_[k].leaf && (*glossy_)[nodes_[k].rep]) members.push_back(nodes_[k].rep);
-    member_maps[t] = CubeMapBound::Build(
-        [&](const Cone& cone) {
-          float m = 0;
-          for (uint32_t v : members) m = std::max(m, bound(v, cone));
-          return m;
-        },
-        kMapCells);
+    member_maps[t] = CubeMapBound::Build(bound(members), kMapCells);
   });
   // Bottom-up: a mapped node's map is the max of its children's.
   std::vector<int64_t> map_of(n, -1), member_map_of(n, -1);

@@ -46,9 +46,10 @@ struct LightNode {
 
 class LightTree {
  public:
-  // Upper bound of min(D, C_D) of glossy VPL `vpl` over a cone of outward
-  // directions (MaxVplDirectionalityOverCone).
-  using GlossyBound = std::function<float(uint32_t vpl, const Cone& world)>;
+  // For a set of glossy VPLs, the upper bound of min(D, C_D) over a cone of
+  // outward directions of all of them (VplDirectionalityBound): made once
+  // per set, evaluated on each cell of the set's cube map.
+  using GlossyBound = std::function<CubeMapBound::ConeBound(const std::vector<uint32_t>& vpls)>;
   // Clusters of at least this many glossy VPLs (by default) bound them by a
   // cube map of at most kMapCells cells; smaller ones by C_D.
   static constexpr uint32_t kMapMembers = 64;

@@ -66,24 +66,27 @@ PairWeights PairTechniqueWeights(const Scene& scene, const Vps& vps, const Vpl& 
                    false, s);
 }
 
-float MaxVplDirectionalityOverCone(const Scene& scene, const Vpl& v, const Cone& world,
-                                   float c_d) {
-  Vec3 n = v.n, s = v.s, ng = v.ng, wi_world = v.wi;
+VplDirectionalityBound::VplDirectionalityBound(const Scene& scene, const Vpl& v)
+    : bsdf_(scene.shapes()[v.index].bsdf.get()), uv_(v.uv) {
+  Vec3 n = v.n, s = v.s, wi_world = v.wi;
+  ng_ = v.ng;
+  frame_ = Frame(s, Cross(n, s), n);
+  wi_ = frame_.ToLocal(wi_world);
+  scale_ = std::abs(wi_.z) / (std::abs(Dot(wi_world, ng_)) * v.alpha_d);
+}
+
+float VplDirectionalityBound::MaxOverCone(const Cone& world, float c_d) const {
   // D = f(wi, ω) |cos_s(ω)| · |cos_g(ω)| / |cos_s(ω)| · |wi.z| / (|wi·ng| α): the BSDF
   // bound (cosine included) times the largest |cos_g| / |cos_s| over the cone.
   float g_lo, g_hi, s_lo, s_hi;
-  CosRangeTo(world, ng, &g_lo, &g_hi);
-  CosRangeTo(world, n, &s_lo, &s_hi);
+  CosRangeTo(world, ng_, &g_lo, &g_hi);
+  CosRangeTo(world, frame_.n, &s_lo, &s_hi);
   if (s_lo <= 0 && s_hi >= 0) return c_d;  // the cone meets the shading horizon
   float max_cos_g = std::max(std::abs(g_lo), std::abs(g_hi));
   float min_cos_s = std::min(std::abs(s_lo), std::abs(s_hi));
-  Frame f(s, Cross(n, s), n);
-  Vec3 wi = f.ToLocal(wi_world);
-  const Bsdf& bsdf = *scene.shapes()[v.index].bsdf;
-  float e = bsdf.MaxEvalOverCone(wi, world.WithAxis(f.ToLocal(world.axis)),
-                                 BsdfContext{v.uv, Transport::kImportance});
-  float bound = e * (max_cos_g / min_cos_s) * std::abs(wi.z) /
-                (std::abs(Dot(wi_world, ng)) * v.alpha_d);
+  float e = bsdf_->MaxEvalOverCone(wi_, world.WithAxis(frame_.ToLocal(world.axis)),
+                                   BsdfContext{uv_, Transport::kImportance});
+  float bound = e * (max_cos_g / min_cos_s) * scale_;
   return std::min(c_d, bound * 1.0001f);  // NaN (0 · ∞) gives c_d too
 }
 

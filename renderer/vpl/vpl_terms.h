@@ -87,7 +87,21 @@ Color VplDirectionality(const Scene& scene, const Vpl& vpl, const Vec3& w);
 // Upper bound of min(D, c_d) of a surface VPL over the directions of a
 // world-space cone (outward), from its BSDF's cone bound. c_d where the cone
 // reaches the shading horizon (the adjoint correction is unbounded there).
-float MaxVplDirectionalityOverCone(const Scene& scene, const Vpl& vpl, const Cone& world,
-                                   float c_d);
+// Made once per VPL: a light tree evaluates it over a hundred or so cube-map
+// cells, and decoding the VPL's four packed directions each time was most
+// of the cost of building a glossy scene's tree.
+class VplDirectionalityBound {
+ public:
+  VplDirectionalityBound(const Scene& scene, const Vpl& vpl);
+  float MaxOverCone(const Cone& world, float c_d) const;
+
+ private:
+  Frame frame_;         // shading frame
+  Vec3 ng_;             // geometric normal
+  Vec3 wi_;             // shading frame: toward where the light came from
+  const Bsdf* bsdf_;
+  Vec2 uv_;
+  float scale_;         // |wi.z| / (|wi · ng| α_D)
+};
 
 }  // namespace bdlc

@@ -128,6 +128,20 @@ void BM_LightTreeBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_LightTreeBuild)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
+// The same for scenes/boxes/glossy-box.xml, whose GGX floor, wall and
+// blocks make most VPLs glossy: what its cube maps cost.
+void BM_LightTreeBuildGlossyBox(benchmark::State& state) {
+  static const std::unique_ptr<Scene> scene = LoadScene(BDLC_SOURCE_DIR "/scenes/boxes/glossy-box.xml");
+  VplSet set = TraceVpls(*scene, {.target_vpls = uint64_t(state.range(0)), .seed = 1});
+  for (auto _ : state) {
+    LightTree tree = BuildLightTree(*scene, set, 1);
+    benchmark::DoNotOptimize(tree.nodes().data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations() * set.vpls.size()));
+  state.SetLabel("VPLs/s");
+}
+BENCHMARK(BM_LightTreeBuildGlossyBox)->Arg(1000000)->Unit(benchmark::kMillisecond);
+
 
 // Shadow rays from random visible points to random VPLs of `set`, traced on
 // all threads: the any-hit rate a many-light solve is measured against.

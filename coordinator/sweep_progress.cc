@@ -19,12 +19,15 @@ std::string Clock(double seconds) {
 }  // namespace
 
 double SecondsLeft(const std::vector<PlannedRun>& plan, size_t next,
-                   const std::map<std::string, std::pair<double, double>>& rates, double mean_run, double running) {
+                   const std::map<std::string, std::pair<double, double>>& rates, double running) {
+  double seconds = 0, work = 0;
+  for (const auto& [kind, rate] : rates) seconds += rate.first, work += rate.second;
+  double overall = work > 0 ? seconds / work : 0;
   double left = 0;
   for (size_t i = next; i < plan.size(); ++i) {
     auto it = rates.find(plan[i].kind);
-    double t = it != rates.end() && it->second.second > 0 ? it->second.first / it->second.second * plan[i].work
-                                                           : mean_run;
+    double rate = it != rates.end() && it->second.second > 0 ? it->second.first / it->second.second : overall;
+    double t = rate * plan[i].work;
     left += i == next ? std::max(t - running, 0.0) : t;
   }
   return left;
@@ -82,7 +85,6 @@ void SweepProgress::Done(double seconds) {
     w += plan_[index].work;
   }
   ++rendered_;
-  rendered_seconds_ += seconds;
   if (!terminal_)
     fmt::print(stderr, "bench: {}/{} runs ({} kept from before), {} done in {:.1f} s{}\n", kept_ + rendered_, total_,
                kept_, current_, seconds, ToGo(0));
@@ -93,7 +95,7 @@ void SweepProgress::Done(double seconds) {
 std::string SweepProgress::ToGo(double running) const {
   size_t next = kept_ + rendered_;
   if (!rendered_ || next >= total_) return "";
-  return ", about " + Clock(SecondsLeft(plan_, next, rates_, rendered_seconds_ / double(rendered_), running)) +
+  return ", about " + Clock(SecondsLeft(plan_, next, rates_, running)) +
          " to go";
 }
 

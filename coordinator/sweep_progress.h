@@ -26,11 +26,12 @@ struct PlannedRun {
 };
 
 // The seconds the runs from `next` on will take: each at its kind's rate
-// in `rates` (kind: seconds, work of its finished runs), else at
-// `mean_run` seconds; the run `next`, in progress for `running` seconds,
-// less that.
+// in `rates` (kind: seconds, work of its finished runs), else at the rate
+// of all finished runs together (a mean run would price a 10 s run like the
+// reference half before it: "10:01:51 to go" for a sweep of one hour); the
+// run `next`, in progress for `running` seconds, less that.
 double SecondsLeft(const std::vector<PlannedRun>& plan, size_t next,
-                   const std::map<std::string, std::pair<double, double>>& rates, double mean_run, double running);
+                   const std::map<std::string, std::pair<double, double>>& rates, double running);
 
 class SweepProgress {
  public:
@@ -59,7 +60,6 @@ class SweepProgress {
   const std::vector<PlannedRun> plan_;
   const size_t total_;
   size_t kept_ = 0, rendered_ = 0;
-  double rendered_seconds_ = 0;
   std::map<std::string, std::pair<double, double>> rates_;  // kind: seconds, work rendered
   std::string current_;
   std::chrono::steady_clock::time_point current_start_;

@@ -55,8 +55,9 @@ class Sweep {
                         const fs::path& stem) {
     fs::path exr = stem.string() + ".exr", stats = stem.string() + ".json";
     if (fs::exists(stats) && fs::exists(exr)) {
-      progress_.Kept();
-      return Read(stats);
+      nlohmann::json kept = Read(stats);
+      progress_.Kept(kept.value(nlohmann::json::json_pointer("/seconds/total"), 0.0));
+      return kept;
     }
     RenderCommandOptions r;
     r.scene = scene.scene;
@@ -216,11 +217,11 @@ std::vector<PlannedRun> Plan(const BenchConfig& config) {
     double pixels = std::sscanf(s.res.c_str(), "%dx%d", &w, &h) == 2 ? double(w) * h : 1;
     if (s.reference_images.empty())
       for (int half = 0; half < 2; ++half)
-        plan.push_back({s.name + "/" + s.reference_method, pixels * double((s.reference_spp + 1) / 2)});
+        plan.push_back({s.name, s.reference_method, false, pixels * double((s.reference_spp + 1) / 2)});
     for (const BenchPoint& p : config.points) {
       bool lightcuts = RenderSettings::UsesVpls(p.method);
       double samples = number(p.settings, lightcuts ? "eye_paths" : "spp", 64);
-      for (int k = 0; k < config.seeds; ++k) plan.push_back({s.name + "/" + p.method, pixels * samples});
+      for (int k = 0; k < config.seeds; ++k) plan.push_back({s.name, p.method, lightcuts, pixels * samples});
     }
   }
   return plan;

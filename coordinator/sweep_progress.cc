@@ -18,16 +18,26 @@ std::string Clock(double seconds) {
 
 }  // namespace
 
-double SecondsLeft(const std::vector<PlannedRun>& plan, size_t next,
-                   const std::map<std::string, std::pair<double, double>>& rates, double running) {
-  double seconds = 0, work = 0;
-  for (const auto& [kind, rate] : rates) seconds += rate.first, work += rate.second;
-  double overall = work > 0 ? seconds / work : 0;
+void SweepPace::Add(const PlannedRun& run, double seconds) {
+  for (Sum* sum : {&kinds_[run.scene + "/" + run.method], &methods_[run.method], &families_[run.lightcuts], &all_}) {
+    sum->seconds += seconds;
+    sum->work += run.work;
+  }
+}
+
+double SweepPace::Estimate(const PlannedRun& run) const {
+  auto kind = kinds_.find(run.scene + "/" + run.method);
+  auto method = methods_.find(run.method);
+  for (const Sum* sum : {kind != kinds_.end() ? &kind->second : nullptr,
+                         method != methods_.end() ? &method->second : nullptr, &families_[run.lightcuts], &all_})
+    if (sum && sum->work > 0) return sum->seconds / sum->work * run.work;
+  return 0;
+}
+
+double SecondsLeft(const std::vector<PlannedRun>& plan, size_t next, const SweepPace& pace, double running) {
   double left = 0;
   for (size_t i = next; i < plan.size(); ++i) {
-    auto it = rates.find(plan[i].kind);
-    double rate = it != rates.end() && it->second.second > 0 ? it->second.first / it->second.second : overall;
-    double t = rate * plan[i].work;
+    double t = pace.Estimate(plan[i]);
     left += i == next ? std::max(t - running, 0.0) : t;
   }
   return left;
@@ -63,8 +73,9 @@ void SweepProgress::Note(const std::string& text) {
   if (terminal_) Draw();
 }
 
-void SweepProgress::Kept() {
+void SweepProgress::Kept(double seconds) {
   std::lock_guard<std::mutex> lock(mu_);
+  if (kept_ + rendered_ < plan_.size() && seconds > 0) pace_.Add(plan_[kept_ + rendered_], seconds);
   ++kept_;
   if (terminal_) Draw();
 }
@@ -78,12 +89,7 @@ void SweepProgress::Start(const std::string& run) {
 
 void SweepProgress::Done(double seconds) {
   std::lock_guard<std::mutex> lock(mu_);
-  size_t index = kept_ + rendered_;
-  if (index < plan_.size()) {
-    auto& [s, w] = rates_[plan_[index].kind];
-    s += seconds;
-    w += plan_[index].work;
-  }
+  if (kept_ + rendered_ < plan_.size()) pace_.Add(plan_[kept_ + rendered_], seconds);
   ++rendered_;
   if (!terminal_)
     fmt::print(stderr, "bench: {}/{} runs ({} kept from before), {} done in {:.1f} s{}\n", kept_ + rendered_, total_,
@@ -92,11 +98,16 @@ void SweepProgress::Done(double seconds) {
   if (terminal_) Draw();
 }
 
+double SweepProgress::SecondsToGo() {
+  std::lock_guard<std::mutex> lock(mu_);
+  return SecondsLeft(plan_, kept_ + rendered_, pace_, 0);
+}
+
 std::string SweepProgress::ToGo(double running) const {
   size_t next = kept_ + rendered_;
-  if (!rendered_ || next >= total_) return "";
-  return ", about " + Clock(SecondsLeft(plan_, next, rates_, running)) +
-         " to go";
+  double left = SecondsLeft(plan_, next, pace_, running);
+  if (next >= total_ || !(left > 0)) return "";
+  return ", about " + Clock(left) + " to go";
 }
 
 void SweepProgress::Draw() {

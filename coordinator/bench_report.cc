@@ -39,7 +39,8 @@ std::string Sci(const json& v) { return v.is_number() ? Sci(v.get<double>()) : "
 std::string Seconds(double v) { return fmt::format("{:.2f}", v); }
 std::string Reading(const std::optional<TradeoffReading>& r, bool time) {
   if (!r) return "—";
-  return std::string(r->extrapolated ? "≈" : r->at_most ? "≤" : "") + (time ? Seconds(r->value) : Sci(r->value));
+  return std::string(r->extrapolated ? "≈" : r->at_most ? "≤" : r->at_least ? "≥" : "") +
+         (time ? Seconds(r->value) : Sci(r->value));
 }
 
 std::string PngUri(const std::string& png) {
@@ -151,27 +152,9 @@ class SceneReport {
 
   std::string Headline() const {
     if (!anchor_) return name() + ": no comparison (every row was refused)";
-    double t = (*anchor_)["seconds_total"];
-    std::vector<std::pair<double, std::string>> at;
-    std::string unread;
-    for (const MethodCurve& c : curves_) {
-      auto r = RelMseAtTime(c.points, t, Unbiased(c.method));
-      if (r)
-        at.push_back({r->value, c.method + (r->extrapolated ? " (extrapolated)"
-                                            : r->at_most   ? " (at most: its largest budget is faster)"
-                                                           : "")});
-      else unread += (unread.empty() ? "" : ", ") + c.method;
-    }
-    std::sort(at.begin(), at.end());
-    // A biased method is not read outside its budgets: say who is left out.
-    std::string left_out = unread.empty() ? "" : "; no reading at that time for " + unread;
-    if (at.size() < 2)
-      return fmt::format("{}: at {:.1f} s only {} has a reading{}", name(), t,
-                         at.empty() ? "no method" : at[0].second, left_out);
-    return fmt::format("{}: at equal time ({:.1f} s, {}'s largest budget), {} has the least relMSE, {:.3g}: "
-                       "{:.2f}× less than the next, {} ({:.3g}){}",
-                       name(), t, anchor_method_, at[0].second, at[0].first, at[1].first / at[0].first,
-                       at[1].second, at[1].first, left_out);
+    std::vector<MethodTradeoff> methods;
+    for (const MethodCurve& c : curves_) methods.push_back({c.method, c.points, Unbiased(c.method)});
+    return EqualTimeHeadline(name(), anchor_method_, (*anchor_)["seconds_total"], methods);
   }
 
   std::string Section() const {
@@ -214,14 +197,16 @@ class SceneReport {
       plot.y_guide = e;
       for (const MethodCurve& c : curves_) {
         if (auto r = RelMseAtTime(c.points, t, Unbiased(c.method)))
-          plot.marks.push_back({t, r->value, MethodColor(c.method), r->extrapolated || r->at_most, false});
+          plot.marks.push_back(
+              {t, r->value, MethodColor(c.method), r->extrapolated || r->at_most || r->at_least, false});
         if (auto r = TimeAtRelMse(c.points, e, Unbiased(c.method)))
           plot.marks.push_back({r->value, e, MethodColor(c.method), r->extrapolated || r->at_most, true});
       }
       legend = fmt::format(
           "Dashed: {}'s time ({:.2f} s) and error ({:.3g}) at its largest budget. Circles: each method's relMSE "
           "at that time; squares: its time to that error; hollow: outside its budgets, extrapolated as relMSE ∝ "
-          "1/time (pt, bdpt) or a bound (biased methods: at most the nearest budget's value).",
+          "1/time (pt, bdpt) or a bound (biased methods: at most, with more time, or at least, with less, "
+          "the nearest budget's value).",
           anchor_method_, t, e);
     }
     std::string s = "<div class=\"figures\">\n<figure class=\"tradeoff\">" + LogLogSvg(plot, 620, 380) +

@@ -203,7 +203,8 @@ void WriteCsv(const fs::path& path, const nlohmann::json& rows) {
 namespace {
 
 // Every run the sweep takes, in its order (RunBench's loops): the
-// references' halves, then each point's seeds, scene by scene.
+// references' halves, then every point for seed 1, for seed 2, …, scene by
+// scene.
 std::vector<PlannedRun> Plan(const BenchConfig& config) {
   auto number = [](const std::vector<std::pair<std::string, std::string>>& settings, const char* key, double def) {
     for (const auto& [k, v] : settings)
@@ -218,11 +219,12 @@ std::vector<PlannedRun> Plan(const BenchConfig& config) {
     if (s.reference_images.empty())
       for (int half = 0; half < 2; ++half)
         plan.push_back({s.name, s.reference_method, false, pixels * double((s.reference_spp + 1) / 2)});
-    for (const BenchPoint& p : config.points) {
-      bool lightcuts = RenderSettings::UsesVpls(p.method);
-      double samples = number(p.settings, lightcuts ? "eye_paths" : "spp", 64);
-      for (int k = 0; k < config.seeds; ++k) plan.push_back({s.name, p.method, lightcuts, pixels * samples});
-    }
+    for (int k = 0; k < config.seeds; ++k)
+      for (const BenchPoint& p : config.points) {
+        bool lightcuts = RenderSettings::UsesVpls(p.method);
+        double samples = number(p.settings, lightcuts ? "eye_paths" : "spp", 64);
+        plan.push_back({s.name, p.method, lightcuts, pixels * samples});
+      }
   }
   return plan;
 }
@@ -259,14 +261,22 @@ int RunBench(const BenchOptions& o) {
     refs.push_back({{"scene", scene.name}, {"method", scene.reference_method}, {"from_cache", cached},
                     {"spp", scene.reference_spp}, {"noise", ref.noise}, {"path", ref.path},
                     {"image", ref.name}});
-    for (const BenchPoint& p : config.points) {
-      std::vector<nlohmann::json> stats;
-      std::vector<Image> images;
-      for (int k = 1; k <= config.seeds; ++k) {
+    // Seed by seed, each round rendering every point once: the machine's
+    // speed drifts (1.5× within an hour, measured here), and this way the
+    // drift falls on every method alike, not on whichever comes last.
+    std::vector<std::vector<nlohmann::json>> point_stats(config.points.size());
+    for (int k = 1; k <= config.seeds; ++k)
+      for (size_t i = 0; i < config.points.size(); ++i) {
+        const BenchPoint& p = config.points[i];
         fs::path stem = runs_dir / RunId(scene, p, uint64_t(k));
-        stats.push_back(sweep.Render(scene, p.method, p.settings, uint64_t(k), stem));
-        images.push_back(ReadExr(stem.string() + ".exr"));
+        point_stats[i].push_back(sweep.Render(scene, p.method, p.settings, uint64_t(k), stem));
       }
+    for (size_t i = 0; i < config.points.size(); ++i) {
+      const BenchPoint& p = config.points[i];
+      const std::vector<nlohmann::json>& stats = point_stats[i];
+      std::vector<Image> images;
+      for (int k = 1; k <= config.seeds; ++k)
+        images.push_back(ReadExr((runs_dir / RunId(scene, p, uint64_t(k))).string() + ".exr"));
       double relmse = 0, rmse = 0, energy = 0;
       uint64_t nonfinite = 0, max_cut = 0;
       for (const Image& img : images) {

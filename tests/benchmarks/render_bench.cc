@@ -131,7 +131,11 @@ BENCHMARK(BM_LightTreeBuild)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchm
 // The same for scenes/boxes/glossy-box.xml, whose GGX floor, wall and
 // blocks make most VPLs glossy: what its cube maps cost.
 void BM_LightTreeBuildGlossyBox(benchmark::State& state) {
-  static const std::unique_ptr<Scene> scene = LoadScene(BDLC_SOURCE_DIR "/scenes/boxes/glossy-box.xml");
+  static const std::unique_ptr<Scene> scene = [] {
+    auto s = LoadScene(BDLC_SOURCE_DIR "/scenes/boxes/glossy-box.xml");
+    s->Finalize();
+    return s;
+  }();
   VplSet set = TraceVpls(*scene, {.target_vpls = uint64_t(state.range(0)), .seed = 1});
   for (auto _ : state) {
     LightTree tree = BuildLightTree(*scene, set, 1);

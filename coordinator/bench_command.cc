@@ -56,7 +56,7 @@ class Sweep {
     fs::path exr = stem.string() + ".exr", stats = stem.string() + ".json";
     if (fs::exists(stats) && fs::exists(exr)) {
       nlohmann::json kept = Read(stats);
-      progress_.Kept(kept.value(nlohmann::json::json_pointer("/seconds/total"), 0.0));
+      progress_.Kept(scene.name, method, kept.value(nlohmann::json::json_pointer("/seconds/total"), 0.0));
       return kept;
     }
     RenderCommandOptions r;
@@ -74,7 +74,7 @@ class Sweep {
     // Written last, to a temporary name: a stats file means a finished run.
     fs::path part = stats.string() + ".part";
     r.stats_path = part.string();
-    progress_.Start(stem.filename().string());
+    progress_.Start(scene.name, method, stem.filename().string());
     auto t0 = std::chrono::steady_clock::now();
     int rc;
     {

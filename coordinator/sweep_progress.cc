@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -73,15 +74,26 @@ void SweepProgress::Note(const std::string& text) {
   if (terminal_) Draw();
 }
 
-void SweepProgress::Kept(double seconds) {
+void SweepProgress::ExpectNext(const std::string& scene, const std::string& method) const {
+  size_t next = kept_ + rendered_;
+  if (next >= plan_.size())
+    throw std::logic_error(fmt::format("bench: a run of {}/{} beyond the plan's {}", scene, method, plan_.size()));
+  if (plan_[next].scene != scene || plan_[next].method != method)
+    throw std::logic_error(fmt::format("bench: run {} is {}/{}, the plan says {}/{}", next + 1, scene, method,
+                                       plan_[next].scene, plan_[next].method));
+}
+
+void SweepProgress::Kept(const std::string& scene, const std::string& method, double seconds) {
   std::lock_guard<std::mutex> lock(mu_);
-  if (kept_ + rendered_ < plan_.size() && seconds > 0) pace_.Add(plan_[kept_ + rendered_], seconds);
+  ExpectNext(scene, method);
+  if (seconds > 0) pace_.Add(plan_[kept_ + rendered_], seconds);
   ++kept_;
   if (terminal_) Draw();
 }
 
-void SweepProgress::Start(const std::string& run) {
+void SweepProgress::Start(const std::string& scene, const std::string& method, const std::string& run) {
   std::lock_guard<std::mutex> lock(mu_);
+  ExpectNext(scene, method);
   current_ = run;
   current_start_ = std::chrono::steady_clock::now();
   if (terminal_) Draw();

@@ -60,10 +60,12 @@ class SweepProgress {
   SweepProgress& operator=(const SweepProgress&) = delete;
 
   void Note(const std::string& text);  // a line of its own, above the bar
-  // The next run of the plan: finished before (not rendered; it took
-  // `seconds` then), or rendered now (Start, then Done).
-  void Kept(double seconds);
-  void Start(const std::string& run);
+  // The next run of the plan, of `scene` and `method` (else a logic_error:
+  // the sweep left its plan, and the paces would go to the wrong runs):
+  // finished before (not rendered; it took `seconds` then), or rendered now
+  // (Start, then Done).
+  void Kept(const std::string& scene, const std::string& method, double seconds);
+  void Start(const std::string& scene, const std::string& method, const std::string& run);
   void Done(double seconds);
 
   double SecondsToGo();  // of the runs not yet started
@@ -71,6 +73,7 @@ class SweepProgress {
   size_t rendered() const { return rendered_; }
 
  private:
+  void ExpectNext(const std::string& scene, const std::string& method) const;  // under mu_
   std::string ToGo(double running_seconds) const;  // under mu_
   void Draw();                                     // under mu_
 

@@ -1,5 +1,7 @@
-// The sweep's time left: each run at its own kind's measured pace.
+// The sweep's time left (each run at the pace of the closest runs timed), and the plan it is kept to.
 #include "coordinator/sweep_progress.h"
+
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -48,13 +50,18 @@ TEST(SweepProgress, RunsKeptFromBeforeSetThePaceWithTheirRecordedTime) {
   // priced at the references' pace, not at the lightcut runs'.
   std::vector<PlannedRun> plan = {{"box", "pt", false, 1000}, {"box", "vpl", true, 10}, {"box", "pt", false, 100}};
   SweepProgress progress(plan);
-  progress.Kept(100);
-  progress.Start("box-vpl");
+  progress.Kept("box", "pt", 100);
+  progress.Start("box", "vpl", "box-vpl");
   progress.Done(50);
   EXPECT_EQ(progress.kept(), 1u);
   EXPECT_EQ(progress.rendered(), 1u);
   // pt at its kept reference's 0.1 s a unit; at vpl's 5 s it would be 500 s.
   EXPECT_DOUBLE_EQ(progress.SecondsToGo(), 10);
+  // A run the plan does not have next is a bug of the sweep, not a guess.
+  EXPECT_THROW(progress.Start("box", "vpl", "box-vpl"), std::logic_error);
+  progress.Start("box", "pt", "box-pt");
+  progress.Done(10);
+  EXPECT_THROW(progress.Kept("box", "pt", 1), std::logic_error) << "beyond the plan";
 }
 
 }  // namespace

@@ -143,6 +143,52 @@ std::string DecodeRecord(const std::string& bytes, size_t at, size_t n,
   return {};
 }
 
+std::string ReadWhole(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Checks the header of the journal `bytes` read from `path`; returns where
+// its records begin, with the job's text in `job`.
+size_t ReadHeader(const std::string& bytes, const std::string& path, std::string* job) {
+  ByteReader head(bytes, path);
+  head.ExpectHeader(kMagic, kVersion);
+  *job = head.GetString();
+  size_t end = head.pos();
+  if (head.Get<uint32_t>() != Crc(bytes.data(), end)) ThrowInputError(path, "the journal's header is corrupt");
+  return end + 4;
+}
+
+// Walks the framed records from `at`: each whole one with a good checksum
+// goes to visit(payload offset, payload length), which returns false to
+// stop there. Returns where the walk stopped (the end of the last record
+// taken); when short of the end, `stopped` says why.
+template <typename Visit>
+size_t ScanRecords(const std::string& bytes, size_t at, std::string* stopped, Visit visit) {
+  while (at < bytes.size()) {
+    if (bytes.size() - at < 8) {
+      *stopped = "a torn record header at byte " + std::to_string(at);
+      break;
+    }
+    uint32_t n, crc;
+    std::memcpy(&n, bytes.data() + at, 4);
+    std::memcpy(&crc, bytes.data() + at + 4, 4);
+    if (n > bytes.size() - at - 8) {
+      *stopped = "a torn record at byte " + std::to_string(at);
+      break;
+    }
+    if (Crc(bytes.data() + at + 8, n) != crc) {
+      *stopped = "a record with a bad checksum at byte " + std::to_string(at);
+      break;
+    }
+    if (!visit(at + 8, size_t(n))) break;
+    at += 8 + n;
+  }
+  return at;
+}
+
 }  // namespace
 
 std::string JobIdentity::Text() const {
@@ -177,51 +223,25 @@ std::unique_ptr<Journal> Journal::Resume(const std::string& dir, const JobIdenti
   if (!fs::exists(path)) ThrowInputError(path, "no journal to resume (start the render with --journal alone)");
   int fd = OpenLocked(path, O_RDWR);
   std::unique_ptr<Journal> j(new Journal(fd, path));
-  std::string bytes;
-  {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    bytes = ss.str();
-  }
-  ByteReader head(bytes, path);
-  head.ExpectHeader(kMagic, kVersion);
-  std::string text = head.GetString();
-  size_t header_end = head.pos();
-  if (head.Get<uint32_t>() != Crc(bytes.data(), header_end))
-    ThrowInputError(path, "the journal's header is corrupt");
+  std::string bytes = ReadWhole(path), text;
+  size_t header_end = ReadHeader(bytes, path, &text);
   if (text != job.Text())
     ThrowInputError(path, "the journal is of another job: {}", Difference(text, job));
 
   *replay = {};
   std::vector<bool> seen(tiles.size());
-  size_t at = header_end + 4;
-  while (at < bytes.size()) {
-    if (bytes.size() - at < 8) {
-      replay->stopped = "a torn record header at byte " + std::to_string(at);
-      break;
-    }
-    uint32_t n, crc;
-    std::memcpy(&n, bytes.data() + at, 4);
-    std::memcpy(&crc, bytes.data() + at + 4, 4);
-    if (n > bytes.size() - at - 8) {
-      replay->stopped = "a torn record at byte " + std::to_string(at);
-      break;
-    }
-    if (Crc(bytes.data() + at + 8, n) != crc) {
-      replay->stopped = "a record with a bad checksum at byte " + std::to_string(at);
-      break;
-    }
+  size_t at = ScanRecords(bytes, header_end, &replay->stopped, [&](size_t payload, size_t n) {
     TileResult r;
-    if (std::string why = DecodeRecord(bytes, at + 8, n, tiles, &r); !why.empty()) {
-      replay->stopped = "a bad record at byte " + std::to_string(at) + ": " + why;
-      break;
+    if (std::string why = DecodeRecord(bytes, payload, n, tiles, &r); !why.empty()) {
+      replay->stopped = "a bad record at byte " + std::to_string(payload - 8) + ": " + why;
+      return false;
     }
-    at += 8 + n;
-    if (seen[size_t(r.tile.index)]) continue;  // never written twice; harmless if it were
-    seen[size_t(r.tile.index)] = true;
-    replay->tiles.push_back(std::move(r));
-  }
+    if (!seen[size_t(r.tile.index)]) {  // never written twice; harmless if it were
+      seen[size_t(r.tile.index)] = true;
+      replay->tiles.push_back(std::move(r));
+    }
+    return true;
+  });
   if (at < bytes.size()) {
     replay->dropped_bytes = bytes.size() - at;
     if (ftruncate(fd, off_t(at)) != 0 || fsync(fd) != 0)
@@ -232,6 +252,18 @@ std::unique_ptr<Journal> Journal::Resume(const std::string& dir, const JobIdenti
 }
 
 void Journal::Append(const TileResult& tile) { WriteAll(fd_, Record(tile), path_); }
+
+size_t Journal::CountIntactRecords(const std::string& dir) {
+  std::string path = JournalFile(dir);
+  if (!fs::exists(path)) ThrowInputError(path, "no journal");
+  std::string bytes = ReadWhole(path), job, stopped;
+  size_t count = 0;
+  ScanRecords(bytes, ReadHeader(bytes, path, &job), &stopped, [&](size_t, size_t) {
+    ++count;
+    return true;
+  });
+  return count;
+}
 
 Journal::~Journal() { close(fd_); }
 

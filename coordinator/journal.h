@@ -53,6 +53,13 @@ class Journal {
   // cannot be written.
   void Append(const TileResult& tile);
 
+  // How many records of the journal in `dir` are whole, with a good
+  // checksum, up to the first that is not: the tiles a resume would find,
+  // when each is of the frame. Reads without the lock, so a render may be
+  // appending meanwhile (a record being written is not counted). Throws
+  // InputError when there is no journal or its header is bad.
+  static size_t CountIntactRecords(const std::string& dir);
+
   const std::string& path() const { return path_; }
   ~Journal();
   Journal(const Journal&) = delete;

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <spdlog/spdlog.h>
+
 extern char** environ;
 
 namespace bdlc {
@@ -26,11 +28,17 @@ std::string WorkerExecutable() {
 LocalWorkers::LocalWorkers(int n, const std::string& address, const std::string& token_file,
                            int threads, const std::string& cache_dir) {
   std::string exe = WorkerExecutable();
+  // They log what the render logs, less the info lines each of them would
+  // repeat (its frame data's size and load time), unless asked for debug.
+  spdlog::level::level_enum level = spdlog::get_level();
+  auto name = spdlog::level::to_string_view(level == spdlog::level::info ? spdlog::level::warn : level);
+  std::string log_level(name.data(), name.size());
   for (int i = 0; i < n; ++i) {
     std::vector<std::string> args = {exe, "--coordinator", address, "--token-file", token_file,
                                      "--threads", std::to_string(threads), "--cache", cache_dir,
                                      "--name", "local-" + std::to_string(i),
                                      "--parent-pid", std::to_string(getpid()),
+                                     "--log-level", log_level,
                                      // Their cache goes with the render: writing the
                                      // frame data there would only cost disk time.
                                      "--no-frame-cache"};

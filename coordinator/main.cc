@@ -50,7 +50,10 @@ int main(int argc, char** argv) {
                   "append every finished tile to DIR/tiles.journal (fsync'd), to resume from");
     c->add_flag("--resume", r.resume, "continue the render journalled in --journal DIR");
     c->add_option("--preview", r.preview,
-                  "while rendering, write the finished tiles to this .exr or .png every 3 s");
+                  "while rendering, write the finished tiles to this .exr or .png");
+    c->add_option("--preview-seconds", r.preview_seconds, "seconds between two previews")
+        ->check(CLI::Range(0.1, 1e6))
+        ->capture_default_str();
     c->add_option("--lease-seconds", r.lease_seconds,
                   "with workers: seconds a worker holds a tile without renewing it")
         ->check(CLI::Range(1, 86400))

@@ -175,7 +175,7 @@ int RunRender(const RenderCommandOptions& o) {
   }
 
   ProgressBar bar(o.progress);
-  Preview preview(o.preview);
+  Preview preview(o.preview, std::chrono::milliseconds(int64_t(o.preview_seconds * 1000)));
   auto pixel_start = std::chrono::steady_clock::now();
   std::optional<ServedFrame> served;
   InterruptSignals signals;

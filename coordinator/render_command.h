@@ -33,6 +33,7 @@ struct RenderCommandOptions {
   int lease_seconds = 30;  // with workers: a tile's lease without renewal
   std::string journal;     // directory of the tile journal; empty: none
   std::string preview;     // refreshed image of the finished tiles; empty: none
+  double preview_seconds = 3;  // at most one preview this often
   bool resume = false;     // continue the journal's render
   // `bdlc coordinator`: serve the frame to workers that join from elsewhere.
   bool serve = false;

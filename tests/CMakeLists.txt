@@ -57,7 +57,7 @@ bdlc_test(worker_faults_test SOURCES coordinator/worker_faults_test.cc support/b
           LIBS nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(worker_faults_test bdlc bdlc-worker)
 bdlc_test(resume_test SOURCES coordinator/resume_test.cc support/bdlc_process.cc
-          LIBS nlohmann_json::nlohmann_json LABELS slow)
+          LIBS bdlc::coordinator nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(resume_test bdlc bdlc-worker)
 bdlc_test(wire_faults_test SOURCES coordinator/wire_faults_test.cc support/bdlc_process.cc
           LIBS bdlc::proto nlohmann_json::nlohmann_json)
@@ -68,7 +68,7 @@ add_dependencies(frame_broadcast_test bdlc bdlc-worker)
 bdlc_test(tls_test SOURCES coordinator/tls_test.cc support/bdlc_process.cc)
 add_dependencies(tls_test bdlc bdlc-worker)
 bdlc_test(slurm_test SOURCES deploy/slurm_test.cc support/bdlc_process.cc
-          LIBS nlohmann_json::nlohmann_json LABELS slow)
+          LIBS bdlc::coordinator nlohmann_json::nlohmann_json LABELS slow)
 add_dependencies(slurm_test bdlc bdlc-worker)
 bdlc_test(k8s_manifests_test SOURCES deploy/k8s_manifests_test.cc support/bdlc_process.cc
           LIBS yaml-cpp bdlc::proto)

@@ -59,6 +59,7 @@ ObtainedFrame ObtainFrame(const FrameSources& s, const wire::JoinReply& join) {
     return o;
   }
   auto fetch = [&](wire::Coordinator::Stub* stub, const std::string& what) {
+    spdlog::debug("fetching the frame data from {}", what);
     FetchedFrame f = FetchFrameData(*stub, s.authorize, join.frame_sha256(), join.frame_bytes());
     o.received_bytes += f.sent_bytes;
     if (f.data.empty()) {

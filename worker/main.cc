@@ -153,8 +153,10 @@ class Worker {
         continue;
       }
       const bdlc::wire::TileRect& r = lease.tile();
+      spdlog::debug("tile {} leased (lease {})", r.index(), lease.lease_id());
       bdlc::Tile tile{int(r.index()), int(r.x0()), int(r.y0()), int(r.x1()), int(r.y1())};
       bdlc::TileResult result = RenderRenewing(*frame_, tile, join.worker_id(), lease);
+      spdlog::debug("tile {} rendered in {:.2f} s: submitting it", r.index(), result.seconds);
       bdlc::wire::TileResult msg;
       msg.set_worker_id(join.worker_id());
       msg.set_lease_id(lease.lease_id());
@@ -233,7 +235,7 @@ class Worker {
   bool Retry(const char* what, Rpc rpc) {
     auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(o_.give_up_seconds);
     auto backoff = std::chrono::milliseconds(100);
-    for (;;) {
+    for (int attempt = 0;; ++attempt) {
       grpc::ClientContext ctx;
       Authorize(&ctx);
       grpc::Status s = rpc(&ctx);
@@ -242,6 +244,9 @@ class Worker {
         if (!Forgotten(s)) spdlog::error("{}: coordinator {}: {}", what, o_.coordinator, s.error_message());
         return false;
       }
+      if (attempt == 0)
+        spdlog::warn("{}: coordinator {} unavailable ({}): retrying for up to {} s", what, o_.coordinator,
+                     s.error_message(), o_.give_up_seconds);
       std::this_thread::sleep_for(backoff);
       backoff = std::min(backoff * 2, std::chrono::milliseconds(2000));
     }

@@ -88,15 +88,15 @@ PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
   export SLURM_CONF=$conf
   slurmctld -f "$conf"
-  wait_for 20 test -s "$dir/run/slurmctld.pid" || { echo "slurmctld did not start: $dir/log/slurmctld.log" >&2; exit 1; }
+  wait_for 120 test -s "$dir/run/slurmctld.pid" || { echo "slurmctld did not start: $dir/log/slurmctld.log" >&2; exit 1; }
   cat "$dir/run/slurmctld.pid" >>"$dir/pids"
-  wait_for 20 sh -c 'scontrol ping | grep -q UP' || { echo "slurmctld is not answering" >&2; exit 1; }
+  wait_for 120 sh -c 'scontrol ping | grep -q UP' || { echo "slurmctld is not answering" >&2; exit 1; }
   slurmd -f "$conf" -N "$node"
-  wait_for 20 test -s "$dir/run/slurmd.pid" || { echo "slurmd did not start: $dir/log/slurmd.log" >&2; exit 1; }
+  wait_for 120 test -s "$dir/run/slurmd.pid" || { echo "slurmd did not start: $dir/log/slurmd.log" >&2; exit 1; }
   cat "$dir/run/slurmd.pid" >>"$dir/pids"
-  if ! wait_for 20 node_idle; then
+  if ! wait_for 120 node_idle; then
     scontrol update nodename="$node" state=resume >/dev/null 2>&1 || true
-    wait_for 20 node_idle || { echo "node $node is not idle: $(sinfo -h -o '%T %E')" >&2; exit 1; }
+    wait_for 120 node_idle || { echo "node $node is not idle: $(sinfo -h -o '%T %E')" >&2; exit 1; }
   fi
   echo "export SLURM_CONF=$conf  # $cpus CPUs on node $node"
 }
@@ -106,8 +106,8 @@ stop() {
   if [[ -f $conf ]] && scontrol ping 2>/dev/null | grep -q UP && [[ -n $(squeue -h -o %i 2>/dev/null) ]]; then
     # Jobs first, and the node idle again, so no task outlives slurmd.
     scancel --full --quiet 2>/dev/null || true
-    wait_for 30 sh -c '[ -z "$(squeue -h)" ]' || true
-    wait_for 30 node_idle || true
+    wait_for 120 sh -c '[ -z "$(squeue -h)" ]' || true
+    wait_for 120 node_idle || true
   fi
   [[ -f $dir/pids ]] || return 0
   local pids

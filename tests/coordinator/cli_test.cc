@@ -63,12 +63,12 @@ TEST(Cli, RendersWithBidirectionalLightcutsByDefault) {
 }
 
 TEST(Cli, APreviewHoldsTheTilesFinishedWhenItWasTaken) {
-  // Four tiles, rendered well within the 3 s between previews: the one
-  // preview is taken when the first tile is done, the rest of it black.
+  // Four tiles, and a day between previews: the one preview is taken when
+  // the first tile is done, the rest of it black, however slow the machine.
   fs::path d = TempDir();
   std::string exr = (d / "out.exr").string(), preview = (d / "preview.exr").string();
   CommandResult r = Bdlc("render --method pt --res 32x32 --spp 4 --set tile_size=16 --threads 1 -o " + exr +
-                         " --preview " + preview);
+                         " --preview " + preview + " --preview-seconds 86400");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   Image p = ReadExr(preview), full = ReadExr(exr);
   ASSERT_EQ(p.width, 32);

@@ -4,10 +4,8 @@
 // in-process render, and the coordinator's stats count what it sent.
 #include <signal.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -18,9 +16,8 @@
 namespace bdlc {
 namespace {
 namespace fs = std::filesystem;
-using namespace std::chrono_literals;
 
-// ~1 s on one thread: the serving worker is still at it when the second asks.
+// 9 tiles, ~1 s on one thread.
 constexpr const char* kFrame = "--method vpl --vpls 20000 --eye-paths 16 --res 48x48 --set tile_size=16 --seed 5";
 
 class Broadcast : public ::testing::Test {
@@ -88,17 +85,25 @@ TEST_F(Broadcast, ARestartedWorkerReadsTheFrameDataFromItsCache) {
 
 TEST_F(Broadcast, AWorkerFetchingFromAPeerRendersTheSameImage) {
   std::string address = StartCoordinator("peer");
-  // The first worker serves the frame data once it holds it; it renders
-  // one tile at a time, so it is still serving when the second one asks.
+  // The first worker serves the frame data once it holds it. It is stopped
+  // then and woken only once the second worker is asking it for the data,
+  // so it cannot have finished the frame and gone, however fast it renders.
   pid_t seed = test::Spawn(Worker(address, "--cache " + (dir_ / "c1").string() +
                                                " --serve-peers 127.0.0.1:0 --peer-address-file " +
                                                (dir_ / "peer").string()));
   std::string peer = test::WaitForLine((dir_ / "peer").string());
   ASSERT_FALSE(peer.empty());
-  test::CommandResult w = test::Run(Worker(address, "--cache " + (dir_ / "c2").string() + " --peer " + peer +
-                                                        " --log-level info"));
-  EXPECT_EQ(w.exit_code, 0) << w.output;
-  EXPECT_NE(w.output.find("frame data from peer " + peer), std::string::npos) << w.output;
+  ASSERT_TRUE(test::Stop(seed));
+  std::string log = (dir_ / "second.log").string();
+  pid_t second = test::Spawn(Worker(address, "--cache " + (dir_ / "c2").string() + " --peer " + peer +
+                                                 " --log-level debug 2>" + log));
+  EXPECT_TRUE(test::WaitUntil([&] {
+    return test::Exited(second) ||
+           test::ReadText(log).find("fetching the frame data from peer " + peer) != std::string::npos;
+  })) << test::ReadText(log);
+  kill(seed, SIGCONT);
+  EXPECT_EQ(test::WaitExit(second), 0) << test::ReadText(log);
+  EXPECT_NE(test::ReadText(log).find("frame data from peer " + peer + ":"), std::string::npos) << test::ReadText(log);
   EXPECT_EQ(test::WaitExit(seed), 0);
   nlohmann::json j = Finish("peer");
   EXPECT_EQ(j["broadcast"]["fetches"], 1) << "only the first worker fetched from the coordinator";

@@ -169,5 +169,35 @@ TEST_F(JournalTest, ACorruptHeaderIsRefused) {
   EXPECT_THROW(Journal::Resume(dir_, Job(), tiles_, &replay), InputError);
 }
 
+TEST_F(JournalTest, CountsTheRecordsAResumeWouldFindWhileARenderAppends) {
+  auto j = Journal::Create(dir_, Job());
+  EXPECT_EQ(Journal::CountIntactRecords(dir_), 0u);
+  std::vector<uintmax_t> ends;
+  for (int i = 0; i < 3; ++i) {
+    j->Append(Rendered(tiles_[size_t(i)]));
+    ends.push_back(fs::file_size(JournalFile(dir_)));
+    EXPECT_EQ(Journal::CountIntactRecords(dir_), size_t(i + 1)) << "read while the journal is held";
+  }
+  j.reset();
+  // A record cut short or with a flipped byte is not counted, nor any after it.
+  fs::resize_file(JournalFile(dir_), ends[2] - 1);
+  EXPECT_EQ(Journal::CountIntactRecords(dir_), 2u);
+  fs::resize_file(JournalFile(dir_), ends[1] + 7);
+  EXPECT_EQ(Journal::CountIntactRecords(dir_), 2u);
+  {
+    std::fstream f(JournalFile(dir_), std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(std::streamoff(ends[0] + 40));
+    char c = char(f.get());
+    f.seekp(std::streamoff(ends[0] + 40));
+    f.put(char(c ^ 0x10));
+  }
+  EXPECT_EQ(Journal::CountIntactRecords(dir_), 1u);
+  Journal::Replay replay;
+  Journal::Resume(dir_, Job(), tiles_, &replay);
+  EXPECT_EQ(replay.tiles.size(), 1u) << "the count is what a resume finds";
+  fs::remove(JournalFile(dir_));
+  EXPECT_THROW(Journal::CountIntactRecords(dir_), InputError);
+}
+
 }  // namespace
 }  // namespace bdlc

@@ -10,25 +10,24 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "coordinator/journal.h"
+#include "renderer/core/error.h"
 #include "renderer/image/image_io.h"
 #include "tests/support/bdlc_process.h"
 
 namespace bdlc {
 namespace {
 namespace fs = std::filesystem;
-using namespace std::chrono_literals;
 
 // 16 tiles of 16², ~0.3 s each on one thread.
 constexpr const char* kArgs = "--method pt --spp 1024 --res 64x64 --set tile_size=16 --seed 4";
-constexpr uintmax_t kRecordBytes = 8 + 4 + 16 + 80 + 8 + 16 * 16 * 12;
+constexpr size_t kTiles = 16;
 
 nlohmann::json ReadJson(const fs::path& p) {
   std::ifstream in(p);
@@ -41,11 +40,19 @@ void ExpectSamePixels(const fs::path& a, const fs::path& b) {
   for (size_t i = 0; i < x.pixels.size(); ++i) ASSERT_EQ(x.pixels[i], y.pixels[i]) << "pixel " << i;
 }
 
-bool Dead(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string line;
-  if (!std::getline(in, line)) return true;
-  return line.substr(line.rfind(')') + 2, 1) == "Z";
+// The tiles journalled in `dir` so far; 0 while its header is being written.
+size_t Journalled(const std::string& dir) {
+  try {
+    return fs::exists(JournalFile(dir)) ? Journal::CountIntactRecords(dir) : 0;
+  } catch (const InputError&) {
+    return 0;
+  }
+}
+
+// Waits until `n` tiles are journalled in `dir` while `pid` renders; false
+// when it exited first (or the wait would never end).
+bool WaitForJournalled(const std::string& dir, size_t n, pid_t pid) {
+  return test::WaitUntil([&] { return test::Exited(pid) || Journalled(dir) >= n; }) && !test::Exited(pid);
 }
 
 class KilledRender : public ::testing::TestWithParam<int> {};  // the number of workers
@@ -59,21 +66,17 @@ TEST_P(KilledRender, ResumesRenderingOnlyTheMissingTilesToTheSameImage) {
                     " --threads 1 --log-level error --journal " + journal + " -o " + (d / "out.exr").string();
   pid_t bdlc = test::Spawn(run);
   ASSERT_GT(bdlc, 0);
-  // Killed once at least 4 tiles are journalled, well before the 16th.
-  fs::path file = fs::path(journal) / "tiles.journal";
-  std::error_code ec;
-  for (int i = 0; i < 2000 && !(fs::file_size(file, ec) > 4 * kRecordBytes && !ec); ++i)
-    std::this_thread::sleep_for(5ms);
+  // Killed once 4 tiles are journalled, with a dozen still to render;
+  // however many more made it to the journal by then is what resumes.
+  ASSERT_TRUE(WaitForJournalled(journal, 4, bdlc)) << "the render ended before it journalled 4 tiles";
   std::vector<pid_t> worker_pids = test::Children(bdlc, "bdlc-worker");
   ASSERT_EQ(worker_pids.size(), size_t(workers));
   kill(bdlc, SIGKILL);
   EXPECT_EQ(test::WaitExit(bdlc), -1);
-  uintmax_t at_kill = fs::file_size(file);
-  ASSERT_LT(at_kill, 15 * kRecordBytes) << "the render finished before it was killed";
-  for (pid_t w : worker_pids) {
-    for (int i = 0; i < 400 && !Dead(w); ++i) std::this_thread::sleep_for(10ms);
-    EXPECT_TRUE(Dead(w)) << "worker " << w << " outlived its coordinator";
-  }
+  size_t at_kill = Journal::CountIntactRecords(journal);
+  ASSERT_LT(at_kill, kTiles) << "the render finished before it was killed";
+  for (pid_t w : worker_pids)
+    EXPECT_TRUE(test::WaitUntil([&] { return test::Exited(w); })) << "worker " << w << " outlived its coordinator";
 
   test::CommandResult resumed = test::Bdlc(std::string("render ") + kArgs + mode +
                                            " --log-level error --journal " + journal + " --resume -o " +
@@ -81,9 +84,8 @@ TEST_P(KilledRender, ResumesRenderingOnlyTheMissingTilesToTheSameImage) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   nlohmann::json j = ReadJson(d / "stats.json");
   int from_journal = j["tiles"]["from_journal"], rendered = j["tiles"]["rendered"];
-  EXPECT_GE(from_journal, 4) << j.dump();
-  EXPECT_LE(uintmax_t(from_journal), at_kill / kRecordBytes) << "no more tiles than the journal held";
-  EXPECT_EQ(from_journal + rendered, 16);
+  EXPECT_EQ(size_t(from_journal), at_kill) << "every tile journalled before the kill, and only those: " << j.dump();
+  EXPECT_EQ(size_t(from_journal + rendered), kTiles);
   EXPECT_EQ(j["camera_samples"].get<uint64_t>(), uint64_t(rendered) * 16 * 16 * 1024)
       << "only the missing tiles were rendered";
 
@@ -112,22 +114,26 @@ TEST(KilledCoordinator, ARemoteWorkerRejoinsTheRestartedCoordinatorAndTheFrameCo
   std::string journal = (d / "journal").string(), address = "127.0.0.1:" + std::to_string(FreePort());
   std::string coordinator = std::string(BDLC_BINARY) + " coordinator " + kArgs + " --listen " + address +
                             " --log-level error --journal " + journal + " -o " + (d / "out.exr").string();
+  std::string worker_log = (d / "worker.log").string();
   pid_t first = test::Spawn(coordinator);
   pid_t worker = test::Spawn(test::WorkerBinary() + " --coordinator " + address +
-                             " --threads 1 --give-up 60 --log-level error");
-  fs::path file = fs::path(journal) / "tiles.journal";
-  std::error_code ec;
-  for (int i = 0; i < 2000 && !(fs::file_size(file, ec) > 4 * kRecordBytes && !ec); ++i)
-    std::this_thread::sleep_for(5ms);
+                             " --threads 1 --give-up 120 --log-level warn 2>" + worker_log);
+  ASSERT_TRUE(WaitForJournalled(journal, 4, first)) << "the coordinator ended before it journalled 4 tiles";
   kill(first, SIGKILL);
   EXPECT_EQ(test::WaitExit(first), -1);
-  ASSERT_LT(fs::file_size(file), 15 * kRecordBytes) << "the frame finished before the kill";
-  std::this_thread::sleep_for(500ms);  // the worker is left retrying
+  size_t at_kill = Journal::CountIntactRecords(journal);
+  ASSERT_LT(at_kill, kTiles) << "the frame finished before the kill";
+  // The restarted coordinator comes up only once the worker has found the
+  // first gone and is retrying.
+  ASSERT_TRUE(test::WaitUntil([&] {
+    return test::Exited(worker) || test::ReadText(worker_log).find(address + " unavailable") != std::string::npos;
+  }));
+  ASSERT_FALSE(test::Exited(worker)) << test::ReadText(worker_log);
   pid_t second = test::Spawn(coordinator + " --resume --stats " + (d / "stats.json").string());
   EXPECT_EQ(test::WaitExit(second), 0);
-  EXPECT_EQ(test::WaitExit(worker), 0) << "the worker joined again and finished";
+  EXPECT_EQ(test::WaitExit(worker), 0) << "the worker joined again and finished: " << test::ReadText(worker_log);
   nlohmann::json j = ReadJson(d / "stats.json");
-  EXPECT_GE(j["tiles"]["from_journal"].get<int>(), 4) << j.dump();
+  EXPECT_EQ(j["tiles"]["from_journal"].get<size_t>(), at_kill) << j.dump();
   EXPECT_EQ(j["results"]["workers_joined"], 1);
   test::CommandResult ref = test::Bdlc(std::string("render ") + kArgs + " --log-level error -o " +
                                        (d / "ref.exr").string());
@@ -145,7 +151,9 @@ std::string Small(int spp = 16) {
   return "render --method pt --res 32x32 --set tile_size=16 --seed 2 --log-level warn --spp " +
          std::to_string(spp);
 }
-constexpr uintmax_t kSmallRecord = kRecordBytes;  // the same 16² tiles
+// A 16² tile's journal record: framing, index, rectangle, counters, seconds,
+// pixels, no cut sizes.
+constexpr uintmax_t kSmallRecord = 8 + 4 + 16 + 88 + 8 + 16 * 16 * 12 + 4;
 
 TEST(Resume, ATornJournalKeepsItsGoodTilesAndRendersTheRest) {
   fs::path d = test::TempDir("resume_torn");

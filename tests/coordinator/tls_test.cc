@@ -2,10 +2,8 @@
 // that trusts the coordinator's CA renders the frame bit for bit; a
 // plaintext worker cannot join; with mutual TLS a worker needs a
 // certificate the coordinator's client CA signed.
-#include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -15,7 +13,6 @@
 namespace bdlc {
 namespace {
 namespace fs = std::filesystem;
-using namespace std::chrono_literals;
 
 constexpr const char* kFrame = "--method pt --spp 4 --res 32x32 --set tile_size=16 --seed 6";
 
@@ -53,11 +50,7 @@ class Tls : public ::testing::Test {
     coordinator_ = test::Spawn(std::string(BDLC_BINARY) + " coordinator " + kFrame + " --listen 127.0.0.1:0 " + tls +
                                " --log-level error --token-file " + F("token") + " --address-file " + F("address") +
                                " -o " + F("out.exr"));
-    for (int i = 0; i < 3000 && !fs::exists(dir_ / "address"); ++i) std::this_thread::sleep_for(10ms);
-    std::ifstream in(dir_ / "address");
-    std::string a;
-    std::getline(in, a);
-    return a;
+    return test::WaitForLine(F("address"));
   }
   test::CommandResult Worker(const std::string& address, const std::string& tls) {
     return test::Run(test::WorkerBinary() + " --coordinator " + address + " --token-file " + F("token") +

@@ -14,6 +14,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "coordinator/journal.h"
+#include "renderer/core/error.h"
 #include "renderer/image/image_io.h"
 #include "tests/support/bdlc_process.h"
 
@@ -108,7 +110,7 @@ class Slurm : public ::testing::Test {
 TEST_F(Slurm, AFrameJobRendersTheInProcessImage) {
   const std::string args = "--method vpl --vpls 20000 --eye-paths 8 --res 64x64 --set tile_size=16";
   std::string job = Submit("frame.exr", args + " --stats frame.json");
-  ASSERT_TRUE(WaitGone(job, 180s)) << Log(job);
+  ASSERT_TRUE(WaitGone(job, test::kHangLimit)) << Log(job);
   EXPECT_EQ(JobField(job, "JobState"), "COMPLETED") << Log(job);
   EXPECT_EQ(JobField(job, "ExitCode"), "0:0") << Log(job);
   nlohmann::json j = Stats("frame.json");
@@ -121,26 +123,30 @@ TEST_F(Slurm, AJobStoppedBeforeItsTimeLimitIsRequeuedAndResumesFromItsJournal) {
   // ~20 s of rendering on two single-CPU workers: 16 tiles.
   const std::string args = "--method pt --spp 4096 --res 64x64 --set tile_size=16 --seed 3";
   std::string job = Submit("long.exr", args + " --stats long.json");
-  fs::path journal = dir_ / ("bdlc-job-" + job) / "journal" / "tiles.journal";
-  constexpr uintmax_t kRecord = 8 + 4 + 16 + 80 + 8 + 16 * 16 * 12;
-  std::error_code ec;
-  for (int i = 0; i < 1200 && !(fs::file_size(journal, ec) > 2 * kRecord && !ec); ++i)
-    std::this_thread::sleep_for(50ms);
-  ASSERT_GT(fs::file_size(journal, ec), 2 * kRecord) << Log(job);
+  std::string journal = (dir_ / ("bdlc-job-" + job) / "journal").string();
+  auto journalled = [&]() -> size_t {
+    try {
+      return fs::exists(JournalFile(journal)) ? Journal::CountIntactRecords(journal) : 0;
+    } catch (const InputError&) {  // its header is being written
+      return 0;
+    }
+  };
+  ASSERT_TRUE(test::WaitUntil([&] { return journalled() >= 2; })) << Log(job);
+  size_t at_signal = journalled();
   // What `--signal=B:USR1@120` sends to the batch shell.
   ASSERT_EQ(test::Run(env_ + "scancel --signal=USR1 --batch " + job).exit_code, 0);
   // Requeued, Slurm holds it back (BeginTime, 60 s in 22.05): released 3 s
   // on, since a launch in the second of the requeue is refused ("Job
   // credential revoked").
-  ASSERT_TRUE(WaitFor(job, 60s, [](const std::string& state, const std::string& restarts) {
+  ASSERT_TRUE(WaitFor(job, test::kHangLimit, [](const std::string& state, const std::string& restarts) {
     return state == "PENDING" && restarts == "1";
   })) << Log(job);
   test::Run(env_ + "scontrol update JobId=" + job + " StartTime=now+3");
-  ASSERT_TRUE(WaitGone(job, 240s, "1")) << Log(job);
+  ASSERT_TRUE(WaitGone(job, test::kHangLimit, "1")) << Log(job);
   EXPECT_EQ(JobField(job, "JobState"), "COMPLETED") << Log(job);
   EXPECT_NE(Log(job).find("requeueing to resume"), std::string::npos) << Log(job);
   nlohmann::json j = Stats("long.json");
-  EXPECT_GE(j["tiles"]["from_journal"].get<int>(), 2) << j.dump();
+  EXPECT_GE(j["tiles"]["from_journal"].get<size_t>(), at_signal) << "every tile journalled before the stop: " << j.dump();
   EXPECT_EQ(j["tiles"]["from_journal"].get<int>() + j["tiles"]["rendered"].get<int>(), 16);
   ExpectInProcessImage("long.exr", args);
 }

@@ -1,5 +1,6 @@
 #include "tests/support/bdlc_process.h"
 
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -49,12 +50,54 @@ int WaitExit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+bool WaitUntil(const std::function<bool()>& done, std::chrono::seconds limit) {
+  auto end = std::chrono::steady_clock::now() + limit;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
 std::string WaitForLine(const std::string& path) {
-  for (int i = 0; i < 3000 && !fs::exists(path); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  WaitUntil([&] { return fs::exists(path); });
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
   return line;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+char ProcessState(pid_t pid) {
+  std::string line;
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  if (!std::getline(in, line)) return 0;
+  // pid (comm) state ...: comm may hold spaces and parentheses.
+  size_t close = line.rfind(')');
+  return close == std::string::npos || close + 2 >= line.size() ? 0 : line[close + 2];
+}
+
+bool Exited(pid_t pid) {
+  char state = ProcessState(pid);
+  return state == 0 || state == 'Z' || state == 'X';
+}
+
+bool Stop(pid_t pid) {
+  if (kill(pid, SIGSTOP) != 0) return false;
+  // kill() only queues the signal: the process may run on a moment.
+  WaitUntil([&] { return ProcessState(pid) == 'T' || Exited(pid); });
+  return ProcessState(pid) == 'T';
+}
+
+std::string CommandLine(pid_t pid) {
+  std::string args = ReadText("/proc/" + std::to_string(pid) + "/cmdline");
+  for (char& c : args)
+    if (c == '\0') c = ' ';
+  return args;
 }
 
 std::vector<pid_t> Children(pid_t parent, const std::string& name) {

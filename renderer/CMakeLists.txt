@@ -5,6 +5,9 @@ add_library(bdlc_renderer
   core/sha256.cc
   sampling/distribution.cc
   textures/texture.cc
+  textures/bitmap_file.cc
+  textures/bitmap_texture.cc
+  textures/mip_map.cc
   materials/fresnel.cc
   materials/microfacet.cc
   materials/diffuse.cc
@@ -29,6 +32,7 @@ add_library(bdlc_renderer
   scene/loader/mitsuba_xml.cc
   scene/loader/ior_tables.cc
   scene/loader/bsdf_factory.cc
+  scene/loader/texture_factory.cc
   scene/loader/scene_loader.cc
   scene/loader/builtin_scene.cc
   scene/loader/obj_reader.cc

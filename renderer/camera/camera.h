@@ -31,6 +31,12 @@ class Camera {
   // The direction is normalised; tmin realises the near clip plane.
   Ray GenerateRay(Vec2 film, Vec2 u_lens) const;
 
+  // The width of one pixel's footprint at distance `distance` from the
+  // camera, seen square on: the pixel's angle at the image centre times the
+  // distance.
+  float PixelWidthAt(float distance) const { return 2 * tan_y_ / float(p_.height) * distance; }
+  Vec3 position() const { return p_.to_world.Point(Vec3(0, 0, 0)); }
+
  private:
   CameraParams p_;
   float tan_x_, tan_y_;  // half-extent of the image plane at z = 1

@@ -33,7 +33,7 @@ std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
   w.Put(tree.infinite_root());
   for (const Vpl& v : set.vpls) {
     w.Put(v.p), w.Put(v.n.bits()), w.Put(v.ng.bits()), w.Put(v.s.bits()), w.Put(v.wi.bits());
-    w.Put(v.I), w.Put(v.uv);
+    w.Put(v.I), w.Put(v.uv), w.Put(v.uv_width);
     w.Put(v.index), w.Put(v.alpha_d), w.Put(uint8_t(v.kind));
   }
   for (const LightNode& n : tree.nodes()) {
@@ -68,7 +68,7 @@ void DeserializeLightData(std::string_view blob, VplSet* set, LightTree* tree) {
   if (version != kLightDataVersion)
     ThrowInputError("light data", "version {} but this build reads {}", version, kLightDataVersion);
   uint64_t nv = r.Get<uint64_t>(), nn = r.Get<uint64_t>();
-  constexpr size_t kVplBytes = 2 * 12 + 4 * 4 + 8 + 4 + 4 + 1, kNodeBytes = 4 * 12 + 5 * 4 + 2 * 4 + 1;
+  constexpr size_t kVplBytes = 2 * 12 + 4 * 4 + 8 + 4 + 4 + 4 + 1, kNodeBytes = 4 * 12 + 5 * 4 + 2 * 4 + 1;
   if (nv > body / kVplBytes || nn > body / kNodeBytes || nv * kVplBytes + nn * kNodeBytes > body)
     ThrowInputError("light data", "claims {} VPLs and {} nodes, more than its {} bytes", nv, nn, body);
   set->paths = r.Get<uint64_t>();
@@ -80,7 +80,7 @@ void DeserializeLightData(std::string_view blob, VplSet* set, LightTree* tree) {
     v.p = r.GetVec3();
     v.n = PackedUnit::FromBits(r.Get<uint32_t>()), v.ng = PackedUnit::FromBits(r.Get<uint32_t>());
     v.s = PackedUnit::FromBits(r.Get<uint32_t>()), v.wi = PackedUnit::FromBits(r.Get<uint32_t>());
-    v.I = r.GetColor(), v.uv = r.GetVec2();
+    v.I = r.GetColor(), v.uv = r.GetVec2(), v.uv_width = r.Get<float>();
     v.index = r.Get<uint32_t>(), v.alpha_d = r.Get<float>();
     uint8_t kind = r.Get<uint8_t>();
     if (kind > uint8_t(VplKind::kInfinite)) ThrowInputError("light data", "bad VPL kind {}", kind);

@@ -12,7 +12,7 @@
 
 namespace bdlc {
 
-constexpr uint32_t kLightDataVersion = 7;
+constexpr uint32_t kLightDataVersion = 8;  // 8: each VPL's texture footprint
 
 std::string SerializeLightData(const VplSet& vpls, const LightTree& tree);
 // Throws InputError naming what is wrong (magic, version, size, checksum).

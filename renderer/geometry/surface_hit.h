@@ -25,6 +25,9 @@ struct SurfaceHit {
   Vec3 ng;      // unit geometric normal (orientation from winding / flip)
   Frame frame;  // shading frame, frame.n = shading normal on ng's side
   Vec2 uv;
+  // The width in uv units over which textures are filtered here (see
+  // Scene::Intersect); 0 for the finest detail.
+  float uv_width = 0;
   float t = 0;
   uint32_t shape = 0, prim = 0;
   const Bsdf* bsdf = nullptr;

@@ -62,7 +62,7 @@ double ToArea(double pdf, const Vec3& from, const PathVertex& next) {
 // reached from `toward_prev`.
 double PdfScatter(const PathVertex& v, const Vec3& toward_prev, const PathVertex& next) {
   const Frame& f = v.hit.frame;
-  BsdfContext ctx{v.hit.uv};
+  BsdfContext ctx{v.hit.uv, Transport::kRadiance, v.hit.uv_width};
   float pdf = v.hit.bsdf->Pdf(f.ToLocal(toward_prev), f.ToLocal(DirectionTo(v, next)), ctx);
   return ToArea(pdf, v.p(), next);
 }
@@ -190,7 +190,7 @@ class SampleTracer {
       const Frame& frame = cur.hit.frame;
       Vec3 wo = frame.ToLocal(cur.wo);
       if (!SameSide(cur.hit, cur.wo, wo)) break;
-      BsdfContext ctx{cur.hit.uv, Transport::kRadiance};
+      BsdfContext ctx{cur.hit.uv, Transport::kRadiance, cur.hit.uv_width};
       float u_lobe = sampler_.Next1D();
       Vec2 u_dir = sampler_.Next2D();
       std::optional<BsdfSample> bs = cur.hit.bsdf->Sample(wo, u_lobe, u_dir, ctx);
@@ -259,7 +259,7 @@ class SampleTracer {
       const Frame& frame = cur.hit.frame;
       Vec3 wo = frame.ToLocal(cur.wo);
       if (!SameSide(cur.hit, cur.wo, wo)) break;
-      BsdfContext ctx{cur.hit.uv, Transport::kImportance};
+      BsdfContext ctx{cur.hit.uv, Transport::kImportance, cur.hit.uv_width};
       float u_lobe = sampler_.Next1D();
       Vec2 u = sampler_.Next2D();
       std::optional<BsdfSample> bs = cur.hit.bsdf->Sample(wo, u_lobe, u, ctx);
@@ -316,7 +316,7 @@ class SampleTracer {
     const Frame& frame = z.hit.frame;
     Vec3 wi = frame.ToLocal(ls.wi);
     if (!SameSide(z.hit, ls.wi, wi)) return {};
-    BsdfContext ctx{z.hit.uv, Transport::kRadiance};
+    BsdfContext ctx{z.hit.uv, Transport::kRadiance, z.hit.uv_width};
     Color f = z.hit.bsdf->Eval(frame.ToLocal(z.wo), wi, ctx);
     if (f.IsBlack()) return {};
     ++counters_->shadow_rays;

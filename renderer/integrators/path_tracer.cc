@@ -70,7 +70,7 @@ Color PathTracer::Li(Ray ray, Sampler& sampler, RenderCounters* counters) const 
     // Shading normals must not let light through the geometric surface:
     // directions are valid only where both normals agree on the side.
     if (Dot(wo_world, hit->ng) * wo.z <= 0) break;
-    BsdfContext ctx{hit->uv, Transport::kRadiance};
+    BsdfContext ctx{hit->uv, Transport::kRadiance, hit->uv_width};
 
     // Next-event estimation: one light chosen by power.
     float u_light = sampler.Next1D();

@@ -15,7 +15,7 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) {
   for (size_t i = 0; i < vps.size(); ++i) {
     const Vps& v = vps[i];
     std::optional<LobeBound> b =
-        v.hit.bsdf->BoundingLobe(v.wo, BsdfContext{v.hit.uv, Transport::kRadiance});
+        v.hit.bsdf->BoundingLobe(v.wo, BsdfContext{v.hit.uv, Transport::kRadiance, v.hit.uv_width});
     if (!b) continue;
     // Scaled by P_{j−1} (1 for a first VPS); m_cap does the min with Γ_j.
     float scale = float(v.weights.p_prev) / v.alpha_m;
@@ -52,7 +52,7 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) {
 
 float MaxMaterialOverCone(const Vps& v, const Cone& world) {
   float m = v.hit.bsdf->MaxEvalOverCone(v.wo, world.WithAxis(v.hit.frame.ToLocal(world.axis)),
-                                        BsdfContext{v.hit.uv, Transport::kRadiance}) /
+                                        BsdfContext{v.hit.uv, Transport::kRadiance, v.hit.uv_width}) /
             v.alpha_m;
   return float(v.weights.FoldMaterialBound(m));
 }

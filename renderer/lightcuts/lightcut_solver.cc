@@ -45,7 +45,7 @@ float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
   Cone toward = c.Reversed();
   float d_hat = MaxDirectionality(n, nullptr, toward);
   float m_hat = x.bsdf->MaxEvalOverCone(vps.wo, c.WithAxis(x.frame.ToLocal(c.axis)),
-                                        BsdfContext{x.uv, Transport::kRadiance}) /
+                                        BsdfContext{x.uv, Transport::kRadiance, x.uv_width}) /
                 vps.alpha_m;
   m_hat = float(vps.weights.FoldMaterialBound(m_hat));
   // The cube map only when the clamp does not bind already.

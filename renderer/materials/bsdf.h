@@ -24,6 +24,7 @@
 #include "renderer/core/frame.h"
 #include "renderer/core/vec.h"
 #include "renderer/materials/cone_bound.h"
+#include "renderer/textures/texture.h"
 
 namespace bdlc {
 
@@ -42,6 +43,9 @@ enum BsdfLobe : uint32_t {
 struct BsdfContext {
   Vec2 uv;
   Transport mode = Transport::kRadiance;
+  // The footprint textures filter over, in uv units (see TexCoord).
+  float uv_width = 0;
+  TexCoord tex() const { return {uv, uv_width}; }
 };
 
 struct BsdfSample {

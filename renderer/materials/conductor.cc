@@ -16,7 +16,7 @@ std::optional<BsdfSample> Conductor::Sample(const Vec3& wo, float, Vec2,
 Color Conductor::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
   if (!(wo.z > 0)) return {};
   Color f = ior_.perfect_mirror ? Color(1.f) : FresnelConductor(wo.z, ior_.eta, ior_.k);
-  return f * ks_->Eval(ctx.uv);
+  return f * ks_->Eval(ctx.tex());
 }
 
 RoughConductor::RoughConductor(Microfacet distribution, ConductorIor ior,
@@ -34,7 +34,7 @@ Color RoughConductor::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ct
   if (d == 0) return {};
   float g = mf_.G(wo, wi, m);
   // cosθi cancels against the cosine factor of Eval's contract.
-  return Fresnel(Dot(wi, m)) * ks_->Eval(ctx.uv) * (d * g / (4 * wo.z));
+  return Fresnel(Dot(wi, m)) * ks_->Eval(ctx.tex()) * (d * g / (4 * wo.z));
 }
 
 float RoughConductor::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext&) const {
@@ -55,7 +55,7 @@ std::optional<BsdfSample> RoughConductor::Sample(const Vec3& wo, float, Vec2 u,
 }
 
 Color RoughConductor::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
-  return wo.z > 0 ? Fresnel(wo.z) * ks_->Eval(ctx.uv) : Color();
+  return wo.z > 0 ? Fresnel(wo.z) * ks_->Eval(ctx.tex()) : Color();
 }
 
 }  // namespace bdlc
@@ -72,7 +72,7 @@ float RoughConductor::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
   Cone h;
   if (!HalfVectorCone(wo, c, &h)) return kInfinity;
   // F G ≤ 1: Eval ≤ ks D(h) / (4 cosθo).
-  return ks_->Eval(ctx.uv).Max() * MaxDOverCone(mf_, h) / (4 * wo.z);
+  return ks_->Eval(ctx.tex()).Max() * MaxDOverCone(mf_, h) / (4 * wo.z);
 }
 
 }  // namespace bdlc
@@ -83,7 +83,7 @@ std::optional<LobeBound> RoughConductor::BoundingLobe(const Vec3& wo, const Bsdf
   if (wo.z <= 0) return LobeBound{};
   DistributionBound d = BoundOfD(mf_);
   // F G ≤ 1: Eval ≤ ks D(h) / (4 cosθo), and θh ≥ δ/2 (see Ward::BoundingLobe).
-  return LobeBound{0, Vec3(-wo.x, -wo.y, wo.z), ks_->Eval(ctx.uv).Max() * d.scale / (4 * wo.z),
+  return LobeBound{0, Vec3(-wo.x, -wo.y, wo.z), ks_->Eval(ctx.tex()).Max() * d.scale / (4 * wo.z),
                    d.rate, d.shape};
 }
 

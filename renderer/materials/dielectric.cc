@@ -31,18 +31,18 @@ std::optional<BsdfSample> Dielectric::Sample(const Vec3& wo, float u_lobe, Vec2,
   float cos_t;
   float f = FresnelDielectric(wo.z, p_.eta, &cos_t);
   if (u_lobe < f) {
-    return BsdfSample{Vec3(-wo.x, -wo.y, wo.z), p_.specular_reflectance->Eval(ctx.uv), f, true};
+    return BsdfSample{Vec3(-wo.x, -wo.y, wo.z), p_.specular_reflectance->Eval(ctx.tex()), f, true};
   }
   Vec3 wi = Refract(wo, Vec3(0, 0, 1), p_.eta, cos_t);
   float scale = RadianceScale(cos_t, p_.eta, ctx.mode);
-  return BsdfSample{wi, p_.specular_transmittance->Eval(ctx.uv) * scale, 1 - f, true,
+  return BsdfSample{wi, p_.specular_transmittance->Eval(ctx.tex()) * scale, 1 - f, true,
                     cos_t < 0 ? p_.eta : 1 / p_.eta};
 }
 
 Color Dielectric::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
   float f = FresnelDielectric(wo.z, p_.eta);
-  return p_.specular_reflectance->Eval(ctx.uv) * f +
-         p_.specular_transmittance->Eval(ctx.uv) * (1 - f);
+  return p_.specular_reflectance->Eval(ctx.tex()) * f +
+         p_.specular_transmittance->Eval(ctx.tex()) * (1 - f);
 }
 
 ThinDielectric::ThinDielectric(DielectricParams params)
@@ -59,14 +59,14 @@ std::optional<BsdfSample> ThinDielectric::Sample(const Vec3& wo, float u_lobe, V
                                                  const BsdfContext& ctx) const {
   float r = Reflectance(wo.z);
   if (u_lobe < r)
-    return BsdfSample{Vec3(-wo.x, -wo.y, wo.z), p_.specular_reflectance->Eval(ctx.uv), r, true};
-  return BsdfSample{-wo, p_.specular_transmittance->Eval(ctx.uv), 1 - r, true};
+    return BsdfSample{Vec3(-wo.x, -wo.y, wo.z), p_.specular_reflectance->Eval(ctx.tex()), r, true};
+  return BsdfSample{-wo, p_.specular_transmittance->Eval(ctx.tex()), 1 - r, true};
 }
 
 Color ThinDielectric::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
   float r = Reflectance(wo.z);
-  return p_.specular_reflectance->Eval(ctx.uv) * r +
-         p_.specular_transmittance->Eval(ctx.uv) * (1 - r);
+  return p_.specular_reflectance->Eval(ctx.tex()) * r +
+         p_.specular_transmittance->Eval(ctx.tex()) * (1 - r);
 }
 
 RoughDielectric::RoughDielectric(DielectricParams params, Microfacet distribution)
@@ -100,7 +100,7 @@ Color RoughDielectric::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& c
   float g = mf_.G(wo, wi, m);
   if (g == 0) return {};
   if (reflect) {
-    return p_.specular_reflectance->Eval(ctx.uv) * (f * d * g / (4 * std::abs(wo.z)));
+    return p_.specular_reflectance->Eval(ctx.tex()) * (f * d * g / (4 * std::abs(wo.z)));
   }
   float eta_rel = wo.z > 0 ? p_.eta : 1 / p_.eta;
   float denom = Dot(wo, m) + eta_rel * Dot(wi, m);
@@ -108,7 +108,7 @@ Color RoughDielectric::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& c
   float value = (1 - f) * d * g * eta_rel * eta_rel * Dot(wo, m) * Dot(wi, m) /
                 (wo.z * denom * denom);
   float scale = ctx.mode == Transport::kRadiance ? 1 / (eta_rel * eta_rel) : 1.f;
-  Color c = p_.specular_transmittance->Eval(ctx.uv) * std::abs(value * scale);
+  Color c = p_.specular_transmittance->Eval(ctx.tex()) * std::abs(value * scale);
   return c.IsFinite() ? c : Color();
 }
 
@@ -160,8 +160,8 @@ std::optional<BsdfSample> RoughDielectric::Sample(const Vec3& wo, float u_lobe, 
 
 Color RoughDielectric::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
   float f = FresnelDielectric(wo.z, p_.eta);
-  return p_.specular_reflectance->Eval(ctx.uv) * f +
-         p_.specular_transmittance->Eval(ctx.uv) * (1 - f);
+  return p_.specular_reflectance->Eval(ctx.tex()) * f +
+         p_.specular_transmittance->Eval(ctx.tex()) * (1 - f);
 }
 
 }  // namespace bdlc

@@ -14,18 +14,18 @@ Phong::Phong(TextureRef diffuse, TextureRef specular, float exponent)
       n_(exponent) {}
 
 float Phong::SpecularProbability(const BsdfContext& ctx) const {
-  float d = kd_->Eval(ctx.uv).Average(), s = ks_->Eval(ctx.uv).Average();
+  float d = kd_->Eval(ctx.tex()).Average(), s = ks_->Eval(ctx.tex()).Average();
   return d + s > 0 ? s / (d + s) : 0.5f;
 }
 
 Color Phong::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
   if (wo.z <= 0 || wi.z <= 0) return {};
-  Color result = kd_->Eval(ctx.uv) * kInvPi;
+  Color result = kd_->Eval(ctx.tex()) * kInvPi;
   // Clamped: rounding can put the dot of unit vectors above 1, which n = 1e4
   // would amplify by 0.1 %.
   float cos_alpha = std::min(1.f, Dot(Reflect(wo, Vec3(0, 0, 1)), wi));
   if (cos_alpha > 0)
-    result += ks_->Eval(ctx.uv) * ((n_ + 2) * kInv2Pi * std::pow(cos_alpha, n_));
+    result += ks_->Eval(ctx.tex()) * ((n_ + 2) * kInv2Pi * std::pow(cos_alpha, n_));
   return result * wi.z;
 }
 
@@ -56,7 +56,7 @@ std::optional<BsdfSample> Phong::Sample(const Vec3& wo, float u_lobe, Vec2 u,
 }
 
 Color Phong::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
-  return wo.z > 0 ? kd_->Eval(ctx.uv) + ks_->Eval(ctx.uv) : Color();
+  return wo.z > 0 ? kd_->Eval(ctx.tex()) + ks_->Eval(ctx.tex()) : Color();
 }
 
 }  // namespace bdlc
@@ -71,7 +71,7 @@ float Phong::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
   if (cos_i == 0) return 0;
   float cos_alpha = MaxCosTo(c, Reflect(wo, Vec3(0, 0, 1)));
   float spec = cos_alpha > 0 ? (n_ + 2) * kInv2Pi * std::pow(cos_alpha, n_) : 0.f;
-  return (kd_->Eval(ctx.uv).Max() * kInvPi + ks_->Eval(ctx.uv).Max() * spec) * cos_i;
+  return (kd_->Eval(ctx.tex()).Max() * kInvPi + ks_->Eval(ctx.tex()).Max() * spec) * cos_i;
 }
 
 }  // namespace bdlc
@@ -82,8 +82,8 @@ std::optional<LobeBound> Phong::BoundingLobe(const Vec3& wo, const BsdfContext& 
   if (wo.z <= 0) return LobeBound{};
   // cos^n δ = ((1 − t)/(1 + t))^n ≤ e^{−2nt}, t = tan²(δ/2), since
   // ln((1 − t)/(1 + t)) = −2 artanh t ≤ −2t; cos θi ≤ 1.
-  return LobeBound{kd_->Eval(ctx.uv).Max() * kInvPi, Reflect(wo, Vec3(0, 0, 1)),
-                   ks_->Eval(ctx.uv).Max() * (n_ + 2) * kInv2Pi, 2 * n_};
+  return LobeBound{kd_->Eval(ctx.tex()).Max() * kInvPi, Reflect(wo, Vec3(0, 0, 1)),
+                   ks_->Eval(ctx.tex()).Max() * (n_ + 2) * kInv2Pi, 2 * n_};
 }
 
 }  // namespace bdlc

@@ -13,7 +13,7 @@ Plastic::Plastic(PlasticParams params, std::optional<Microfacet> distribution)
       fdr_int_(FresnelDiffuseReflectance(1 / p_.eta)) {}
 
 float Plastic::SpecularProbability(float cos_o, const BsdfContext& ctx) const {
-  float d = p_.diffuse->Eval(ctx.uv).Average(), s = p_.specular->Eval(ctx.uv).Average();
+  float d = p_.diffuse->Eval(ctx.tex()).Average(), s = p_.specular->Eval(ctx.tex()).Average();
   float weight = d + s > 0 ? s / (d + s) : 0.5f;
   float f = FresnelDielectric(cos_o, p_.eta);
   float num = f * weight, den = num + (1 - f) * (1 - weight);
@@ -21,7 +21,7 @@ float Plastic::SpecularProbability(float cos_o, const BsdfContext& ctx) const {
 }
 
 Color Plastic::Base(const BsdfContext& ctx) const {
-  Color rho = p_.diffuse->Eval(ctx.uv);
+  Color rho = p_.diffuse->Eval(ctx.tex());
   return p_.nonlinear ? rho / (Color(1.f) - rho * fdr_int_) : rho / (1 - fdr_int_);
 }
 
@@ -39,7 +39,7 @@ Color Plastic::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) cons
     float d = mf_->D(m);
     if (d > 0) {
       float f = FresnelDielectric(Dot(wi, m), p_.eta);
-      result += p_.specular->Eval(ctx.uv) * (f * d * mf_->G(wo, wi, m) / (4 * wo.z));
+      result += p_.specular->Eval(ctx.tex()) * (f * d * mf_->G(wo, wi, m) / (4 * wo.z));
     }
   }
   return result;
@@ -63,7 +63,7 @@ std::optional<BsdfSample> Plastic::Sample(const Vec3& wo, float u_lobe, Vec2 u,
   float ps = SpecularProbability(wo.z, ctx);
   if (u_lobe < ps && !mf_) {
     float f = FresnelDielectric(wo.z, p_.eta);
-    return BsdfSample{Vec3(-wo.x, -wo.y, wo.z), p_.specular->Eval(ctx.uv) * (f / ps), ps, true};
+    return BsdfSample{Vec3(-wo.x, -wo.y, wo.z), p_.specular->Eval(ctx.tex()) * (f / ps), ps, true};
   }
   Vec3 wi = u_lobe < ps ? Reflect(wo, mf_->Sample(wo, u)) : SquareToCosineHemisphere(u);
   if (wi.z <= 0) return std::nullopt;
@@ -73,7 +73,7 @@ std::optional<BsdfSample> Plastic::Sample(const Vec3& wo, float u_lobe, Vec2 u,
 Color Plastic::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
   if (!(wo.z > 0)) return {};
   float f = FresnelDielectric(wo.z, p_.eta);
-  return p_.specular->Eval(ctx.uv) * f + p_.diffuse->Eval(ctx.uv) * (1 - f);
+  return p_.specular->Eval(ctx.tex()) * f + p_.diffuse->Eval(ctx.tex()) * (1 - f);
 }
 
 }  // namespace bdlc
@@ -96,7 +96,7 @@ float Plastic::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
     float cos_d_min;
     if (!HalfVectorCone(wo, c, &h, &cos_d_min)) return kInfinity;
     float f_max = FresnelDielectric(cos_d_min, p_.eta);
-    bound += p_.specular->Eval(ctx.uv).Max() * f_max *
+    bound += p_.specular->Eval(ctx.tex()).Max() * f_max *
              MaxDOverCone(*mf_, h) / (4 * wo.z);
   }
   return bound;
@@ -115,7 +115,7 @@ std::optional<LobeBound> Plastic::BoundingLobe(const Vec3& wo, const BsdfContext
   if (!mf_) return b;  // a smooth coat is a delta lobe
   DistributionBound d = BoundOfD(*mf_);
   b.axis = Vec3(-wo.x, -wo.y, wo.z);
-  b.peak = p_.specular->Eval(ctx.uv).Max() * d.scale / (4 * wo.z);
+  b.peak = p_.specular->Eval(ctx.tex()).Max() * d.scale / (4 * wo.z);
   b.rate = d.rate;
   b.shape = d.shape;
   return b;

@@ -17,13 +17,13 @@ Ward::Ward(TextureRef diffuse, TextureRef specular, float alpha_u, float alpha_v
       variant_(variant) {}
 
 float Ward::SpecularProbability(const BsdfContext& ctx) const {
-  float d = kd_->Eval(ctx.uv).Average(), s = ks_->Eval(ctx.uv).Average();
+  float d = kd_->Eval(ctx.tex()).Average(), s = ks_->Eval(ctx.tex()).Average();
   return d + s > 0 ? s / (d + s) : 0.5f;
 }
 
 Color Ward::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
   if (wo.z <= 0 || wi.z <= 0) return {};
-  Color result = kd_->Eval(ctx.uv) * kInvPi;
+  Color result = kd_->Eval(ctx.tex()) * kInvPi;
   Vec3 h = wi + wo;
   float exponent = (Sqr(h.x / au_) + Sqr(h.y / av_)) / Sqr(h.z);
   float spec;
@@ -41,7 +41,7 @@ Color Ward::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
   spec *= std::exp(-exponent);
   // Multiply by cosθi before testing: spec·cosθi is bounded where spec alone
   // may overflow at grazing angles.
-  Color value = (result + ks_->Eval(ctx.uv) * spec) * wi.z;
+  Color value = (result + ks_->Eval(ctx.tex()) * spec) * wi.z;
   return value.IsFinite() ? value : Color();
 }
 
@@ -86,7 +86,7 @@ std::optional<BsdfSample> Ward::Sample(const Vec3& wo, float u_lobe, Vec2 u,
 }
 
 Color Ward::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
-  return wo.z > 0 ? kd_->Eval(ctx.uv) + ks_->Eval(ctx.uv) : Color();
+  return wo.z > 0 ? kd_->Eval(ctx.tex()) + ks_->Eval(ctx.tex()) : Color();
 }
 
 }  // namespace bdlc
@@ -99,8 +99,8 @@ float Ward::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
   const Cone& c = cone;
   float cos_i = MaxCosTo(c, Vec3(0, 0, 1));
   if (cos_i == 0) return 0;
-  float diffuse = kd_->Eval(ctx.uv).Max() * kInvPi * cos_i;
-  float ks = ks_->Eval(ctx.uv).Max();
+  float diffuse = kd_->Eval(ctx.tex()).Max() * kInvPi * cos_i;
+  float ks = ks_->Eval(ctx.tex()).Max();
   Cone h;
   if (ks == 0) return diffuse;
   float cos_d;  // cos of the largest θd over the cone
@@ -142,7 +142,7 @@ std::optional<LobeBound> Ward::BoundingLobe(const Vec3& wo, const BsdfContext& c
   // angle δ from wi to the mirror direction is at most 2θh, and the exponent
   // (hx²/αu² + hy²/αv²)/hz² ≥ tan²θh/α_max² ≥ tan²(δ/2)/α_max².
   float a_max = std::max(au_, av_);
-  float norm = ks_->Eval(ctx.uv).Max() / (4 * kPi * au_ * av_);
+  float norm = ks_->Eval(ctx.tex()).Max() / (4 * kPi * au_ * av_);
   float peak, rate = 1 / (a_max * a_max);
   switch (variant_) {
     case WardVariant::kWard:  // √(cosθi / cosθo)
@@ -160,7 +160,7 @@ std::optional<LobeBound> Ward::BoundingLobe(const Vec3& wo, const BsdfContext& c
       break;
     }
   }
-  return LobeBound{kd_->Eval(ctx.uv).Max() * kInvPi, Vec3(-wo.x, -wo.y, wo.z), peak, rate};
+  return LobeBound{kd_->Eval(ctx.tex()).Max() * kInvPi, Vec3(-wo.x, -wo.y, wo.z), peak, rate};
 }
 
 }  // namespace bdlc

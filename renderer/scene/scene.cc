@@ -65,6 +65,21 @@ float Scene::LightPmf(const Light* light) const {
   return it == pmf_by_light_.end() ? 0.f : it->second;
 }
 
+// pbrt-v4's approximation of a camera ray's footprint, used at every hit
+// whichever path reached it: the width a pixel covers at p's distance from
+// the camera, stretched by the obliquity of the surface to the camera (at
+// most 20×), times uv units per unit length. A function of the point alone,
+// so light and eye subpaths, and every method, see one texture value at a
+// point.
+float Scene::TextureFootprint(const Vec3& p, const Vec3& ng, float uv_per_length) const {
+  Vec3 to_p = p - camera_.position();
+  float d = Length(to_p);
+  if (!(d > 0) || !std::isfinite(d)) return 0;
+  float cos = std::max(std::abs(Dot(ng, to_p)) / d, 0.05f);
+  float w = camera_.PixelWidthAt(d) / cos * uv_per_length;
+  return std::isfinite(w) ? w : 0;
+}
+
 std::optional<SurfaceHit> Scene::Intersect(const Ray& ray) const {
   std::optional<RawHit> raw = accel_->Intersect(ray);
   if (!raw) return std::nullopt;
@@ -87,6 +102,8 @@ std::optional<SurfaceHit> Scene::Intersect(const Ray& ray) const {
     h.frame = Frame::FromNormal(n);
     float phi = std::atan2(n.y, n.x);
     h.uv = Vec2(phi * kInv2Pi + (phi < 0 ? 1.f : 0.f), SafeAcos(n.z) * kInvPi);
+    // The uv square covers the sphere's area 4πr² (on average).
+    if (texture_footprints_) h.uv_width = TextureFootprint(h.p, h.ng, 1 / (2 * std::sqrt(kPi) * s->radius));
     return h;
   }
   const TriangleMesh& m = *shape.mesh();
@@ -117,11 +134,14 @@ std::optional<SurfaceHit> Scene::Intersect(const Ray& ray) const {
   }
   // Tangent from the uv parameterisation when there is one (anisotropy).
   Vec3 dpdu = p1 - p0;
+  float uv_area2 = 1;  // twice the triangle's area in uv (barycentrics: 1)
   if (!m.uvs.empty()) {
     Vec2 duv1 = m.uvs[i1] - m.uvs[i0], duv2 = m.uvs[i2] - m.uvs[i0];
     float det = duv1.x * duv2.y - duv1.y * duv2.x;
     if (std::abs(det) > 1e-20f) dpdu = ((p1 - p0) * duv2.y - (p2 - p0) * duv1.y) / det;
+    uv_area2 = std::abs(det);
   }
+  if (texture_footprints_ && len > 0) h.uv_width = TextureFootprint(h.p, h.ng, std::sqrt(uv_area2 / len));
   h.frame = Frame::FromNormalTangent(ns, dpdu);
   return h;
 }

@@ -36,6 +36,9 @@ class Scene {
 
   // Building (before Finalize).
   void SetCamera(const CameraParams& params) { camera_ = Camera(params); }
+  // Hits then carry the footprint textures filter over (SurfaceHit::uv_width);
+  // without a filtered texture in the scene they need not pay for it.
+  void EnableTextureFootprints() { texture_footprints_ = true; }
   uint32_t AddShape(Shape shape);
   // Attaches a diffuse area emitter to shape `index`.
   void AddAreaLight(uint32_t shape_index, Color radiance);
@@ -61,7 +64,9 @@ class Scene {
   float LightPmf(const Light* light) const;
 
  private:
+  float TextureFootprint(const Vec3& p, const Vec3& ng, float uv_per_length) const;
   Camera camera_;
+  bool texture_footprints_ = false;
   PixelFilter filter_;
   SceneHints hints_;
   std::vector<Shape> shapes_;

@@ -7,10 +7,18 @@
 
 namespace bdlc {
 
+// Where a texture is looked up: the surface's (u, v), and the width of the
+// footprint to filter over there, in uv units (0: the finest detail).
+struct TexCoord {
+  Vec2 uv;
+  float width = 0;
+};
+
 class Texture {
  public:
   virtual ~Texture() = default;
-  virtual Color Eval(Vec2 uv) const = 0;
+  // Finite and non-negative for every coordinate (the loader checks).
+  virtual Color Eval(const TexCoord& tc) const = 0;
   // Mean over the texture's domain; used for sampling weights and albedo.
   virtual Color Average() const = 0;
 };
@@ -20,7 +28,7 @@ using TextureRef = std::shared_ptr<const Texture>;
 class ConstantTexture final : public Texture {
  public:
   explicit ConstantTexture(Color c) : c_(c) {}
-  Color Eval(Vec2) const override { return c_; }
+  Color Eval(const TexCoord&) const override { return c_; }
   Color Average() const override { return c_; }
 
  private:
@@ -35,12 +43,24 @@ class CheckerboardTexture final : public Texture {
  public:
   CheckerboardTexture(Color c0, Color c1, Vec2 uv_scale, Vec2 uv_offset)
       : c0_(c0), c1_(c1), scale_(uv_scale), offset_(uv_offset) {}
-  Color Eval(Vec2 uv) const override;
+  Color Eval(const TexCoord& tc) const override;
   Color Average() const override { return (c0_ + c1_) * 0.5f; }
 
  private:
   Color c0_, c1_;
   Vec2 scale_, offset_;
+};
+
+// Mitsuba 0.6's `scale`: another texture times a factor.
+class ScaleTexture final : public Texture {
+ public:
+  ScaleTexture(TextureRef inner, Color scale) : inner_(std::move(inner)), scale_(scale) {}
+  Color Eval(const TexCoord& tc) const override { return inner_->Eval(tc) * scale_; }
+  Color Average() const override { return inner_->Average() * scale_; }
+
+ private:
+  TextureRef inner_;
+  Color scale_;
 };
 
 }  // namespace bdlc

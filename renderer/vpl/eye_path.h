@@ -63,7 +63,7 @@ inline VpsWeightState StateAlong(const VpsWeightState& state, const SurfaceHit& 
                                  const Vec3& wo_world, float alpha, bool delta, const Vec3& psi,
                                  double t, const WeightSettings& s) {
   if (delta) return state.Next(kInfinity, kInfinity, t, true, 0, s);
-  double m = WeightScalar(x.bsdf->Eval(wo, x.frame.ToLocal(psi), BsdfContext{x.uv}) / alpha);
+  double m = WeightScalar(x.bsdf->Eval(wo, x.frame.ToLocal(psi), BsdfContext{x.uv, Transport::kRadiance, x.uv_width}) / alpha);
   double d = WeightScalar(EyeVertexDirectionality(x, psi, wo_world));
   return state.Next(m, d, t, false, state.PrevWeight(d, s), s);
 }
@@ -147,7 +147,7 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
     Vec3 wo = hit->frame.ToLocal(wo_world);
     if (Dot(wo_world, hit->ng) * wo.z <= 0) break;
     const Bsdf* bsdf = hit->bsdf;
-    BsdfContext ctx{hit->uv, Transport::kRadiance};
+    BsdfContext ctx{hit->uv, Transport::kRadiance, hit->uv_width};
     float alpha = 0;
     if (bsdf->HasNonDelta()) {
       alpha = bsdf->Albedo(wo, ctx).Max();

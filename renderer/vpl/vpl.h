@@ -34,6 +34,7 @@ struct Vpl {
   PackedUnit wi;   // kSurface: unit direction toward where the light came from
   Color I;       // intensity
   Vec2 uv;       // kSurface: texture coordinates
+  float uv_width = 0;  // kSurface: the texture footprint there (SurfaceHit::uv_width)
   uint32_t index = 0;  // kSurface: shape (for its BSDF); on a light: the light
   float alpha_d = 1;   // the normalisation of D: an albedo (kSurface), the
                        // emitter pattern's integral (see EmitterPattern)

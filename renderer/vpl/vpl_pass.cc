@@ -58,7 +58,7 @@ void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
     Vec3 wi = frame.ToLocal(wi_world);
     if (Dot(wi_world, hit->ng) * wi.z <= 0) break;  // shading normal disagrees: no light
     const Bsdf* bsdf = hit->bsdf;
-    BsdfContext ctx{hit->uv, Transport::kImportance};
+    BsdfContext ctx{hit->uv, Transport::kImportance, hit->uv_width};
     if (bsdf->HasNonDelta()) {
       float alpha = bsdf->Albedo(wi, ctx).Max();
       if (alpha > 0) {
@@ -71,6 +71,7 @@ void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
         v.wi = wi_world;
         v.I = beta * alpha;
         v.uv = hit->uv;
+        v.uv_width = hit->uv_width;
         v.index = hit->shape;
         v.alpha_d = alpha;
         out->push_back(v);

@@ -23,28 +23,28 @@ Color VplDirectionality(const Scene& scene, const Vpl& v, const Vec3& w) {
       break;
   }
   Vec3 n = v.n, s = v.s, ng = v.ng;
-  return SurfaceDirectionality(*scene.shapes()[v.index].bsdf, Frame(s, Cross(n, s), n), ng, v.uv,
-                               v.wi, w, v.alpha_d);
+  return SurfaceDirectionality(*scene.shapes()[v.index].bsdf, Frame(s, Cross(n, s), n), ng,
+                               {v.uv, v.uv_width}, v.wi, w, v.alpha_d);
 }
 
-Color SurfaceDirectionality(const Bsdf& bsdf, const Frame& f, const Vec3& ng, Vec2 uv,
+Color SurfaceDirectionality(const Bsdf& bsdf, const Frame& f, const Vec3& ng, TexCoord tc,
                             const Vec3& wi_world, const Vec3& w, float alpha_d) {
   Vec3 wi = f.ToLocal(wi_world), wo = f.ToLocal(w);
   float cos_g = Dot(w, ng);
   if (cos_g * wo.z <= 0 || !(alpha_d > 0)) return {};
   // Importance transport: light arrives from wi and leaves toward w. With
   // the adjoint shading-normal correction of Veach (eq. 5.19).
-  Color f_cos = bsdf.Eval(wi, wo, BsdfContext{uv, Transport::kImportance});
+  Color f_cos = bsdf.Eval(wi, wo, BsdfContext{tc.uv, Transport::kImportance, tc.width});
   if (f_cos.IsBlack()) return {};
   float correction = std::abs(wi.z * cos_g) / std::abs(Dot(wi_world, ng) * wo.z);
   return f_cos * (correction / alpha_d);
 }
 
 Color EyeVertexDirectionality(const SurfaceHit& x, const Vec3& wi, const Vec3& w) {
-  float alpha_d = DirectionalityNorm(*x.bsdf, x.frame.ToLocal(wi), x.uv);
+  float alpha_d = DirectionalityNorm(*x.bsdf, x.frame.ToLocal(wi), {x.uv, x.uv_width});
   Vec3 n = PackedUnit(x.frame.n), s = PackedUnit(x.frame.s), ng = PackedUnit(x.ng);
-  return SurfaceDirectionality(*x.bsdf, Frame(s, Cross(n, s), n), ng, x.uv, PackedUnit(wi), w,
-                               alpha_d);
+  return SurfaceDirectionality(*x.bsdf, Frame(s, Cross(n, s), n), ng, {x.uv, x.uv_width},
+                               PackedUnit(wi), w, alpha_d);
 }
 
 double PairWeight(const Scene& scene, const Vps& vps, const Vpl& vpl, const PairTerms& t,
@@ -67,7 +67,7 @@ PairWeights PairTechniqueWeights(const Scene& scene, const Vps& vps, const Vpl& 
 }
 
 VplDirectionalityBound::VplDirectionalityBound(const Scene& scene, const Vpl& v)
-    : bsdf_(scene.shapes()[v.index].bsdf.get()), uv_(v.uv) {
+    : bsdf_(scene.shapes()[v.index].bsdf.get()), tc_{v.uv, v.uv_width} {
   Vec3 n = v.n, s = v.s, wi_world = v.wi;
   ng_ = v.ng;
   frame_ = Frame(s, Cross(n, s), n);
@@ -85,7 +85,7 @@ float VplDirectionalityBound::MaxOverCone(const Cone& world, float c_d) const {
   float max_cos_g = std::max(std::abs(g_lo), std::abs(g_hi));
   float min_cos_s = std::min(std::abs(s_lo), std::abs(s_hi));
   float e = bsdf_->MaxEvalOverCone(wi_, world.WithAxis(frame_.ToLocal(world.axis)),
-                                   BsdfContext{uv_, Transport::kImportance});
+                                   BsdfContext{tc_.uv, Transport::kImportance, tc_.width});
   float bound = e * (max_cos_g / min_cos_s) * scale_;
   return std::min(c_d, bound * 1.0001f);  // NaN (0 · ∞) gives c_d too
 }
@@ -111,7 +111,7 @@ PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl) {
   Vec3 psi_local = x.frame.ToLocal(psi);
   float cos_g = Dot(psi, x.ng);
   if (cos_g * psi_local.z <= 0 || std::abs(cos_g) < kMinLightCosine) return t;
-  t.M = x.bsdf->Eval(vps.wo, psi_local, BsdfContext{x.uv, Transport::kRadiance}) / vps.alpha_m;
+  t.M = x.bsdf->Eval(vps.wo, psi_local, BsdfContext{x.uv, Transport::kRadiance, x.uv_width}) / vps.alpha_m;
   if (t.M.IsBlack()) return t;
   t.D = VplDirectionality(scene, vpl, -psi);
   if (t.D.IsBlack()) return t;

@@ -66,11 +66,11 @@ PairWeights PairTechniqueWeights(const Scene& scene, const Vps& vps, const Vpl& 
 // leaves toward `w` (unit, world), with the adjoint shading-normal
 // correction of Veach (eq. 5.19); `alpha_d` its normalisation. One function
 // for VPLs and for a VPS's own D, so both techniques weigh a path alike.
-Color SurfaceDirectionality(const Bsdf& bsdf, const Frame& frame, const Vec3& ng, Vec2 uv,
+Color SurfaceDirectionality(const Bsdf& bsdf, const Frame& frame, const Vec3& ng, TexCoord tc,
                             const Vec3& wi, const Vec3& w, float alpha_d);
 // α_D of a surface vertex lit from `wi_local` (shading frame).
-inline float DirectionalityNorm(const Bsdf& bsdf, const Vec3& wi_local, Vec2 uv) {
-  return bsdf.Albedo(wi_local, BsdfContext{uv, Transport::kImportance}).Max();
+inline float DirectionalityNorm(const Bsdf& bsdf, const Vec3& wi_local, TexCoord tc) {
+  return bsdf.Albedo(wi_local, BsdfContext{tc.uv, Transport::kImportance, tc.width}).Max();
 }
 
 // D of eye vertex `x` lit from `wi` toward `w` (unit, world) exactly as a
@@ -100,7 +100,7 @@ class VplDirectionalityBound {
   Vec3 ng_;             // geometric normal
   Vec3 wi_;             // shading frame: toward where the light came from
   const Bsdf* bsdf_;
-  Vec2 uv_;
+  TexCoord tc_;
   float scale_;         // |wi.z| / (|wi · ng| α_D)
 };
 

@@ -1,4 +1,5 @@
-// BSDF and texture factories: one registry entry per Mitsuba plugin name.
+// BSDF factories: one registry entry per Mitsuba plugin name; the context's
+// path and error helpers.
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -19,8 +20,13 @@
 namespace bdlc {
 namespace fs = std::filesystem;
 
-std::string BuildContext::ResolvePath(const SceneObject& obj, const std::string& name) const {
-  if (!allow_files_) obj.Fail("file access is disabled (file '" + name + "')");
+std::string BuildContext::ResolvePath(const SceneObject& obj, const std::string& name,
+                                      const Property* field) const {
+  auto fail = [&](const std::string& why) {
+    if (field) obj.Fail(*field, why);
+    obj.Fail(why);
+  };
+  if (!allow_files_) fail("file access is disabled (file '" + name + "')");
   fs::path p(name);
   std::vector<std::string> dirs = {directory_};
   dirs.insert(dirs.end(), search_paths_.begin(), search_paths_.end());
@@ -29,7 +35,8 @@ std::string BuildContext::ResolvePath(const SceneObject& obj, const std::string&
     std::string located = locate_((d.empty() ? p : fs::path(d) / p).string());
     if (!located.empty()) return located;
   }
-  obj.Fail("file '" + name + "' not found (looked in " + dirs.front() + ")");
+  fail("file '" + name + "' not found (looked in " + dirs.front() + ")");
+  return {};  // not reached: fail throws
 }
 
 void BuildContext::Unsupported(const SceneObject& obj, const std::string& what) const {
@@ -42,46 +49,6 @@ void BuildContext::CheckUnused(const SceneObject& obj) const {
     if (!lenient_) obj.Fail(u + " is not supported by bdlc (pass --lenient to ignore it)");
     spdlog::warn("{}: {}: ignoring {}", obj.loc.str(), obj.Describe(), u);
   }
-}
-
-TextureRef BuildContext::GetTexture(const SceneObject& obj, const std::string& name, Color def) {
-  const Property* p = obj.Find(name);
-  if (!p) return MakeConstant(def);
-  if (p->kind == Property::Kind::kObject) {
-    p->used = true;
-    if (p->object->tag != "texture") obj.Fail(*p, "expected a texture, found " + p->object->Describe());
-    auto it = textures_.find(p->object.get());
-    if (it != textures_.end()) return it->second;
-    TextureRef t = BuildTexture(*p->object);
-    textures_[p->object.get()] = t;
-    return t;
-  }
-  Color c = obj.GetColor(name, def);
-  if (!c.IsFinite() || c.r < 0 || c.g < 0 || c.b < 0)
-    obj.Fail(*p, "colour must be finite and non-negative");
-  return MakeConstant(c);
-}
-
-TextureRef BuildContext::BuildTexture(const SceneObject& t) {
-  if (t.type == "checkerboard") {
-    Color c0 = t.GetColor("color0", Color(0.4f)), c1 = t.GetColor("color1", Color(0.2f));
-    Vec2 scale(1, 1), offset(0, 0);
-    if (t.Has("to_uv")) {
-      Transform to_uv = t.GetTransform("to_uv");
-      const Transform::Matrix& m = to_uv.matrix();
-      if (m[0][1] != 0 || m[1][0] != 0) t.Fail("to_uv with rotation or shear is not supported");
-      scale = Vec2(float(m[0][0]), float(m[1][1]));
-      offset = Vec2(float(m[0][3]), float(m[1][3]));
-    } else {
-      // Mitsuba 0.6 names.
-      scale = Vec2(t.GetFloat("uscale", 1), t.GetFloat("vscale", 1));
-      offset = Vec2(t.GetFloat("uoffset", 0), t.GetFloat("voffset", 0));
-    }
-    CheckUnused(t);
-    return std::make_shared<CheckerboardTexture>(c0, c1, scale, offset);
-  }
-  Unsupported(t, "texture type '" + t.type + "' is not supported yet; using grey 0.5");
-  return MakeConstant(Color(0.5f));
 }
 
 namespace {

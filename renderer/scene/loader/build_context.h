@@ -9,6 +9,7 @@
 #include "renderer/materials/bsdf.h"
 #include "renderer/scene/loader/file_locator.h"
 #include "renderer/scene/loader/scene_object.h"
+#include "renderer/textures/mip_map.h"
 #include "renderer/textures/texture.h"
 
 namespace bdlc {
@@ -26,11 +27,15 @@ class BuildContext {
         locate_(std::move(locate)) {}
 
   bool lenient() const { return lenient_; }
+  // Whether a texture built so far filters over a footprint (trilinear).
+  bool texture_footprints() const { return texture_footprints_; }
   int version_major() const { return version_major_; }
 
   // Resolves a file name against the scene directory and <path> entries;
   // returns the path to read it from (see file_locator.h).
-  std::string ResolvePath(const SceneObject& obj, const std::string& name) const;
+  // Errors name `field`'s line when given, else the object's.
+  std::string ResolvePath(const SceneObject& obj, const std::string& name,
+                          const Property* field = nullptr) const;
 
   // An error, or with --lenient a warning that says what is skipped.
   void Unsupported(const SceneObject& obj, const std::string& what) const;
@@ -43,17 +48,22 @@ class BuildContext {
   std::shared_ptr<const Bsdf> GetBsdf(const std::shared_ptr<SceneObject>& obj);
 
  private:
+  TextureRef GetTextureObject(const std::shared_ptr<SceneObject>& obj);
   TextureRef BuildTexture(const SceneObject& obj);
+  TextureRef BuildBitmap(const SceneObject& obj);
   std::shared_ptr<const Bsdf> BuildBsdf(const SceneObject& obj);
 
   bool lenient_;
   bool allow_files_;
+  bool texture_footprints_ = false;
   int version_major_;
   std::string directory_;
   std::vector<std::string> search_paths_;
   FileLocator locate_;
   std::map<const SceneObject*, std::shared_ptr<const Bsdf>> bsdfs_;
   std::map<const SceneObject*, TextureRef> textures_;
+  // Decoded files by (path, decoding, wrap): textures of one file share them.
+  std::map<std::string, std::shared_ptr<const MipMap>> mip_maps_;
 };
 
 }  // namespace bdlc

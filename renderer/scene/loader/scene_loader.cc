@@ -303,6 +303,7 @@ std::unique_ptr<Scene> Build(const ParsedScene& parsed, const SceneLoadOptions& 
   root.TakeChildren("texture");
   ctx.CheckUnused(root);
   if (scene->lights().empty()) spdlog::warn("{}: the scene has no emitters", root.loc.str());
+  if (ctx.texture_footprints()) scene->EnableTextureFootprints();
   return scene;
 }
 

@@ -50,8 +50,9 @@ Vpl SurfaceVplAt(const SurfaceHit& x, const Vec3& toward) {
   Vec3 d = toward - x.p, wi = d / std::sqrt(LengthSquared(d));
   v.wi = wi;
   v.uv = x.uv;
+  v.uv_width = x.uv_width;
   v.index = x.shape;
-  v.alpha_d = DirectionalityNorm(*x.bsdf, x.frame.ToLocal(wi), x.uv);  // unrounded, as the pass
+  v.alpha_d = DirectionalityNorm(*x.bsdf, x.frame.ToLocal(wi), {x.uv, x.uv_width});  // unrounded, as the pass
   v.I = Color(1.f);
   return v;
 }

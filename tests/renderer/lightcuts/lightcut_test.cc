@@ -1,5 +1,10 @@
 // Lightcuts against the exhaustive sum, and the bounds it relies on.
+#include <filesystem>
+#include <fstream>
+#include <random>
+
 #include <gtest/gtest.h>
+#include <stb_image_write.h>
 
 #include "renderer/core/rng.h"
 #include "renderer/image/metrics.h"
@@ -15,6 +20,7 @@
 #include "renderer/integrators/camera_sample.h"
 #include "renderer/vpl/eye_path.h"
 #include "renderer/vpl/vpl_pass.h"
+#include "tests/support/temp_dir.h"
 #include "tests/support/test_scenes.h"
 
 namespace bdlc {
@@ -52,10 +58,10 @@ std::vector<Vps> RandomVps(const Scene& scene, int n, bool glossy_only = false,
     auto hit = scene.Intersect(r);
     if (!hit || !hit->bsdf->HasNonDelta()) continue;
     Vec3 wo = hit->frame.ToLocal(-r.d);
-    float alpha = hit->bsdf->Albedo(wo, {hit->uv}).Max();
+    float alpha = hit->bsdf->Albedo(wo, {hit->uv, Transport::kRadiance, hit->uv_width}).Max();
     if (wo.z <= 0 || alpha <= 0) continue;
     if (glossy_only) {
-      std::optional<LobeBound> b = hit->bsdf->BoundingLobe(wo, {hit->uv});
+      std::optional<LobeBound> b = hit->bsdf->BoundingLobe(wo, {hit->uv, Transport::kRadiance, hit->uv_width});
       if (b && b->peak == 0) continue;
     }
     if (material) hit->bsdf = material;
@@ -164,6 +170,68 @@ TEST(ClusterBounds, NodeBoundCoversVplsOnTheBackOfTwoSidedSurfaces) {
     }
   EXPECT_GT(lit, 100);
   EXPECT_EQ(violations, 0);
+}
+
+TEST(ClusterBounds, BoundsHoldOnATexturedGlossyFloor) {
+  // A rough-plastic floor whose diffuse and specular reflectances are
+  // bitmaps of random texels, seen from near to far (footprints of a few to
+  // hundreds of texels): every VPL and VPS bounds its material by the value
+  // at its own point and footprint, which Eval then uses too.
+  std::filesystem::path dir = test::TempDir("textured_floor");
+  std::mt19937 rng(7);
+  std::vector<uint8_t> texels(64 * 64 * 3);
+  for (uint8_t& t : texels) t = uint8_t(rng() % 256);
+  ASSERT_TRUE(stbi_write_png((dir / "t.png").string().c_str(), 64, 64, 3, texels.data(), 64 * 3));
+  std::ofstream((dir / "floor.xml").string()) << test::SceneXml(R"(
+    <shape type="rectangle"><transform name="to_world"><scale x="0.5" y="0.5"/><translate y="1.9"/></transform>
+      <emitter type="area"><rgb name="radiance" value="20"/></emitter></shape>
+    <shape type="rectangle"><transform name="to_world"><rotate x="1" angle="-90"/><scale value="4"/></transform>
+      <bsdf type="roughplastic"><float name="alpha" value="0.05"/><string name="distribution" value="ggx"/>
+        <texture type="bitmap" name="diffuse_reflectance"><string name="filename" value="t.png"/>
+          <string name="filter_type" value="trilinear"/><transform name="to_uv"><scale value="8"/></transform></texture>
+        <texture type="bitmap" name="specular_reflectance"><string name="filename" value="t.png"/>
+          <string name="filter_type" value="trilinear"/><transform name="to_uv"><scale value="3"/></transform></texture></bsdf></shape>)",
+      32, 32, R"(<lookat origin="0,0.6,3" target="0,0,-2" up="0,1,0"/>)", 70);
+  auto scene = LoadScene((dir / "floor.xml").string());
+  scene->Finalize();
+  VplSet vpls = TraceVpls(*scene, {.target_vpls = 1500, .seed = 3, .max_depth = 3});
+  LightTree tree = BuildLightTree(*scene, vpls, 1, 4);
+  std::vector<std::vector<uint32_t>> members = Members(tree);
+  std::vector<Vps> vpss = RandomVps(*scene, 48, true);
+  float min_width = kInfinity, max_width = 0;
+  for (const Vps& v : vpss) min_width = std::min(min_width, v.hit.uv_width), max_width = std::max(max_width, v.hit.uv_width);
+  EXPECT_GT(max_width, 8 * min_width) << "footprints near and far";
+
+  LightcutSettings ls{.weights = {.c_clamp = 50.f, .c_d = 1}};
+  int violations = 0, lit = 0;
+  for (const Vps& v : vpss)
+    for (size_t i = 0; i < tree.nodes().size(); i += 3) {
+      if (tree.nodes()[i].leaf) continue;
+      double sum = WeightedSum(*scene, vpls, v, members[i], ls.weights).Max();
+      lit += sum > 0;
+      if (sum > NodeErrorBound(v, tree, uint32_t(i), ls) * 1.001 + 1e-9 && ++violations < 5)
+        ADD_FAILURE() << "node " << i << ": sum " << sum;
+    }
+  EXPECT_GT(lit, 1000);
+  MultidimSettings ms{.weights = ls.weights};
+  for (Vps& v : vpss) v.S = Color(1.f / 16) * v.alpha_m;
+  GatherTree gather(vpss, 1);
+  int pairs = 0;
+  for (uint32_t g = 0; g < gather.nodes().size(); ++g) {
+    const GatherNode& G = gather.nodes()[g];
+    for (size_t l = 0; l < tree.nodes().size(); l += 11) {
+      if (G.leaf && tree.nodes()[l].leaf) continue;
+      Color total;
+      for (uint32_t k = G.first; k < G.first + G.count; ++k)
+        total += WeightedSum(*scene, vpls, vpss[gather.order()[k]], members[l], ms.weights);
+      ++pairs;
+      if (total.Max() > PairErrorBound(vpss, gather, g, tree, uint32_t(l), ms) * 1.001 + 1e-9 && ++violations < 5)
+        ADD_FAILURE() << "gather " << g << ", light " << l << ": sum " << total.Max();
+    }
+  }
+  EXPECT_GT(pairs, 500);
+  EXPECT_EQ(violations, 0);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {

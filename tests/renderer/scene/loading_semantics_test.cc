@@ -154,11 +154,11 @@ TEST(MitsubaSemantics, CheckerboardFollowsMitsubasPatternAndUvTransform) {
   // are both below or both above 1/2, color1 elsewhere; to_uv scales and
   // shifts (u, v) first.
   CheckerboardTexture plain(Color(1, 0, 0), Color(0, 0, 1), Vec2(1, 1), Vec2(0, 0));
-  EXPECT_EQ(plain.Eval(Vec2(0.25f, 0.25f)), Color(1, 0, 0));
-  EXPECT_EQ(plain.Eval(Vec2(0.75f, 0.75f)), Color(1, 0, 0));
-  EXPECT_EQ(plain.Eval(Vec2(0.75f, 0.25f)), Color(0, 0, 1));
-  EXPECT_EQ(plain.Eval(Vec2(0.25f, 0.75f)), Color(0, 0, 1));
-  EXPECT_EQ(plain.Eval(Vec2(1.25f, -0.75f)), Color(1, 0, 0));  // periodic, also below 0
+  EXPECT_EQ(plain.Eval({Vec2(0.25f, 0.25f)}), Color(1, 0, 0));
+  EXPECT_EQ(plain.Eval({Vec2(0.75f, 0.75f)}), Color(1, 0, 0));
+  EXPECT_EQ(plain.Eval({Vec2(0.75f, 0.25f)}), Color(0, 0, 1));
+  EXPECT_EQ(plain.Eval({Vec2(0.25f, 0.75f)}), Color(0, 0, 1));
+  EXPECT_EQ(plain.Eval({Vec2(1.25f, -0.75f)}), Color(1, 0, 0));  // periodic, also below 0
   // Through the XML: a rectangle (uv over [0, 1]², two checks per unit)
   // with to_uv scaling u by 4, seen square on: 8 checks across, 2 down.
   auto scene = test::LoadXml(test::SceneXml(

@@ -58,7 +58,42 @@ class MemoryStream final : public Imf::IStream {
   size_t at_ = 0;
 };
 
+// Walks the OpenEXR header's attributes (name, type, size, value) and checks
+// that each value lies inside the file: OpenEXR allocates an attribute's
+// declared size before it reads it, so a corrupt size would cost gigabytes.
+void CheckExrHeader(const std::string& path, const std::string& bytes) {
+  size_t at = 8;
+  bool multipart = bytes.size() >= 8 && (uint8_t(bytes[5]) & 0x10);
+  auto text = [&](const char* what) {
+    size_t end = bytes.find('\0', at);
+    if (end == std::string::npos || end - at > 255)
+      ThrowInputError(path, "the OpenEXR header is corrupt (an attribute {} at byte {})", what, at);
+    at = end + 1;
+  };
+  for (int part = 0;; ++part) {
+    if (at >= bytes.size()) ThrowInputError(path, "the OpenEXR header is truncated");
+    if (bytes[at] == '\0') {  // the end of a header; of all of them when empty
+      ++at;
+      if (!multipart || part == 0 || (at < bytes.size() && bytes[at] == '\0')) return;
+      continue;
+    }
+    while (at < bytes.size() && bytes[at] != '\0') {
+      text("name");
+      text("type");
+      if (bytes.size() - at < 4) ThrowInputError(path, "the OpenEXR header is truncated");
+      int32_t size;
+      std::memcpy(&size, bytes.data() + at, 4);
+      at += 4;
+      if (size < 0 || size_t(size) > bytes.size() - at)
+        ThrowInputError(path, "an OpenEXR attribute claims {} bytes, past the end of the file", size);
+      at += size_t(size);
+    }
+    if (!multipart) return;
+  }
+}
+
 BitmapFile ReadExrBitmap(const std::string& path, const std::string& bytes) {
+  CheckExrHeader(path, bytes);
   try {
     MemoryStream stream(bytes, path);
     Imf::InputFile file(stream);
@@ -75,6 +110,12 @@ BitmapFile ReadExrBitmap(const std::string& path, const std::string& bytes) {
       ThrowInputError(path, "the OpenEXR image has none of the channels R, G, B or Y");
     }
     if (list.findChannel("A")) names.push_back("A");
+    // No compression OpenEXR has packs half values more than ~1000:1 (zlib's
+    // limit); a header claiming far more than its file could hold is refused
+    // before its pixels are allocated.
+    if (uint64_t(w) * uint64_t(h) * names.size() * 2 > uint64_t(bytes.size()) * 4096)
+      ThrowInputError(path, "the OpenEXR header claims {}x{} texels, more than its {} bytes could hold", w, h,
+                      bytes.size());
     BitmapFile b;
     b.width = int(w), b.height = int(h), b.channels = int(names.size()), b.linear = true, b.bits = 32;
     b.values.assign(size_t(w) * size_t(h) * names.size(), 0.f);
@@ -116,23 +157,24 @@ BitmapFile ReadStbBitmap(const std::string& path, const std::string& bytes) {
   BitmapFile b;
   b.width = w, b.height = h, b.channels = n;
   size_t count = size_t(w) * size_t(h) * size_t(n);
-  b.values.resize(count);
   int got_n = 0;
   if (stbi_is_hdr_from_memory(data, len)) {
     b.linear = true, b.bits = 32;
     float* p = stbi_loadf_from_memory(data, len, &w, &h, &got_n, n);
     if (!p) ThrowInputError(path, "cannot decode the image: {}", stbi_failure_reason());
-    std::memcpy(b.values.data(), p, count * sizeof(float));
+    b.values.assign(p, p + count);
     stbi_image_free(p);
   } else if (stbi_is_16_bit_from_memory(data, len)) {
     b.bits = 16;
     stbi_us* p = stbi_load_16_from_memory(data, len, &w, &h, &got_n, n);
     if (!p) ThrowInputError(path, "cannot decode the image: {}", stbi_failure_reason());
+    b.values.resize(count);  // only once the data decoded: a header may claim much
     for (size_t i = 0; i < count; ++i) b.values[i] = float(p[i]) / 65535.f;
     stbi_image_free(p);
   } else {
     stbi_uc* p = stbi_load_from_memory(data, len, &w, &h, &got_n, n);
     if (!p) ThrowInputError(path, "cannot decode the image: {}", stbi_failure_reason());
+    b.values.resize(count);
     for (size_t i = 0; i < count; ++i) b.values[i] = float(p[i]) / 255.f;
     stbi_image_free(p);
   }
@@ -141,8 +183,9 @@ BitmapFile ReadStbBitmap(const std::string& path, const std::string& bytes) {
 
 }  // namespace
 
-BitmapFile ReadBitmapFile(const std::string& path) {
-  std::string bytes = ReadBytes(path);
+BitmapFile ReadBitmapFile(const std::string& path) { return DecodeBitmapFile(ReadBytes(path), path); }
+
+BitmapFile DecodeBitmapFile(const std::string& bytes, const std::string& path) {
   if (bytes.empty()) ThrowInputError(path, "the image file is empty");
   static const char kExrMagic[4] = {0x76, 0x2f, 0x31, 0x01};
   BitmapFile b = bytes.size() >= 4 && std::memcmp(bytes.data(), kExrMagic, 4) == 0 ? ReadExrBitmap(path, bytes)

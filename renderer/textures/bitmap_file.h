@@ -25,13 +25,16 @@ struct BitmapFile {
   }
 };
 
-// The largest texture accepted, in texels: 2^28 (16384²). More is far
-// beyond any real texture and would exhaust memory with its mip chain.
-inline constexpr uint64_t kMaxBitmapTexels = uint64_t(1) << 28;
+// The largest texture accepted, in texels: 2^26 (8192²), 1 GB of RGB floats
+// with its mip chain. More would exhaust a worker's memory, and a header
+// claiming it must not make the decoder try.
+inline constexpr uint64_t kMaxBitmapTexels = uint64_t(1) << 26;
 
 // Throws InputError naming `path` and what is wrong: missing, empty,
 // truncated or corrupt, of a format not listed above, larger than
 // kMaxBitmapTexels, or holding a non-finite value.
 BitmapFile ReadBitmapFile(const std::string& path);
+// The same from the file's bytes; `name` is what errors call it.
+BitmapFile DecodeBitmapFile(const std::string& bytes, const std::string& name);
 
 }  // namespace bdlc

@@ -10,6 +10,7 @@
 #include "renderer/core/rng.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
+extern "C" int LLVMFuzzerTestOneInputBitmap(const uint8_t* data, size_t size);
 
 namespace bdlc {
 namespace {
@@ -44,6 +45,36 @@ TEST(FuzzCorpus, EveryFileAndMutationIsHandled) {
     ++files;
   }
   EXPECT_GE(files, 30);
+}
+
+TEST(FuzzCorpus, EveryImageSeedAndMutationIsDecodedOrRefused) {
+  // The texture decoder's seeds (one file per format) with byte flips,
+  // truncations and bytes inserted: each decodes or throws InputError.
+  namespace fs = std::filesystem;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(BDLC_SOURCE_DIR) / "tests/fuzz/bitmap_corpus")) {
+    std::ifstream in(e.path(), std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string base = ss.str();
+    LLVMFuzzerTestOneInputBitmap(reinterpret_cast<const uint8_t*>(base.data()), base.size());
+    Sampler s(77, 9, uint64_t(files), 0);
+    for (int m = 0; m < 500; ++m) {
+      std::string v = base;
+      int edits = 1 + int(s.Next1D() * 3);
+      for (int k = 0; k < edits && !v.empty(); ++k) {
+        size_t pos = size_t(s.Next1D() * v.size()) % v.size();
+        float op = s.Next1D();
+        if (op < 0.5f) v[pos] = char(int(s.Next1D() * 256));
+        else if (op < 0.7f) v.insert(pos, 1, char(int(s.Next1D() * 256)));
+        else if (op < 0.85f) v[pos] = char(0xff);
+        else v.resize(pos);
+      }
+      LLVMFuzzerTestOneInputBitmap(reinterpret_cast<const uint8_t*>(v.data()), v.size());
+    }
+    ++files;
+  }
+  EXPECT_GE(files, 8);
 }
 
 }  // namespace

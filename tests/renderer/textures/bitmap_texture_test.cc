@@ -184,12 +184,21 @@ TEST_F(BitmapTest, BadFilesAreRefusedNamingTheFileTheLineAndTheField) {
   std::string huge = png.substr(0, 16) + std::string("\x00\x01\x86\xa0\x00\x01\x86\xa0", 8) + png.substr(24);
   Write("huge.png", huge);
   Write("nothing.png", png.substr(0, 16) + std::string(8, '\0') + png.substr(24));
+  // An OpenEXR attribute whose size runs past the end of the file.
+  Image two(2, 1);
+  WriteExr(F("good.exr"), two);
+  std::ifstream exr_in(F("good.exr"), std::ios::binary);
+  std::string exr((std::istreambuf_iterator<char>(exr_in)), std::istreambuf_iterator<char>());
+  size_t size_at = exr.find(std::string("chlist\0", 7)) + 7;
+  exr.replace(size_at, 4, std::string("\xff\xff\xff\x7f", 4));
+  Write("liar.exr", exr);
   struct Case {
     std::string file, says;
   };
   for (const Case& c : {Case{"missing.png", "not found"}, Case{"empty.png", "empty"},
                         Case{"truncated.png", "cannot decode"}, Case{"garbage.jpg", "not an image"},
-                        Case{"huge.png", "100000x100000"}, Case{"nothing.png", "empty (0x0)"}}) {
+                        Case{"huge.png", "100000x100000"}, Case{"nothing.png", "empty (0x0)"},
+                        Case{"liar.exr", "past the end of the file"}}) {
     std::string e = error_for(c.file);
     EXPECT_NE(e.find(c.says), std::string::npos) << c.file << ": " << e;
     EXPECT_NE(e.find(c.file), std::string::npos) << c.file << ": " << e;

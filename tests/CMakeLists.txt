@@ -36,6 +36,7 @@ bdlc_test(corpus_replay_test SOURCES fuzz/corpus_replay_test.cc fuzz/scene_parse
           fuzz/bitmap_decoder_fuzzer.cc)
 bdlc_test(image_test SOURCES renderer/image/image_test.cc LIBS PkgConfig::STB)
 bdlc_test(mip_map_test SOURCES renderer/textures/mip_map_test.cc)
+bdlc_test(mask_test SOURCES renderer/geometry/mask_test.cc LIBS PkgConfig::STB)
 bdlc_test(bitmap_texture_test SOURCES renderer/textures/bitmap_texture_test.cc LIBS PkgConfig::STB)
 bdlc_test(adaptation_test SOURCES renderer/image/adaptation_test.cc)
 bdlc_test(robustness_test SOURCES renderer/geometry/robustness_test.cc)

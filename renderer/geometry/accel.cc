@@ -1,12 +1,14 @@
 #include "renderer/geometry/accel.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <embree3/rtcore.h>
 #include <spdlog/spdlog.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/rng.h"
 
 namespace bdlc {
 namespace {
@@ -80,7 +82,41 @@ void SphereOccluded(const RTCOccludedFunctionNArguments* args) {
     r->tfar = -std::numeric_limits<float>::infinity();
 }
 
+// Embree's filter for masked triangles: drops the hits the mask lets through.
+void MaskFilter(const RTCFilterFunctionNArguments* args) {
+  const auto* shape = static_cast<const Shape*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    Vec3 o(RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
+           RTCRayN_org_z(args->ray, args->N, i));
+    Vec3 d(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+           RTCRayN_dir_z(args->ray, args->N, i));
+    if (!Accel::MaskStops(*shape, o, d, RTCHitN_primID(args->hit, args->N, i), RTCHitN_u(args->hit, args->N, i),
+                          RTCHitN_v(args->hit, args->N, i)))
+      args->valid[i] = 0;
+  }
+}
+
+uint64_t Bits(const Vec3& v) {
+  uint32_t x, y, z;
+  std::memcpy(&x, &v.x, 4), std::memcpy(&y, &v.y, 4), std::memcpy(&z, &v.z, 4);
+  return HashCombine(HashCombine(x, y), z);
+}
+
 }  // namespace
+
+bool Accel::MaskStops(const Shape& shape, const Vec3& o, const Vec3& d, uint32_t prim, float u, float v) {
+  const TriangleMesh& m = *shape.mesh();
+  Vec2 uv(u, v);
+  if (!m.uvs.empty()) {
+    const uint32_t* t = &m.indices[3 * size_t(prim)];
+    uv = m.uvs[t[0]] * (1 - u - v) + m.uvs[t[1]] * u + m.uvs[t[2]] * v;
+  }
+  float opacity = shape.opacity(uv);
+  // 24 bits of a hash of the ray and the triangle: uniform in [0, 1).
+  uint64_t h = HashCombine(HashCombine(Bits(o), Bits(d)), prim);
+  return float(h >> 40) * 0x1p-24f < opacity;
+}
 
 struct Accel::Impl {
   RTCDevice device = nullptr;
@@ -116,6 +152,11 @@ Accel::Accel(const std::vector<Shape>& shapes) : impl_(std::make_unique<Impl>())
           geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, sizeof(uint32_t) * 3,
           m->TriangleCount()));
       std::copy(m->indices.begin(), m->indices.end(), ib);
+      if (shape.opacity) {
+        rtcSetGeometryUserData(geom, const_cast<Shape*>(&shape));
+        rtcSetGeometryIntersectFilterFunction(geom, MaskFilter);
+        rtcSetGeometryOccludedFilterFunction(geom, MaskFilter);
+      }
     } else {
       geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_USER);
       rtcSetGeometryUserPrimitiveCount(geom, 1);

@@ -1,6 +1,13 @@
 // Ray-casting acceleration structure over the scene's shapes, built with
 // Embree 3. Triangle meshes use Embree's triangles (robust mode: no cracks
 // at shared edges); spheres are user geometry intersected in double precision.
+//
+// A shape with an opacity (an alpha mask) is stochastically transparent: an
+// Embree filter function keeps a hit on it with probability equal to the
+// opacity there (the finest texture level at the hit's uv), for Intersect
+// and Occluded alike. The decision hashes the ray's origin and direction
+// and the triangle, so one ray always gets one answer: images stay bit for
+// bit the same at any number of threads and workers.
 #pragma once
 
 #include <cstdint>
@@ -28,6 +35,9 @@ class Accel {
   Accel& operator=(const Accel&) = delete;
 
   std::optional<RawHit> Intersect(const Ray& ray) const;
+  // Whether a ray from `o` along `d` that meets triangle `prim` of a masked
+  // shape at barycentrics (u, v) stops there (what the filter decides).
+  static bool MaskStops(const Shape& shape, const Vec3& o, const Vec3& d, uint32_t prim, float u, float v);
   // True when anything lies on the ray within (tmin, tmax).
   bool Occluded(const Ray& ray) const;
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <variant>
@@ -38,6 +39,11 @@ struct Shape {
   std::string name;  // where it came from, for messages
   std::variant<TriangleMesh, Sphere> geometry;
   std::shared_ptr<const Bsdf> bsdf;
+  // Mitsuba's `mask`: the probability, at texture coordinates (u, v), that
+  // a ray hitting the shape stops there. Every ray — camera, bounce, shadow,
+  // light path, VPL–VPS connection — passes through otherwise, decided in
+  // the acceleration structure (accel.h). Empty: opaque.
+  std::function<float(Vec2 uv)> opacity;
   int light = -1;  // index into Scene::lights when the shape emits
 
   const TriangleMesh* mesh() const { return std::get_if<TriangleMesh>(&geometry); }

@@ -80,7 +80,12 @@ INSTANTIATE_TEST_SUITE_P(
              "--method vpl --vpls 5000 --eye-paths 4 --res 32x32 --set tile_size=16"},
         Case{"bdlc_builtin", "", "--method bdlc --vpls 5000 --eye-paths 4 --res 40x24 --set tile_size=8"},
         Case{"bdlc_kk_scene_file", "scenes/hard-lighting/indirect-light.xml",
-             "--method bdlc-kk --vpls 5000 --eye-paths 4 --res 32x32 --set tile_size=16"}),
+             "--method bdlc-kk --vpls 5000 --eye-paths 4 --res 32x32 --set tile_size=16"},
+        // Bitmaps and a mask travel in the scene bundle; the mask's hashed
+        // decisions are the same in every process.
+        Case{"pt_textured", "scenes/textured/room.xml", "--method pt --spp 4 --res 32x24 --set tile_size=8"},
+        Case{"bdlc_textured", "scenes/textured/room.xml",
+             "--method bdlc --vpls 5000 --eye-paths 4 --res 32x24 --set tile_size=8"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

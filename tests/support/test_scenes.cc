@@ -19,7 +19,12 @@ std::vector<std::unique_ptr<Scene>> FurnaceScenes() {
        {R"(<shape type="obj"><string name="filename" value=")" BDLC_SOURCE_DIR
         R"(/tests/renderer/integrators/open-box.obj"/><boolean name="face_normals" value="true"/>
           <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></bsdf></shape>)",
-        R"(<shape type="sphere"><bsdf type="dielectric"/></shape>)"})
+        R"(<shape type="sphere"><bsdf type="dielectric"/></shape>)",
+        // The open box again, half transparent (a mask of opacity 1/2).
+        R"(<shape type="obj"><string name="filename" value=")" BDLC_SOURCE_DIR
+        R"(/tests/renderer/integrators/open-box.obj"/><boolean name="face_normals" value="true"/>
+          <bsdf type="mask"><float name="opacity" value="0.5"/>
+            <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></bsdf></bsdf></shape>)"})
     scenes.push_back(LoadXml(SceneXml(
         std::string(R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>)") + shape, 8,
         8, R"(<lookat origin="0.3,0.4,4" target="0,0,0" up="0,1,0"/>)", 30)));
@@ -29,6 +34,16 @@ std::vector<std::unique_ptr<Scene>> FurnaceScenes() {
   xml.replace(xml.find("value=\"128\""), 11, "value=\"16\"");  // height
   scenes.push_back(LoadXml(xml));
   return scenes;
+}
+
+std::unique_ptr<Scene> MaskedSky() {
+  return LoadXml(SceneXml(R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>
+    <shape type="rectangle"><transform name="to_world"><scale value="1000"/><rotate x="1" angle="-90"/></transform>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.8"/></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="1000"/><rotate x="1" angle="-90"/><translate y="1"/></transform>
+      <bsdf type="mask"><float name="opacity" value="0.4"/>
+        <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></bsdf></bsdf></shape>)",
+                          8, 8, R"(<lookat origin="0,0.5,0" target="0.2,0,0.1" up="0,0,1"/>)", 40));
 }
 
 std::string SceneXml(const std::string& body, int width, int height, const std::string& to_world,

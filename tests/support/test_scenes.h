@@ -35,11 +35,19 @@ std::unique_ptr<Scene> GlossyBox(int res);
 std::unique_ptr<Scene> DiffuseBox(int res);
 
 // The oracles every method must render as 1: under a uniform sky of
-// radiance 1, a unit-albedo open box seen from its open side (8²) and a
-// glass sphere (8²); inside the closed diffuse sphere of albedo 1/2 with a
+// radiance 1, a unit-albedo open box seen from its open side (8²), a
+// glass sphere (8²) and the open box behind a mask of opacity 1/2; inside the closed diffuse sphere of albedo 1/2 with a
 // point light at its centre (scenes/closed-sphere.xml, 16²), radiance 1
 // everywhere.
 std::vector<std::unique_ptr<Scene>> FurnaceScenes();
+
+// Under a uniform sky of radiance 1, a black sheet of opacity 0.4 a unit
+// above a white floor of albedo 0.8, both 2000 wide; the camera between
+// them looks down (8²). Every pixel is 0.8 · (1 − 0.4) = 0.48: the floor's
+// light comes through the mask, and what it sends back up is absorbed or
+// leaves. An oracle for every ray type's agreement about a mask.
+std::unique_ptr<Scene> MaskedSky();
+inline constexpr double kMaskedSkyRadiance = 0.48;
 
 // Directory of the public scenes, or "" when ../shared/scenes is missing.
 std::string SharedScenes();

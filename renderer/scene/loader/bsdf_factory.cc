@@ -237,8 +237,22 @@ std::shared_ptr<const Bsdf> BuildContext::GetBsdf(const std::shared_ptr<SceneObj
   return b;
 }
 
+BuildContext::Surface BuildContext::GetSurface(const std::shared_ptr<SceneObject>& obj) {
+  if (obj->type != "mask") return {GetBsdf(obj), nullptr};
+  // Mitsuba's mask: opacity (a colour or texture, default 0.5) around one BSDF.
+  std::vector<std::shared_ptr<SceneObject>> nested = obj->TakeChildren("bsdf");
+  if (auto named = obj->GetObject("bsdf")) nested.push_back(named);
+  if (nested.size() != 1) obj->Fail("a mask needs one nested BSDF");
+  if (nested[0]->type == "mask") nested[0]->Fail("a mask inside a mask: give one opacity");
+  Surface s{GetBsdf(nested[0]), GetTexture(*obj, "opacity", Color(0.5f))};
+  CheckUnused(*obj);
+  return s;
+}
+
 std::shared_ptr<const Bsdf> BuildContext::BuildBsdf(const SceneObject& o) {
   if (o.tag != "bsdf") o.Fail("expected a <bsdf>");
+  if (o.type == "mask")
+    o.Fail("a mask must be a shape's own BSDF (its opacity belongs to the surface), not inside another BSDF");
   const auto& registry = Registry();
   auto it = registry.find(o.type);
   if (it == registry.end()) {

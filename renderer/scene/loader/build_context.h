@@ -46,6 +46,14 @@ class BuildContext {
   TextureRef GetTexture(const SceneObject& obj, const std::string& name, Color def);
   // A BSDF object, built once per object (shared references share it).
   std::shared_ptr<const Bsdf> GetBsdf(const std::shared_ptr<SceneObject>& obj);
+  // What a shape's <bsdf> gives it: the BSDF and, from a `mask` around it,
+  // an opacity (see Shape::opacity). Masks are properties of surfaces, not
+  // BSDFs: one inside another BSDF is an error.
+  struct Surface {
+    std::shared_ptr<const Bsdf> bsdf;
+    TextureRef opacity;
+  };
+  Surface GetSurface(const std::shared_ptr<SceneObject>& obj);
 
  private:
   TextureRef GetTextureObject(const std::shared_ptr<SceneObject>& obj);

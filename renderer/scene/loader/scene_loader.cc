@@ -243,8 +243,18 @@ std::optional<Shape> BuildShape(const SceneObject& o, BuildContext& ctx) {
   std::vector<std::shared_ptr<SceneObject>> bsdfs = o.TakeChildren("bsdf");
   if (auto named = o.GetObject("bsdf")) bsdfs.push_back(named);
   if (bsdfs.size() > 1) o.Fail("has more than one BSDF");
-  shape.bsdf = bsdfs.empty() ? std::make_shared<Diffuse>(MakeConstant(Color(0.5f)))
-                             : ctx.GetBsdf(bsdfs[0]);
+  if (bsdfs.empty()) {
+    shape.bsdf = std::make_shared<Diffuse>(MakeConstant(Color(0.5f)));
+  } else {
+    BuildContext::Surface surface = ctx.GetSurface(bsdfs[0]);
+    shape.bsdf = surface.bsdf;
+    // The finest level: the ray caster knows no footprint (and needs none
+    // to be deterministic); a coloured opacity counts by its mean.
+    if (surface.opacity)
+      shape.opacity = [opacity = surface.opacity](Vec2 uv) { return opacity->Eval({uv, 0}).Average(); };
+    if (shape.opacity && shape.sphere())
+      o.Fail("a mask on a sphere is not supported (use a mesh: obj, ply or serialized)");
+  }
   return shape;
 }
 
@@ -283,6 +293,9 @@ std::unique_ptr<Scene> Build(const ParsedScene& parsed, const SceneLoadOptions& 
     if (!emitters.empty()) {
       const SceneObject& e = *emitters[0];
       if (e.type != "area") e.Fail("only 'area' emitters can be attached to a shape");
+      if (scene->shapes()[index].opacity)
+        e.Fail("an emitter on a masked shape: a mask makes a surface partly transparent, and emitted light "
+               "would then have to pass through it (remove the mask or the emitter)");
       Color radiance = GetRadiance(e, "radiance", Color(1.f));
       ctx.CheckUnused(e);
       if (!radiance.IsBlack()) scene->AddAreaLight(index, radiance);

@@ -243,6 +243,25 @@ TEST(Bdlc, FurnacesAndTheClosedSphereRenderOne) {
   }
 }
 
+TEST(Bdlc, EveryRayTypeAgreesAboutAMask) {
+  // test::MaskedSky renders 0.48: sky light reaches the floor through the
+  // mask by VPLs at infinity (shadow rays) and by eye paths (bounce rays).
+  auto scene = test::MaskedSky();
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 4});
+  for (bool bidirectional : {false, true})
+    for (bool kk : {false, true}) {
+      if (kk && !bidirectional) continue;
+      VplRenderSettings r = Settings(f, 16, bidirectional, kk);
+      r.weights.c_clamp = kInfinity;
+      Image img = RenderCuts(*scene, f, r, 0.005f);
+      ASSERT_EQ(CountNonFinite(img), 0u);
+      EXPECT_NEAR(test::PixelStats(img, 1).mean, test::kMaskedSkyRadiance, 0.015)
+          << (bidirectional ? (kk ? "bdlc-kk" : "bdlc") : "vpl");
+    }
+  test::Stats pt = test::PixelStats(test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2}), 1);
+  EXPECT_NEAR(pt.mean, test::kMaskedSkyRadiance, 4 * pt.stderr_mean + 2e-3) << "pt";
+}
+
 // Numerical hard cases (test::HardCases): bdlc and bdlc-kk render them
 // finite and, in energy, near the path tracer — never above it beyond
 // the noise (the weights only remove), and below it by what the method

@@ -119,6 +119,13 @@ TEST(Bdpt, FurnacesAndTheClosedSphereRenderOne) {
   }
 }
 
+TEST(Bdpt, EveryStrategyAgreesAboutAMask) {
+  Image img = RenderBdpt(*test::MaskedSky(), 256, 5);
+  ASSERT_EQ(CountNonFinite(img), 0u);
+  test::Stats st = test::PixelStats(img, 1);
+  EXPECT_NEAR(st.mean, test::kMaskedSkyRadiance, 4 * st.stderr_mean + 2e-3);
+}
+
 // A small room, open toward +z for lights at infinity, around a diffuse
 // and a glossy sphere; the camera inside looks at the back wall.
 std::unique_ptr<Scene> LitRoom(const std::string& light, int res) {

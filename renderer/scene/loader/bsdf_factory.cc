@@ -41,14 +41,29 @@ std::string BuildContext::ResolvePath(const SceneObject& obj, const std::string&
 
 void BuildContext::Unsupported(const SceneObject& obj, const std::string& what) const {
   if (!lenient_) obj.Fail(what + " (pass --lenient to skip it with a warning)");
-  spdlog::warn("{}: {}: {} (skipped: --lenient)", obj.loc.str(), obj.Describe(), what);
+  Skip("<" + obj.tag + ">: " + what, obj.loc);
 }
 
 void BuildContext::CheckUnused(const SceneObject& obj) const {
   for (const std::string& u : obj.Unused()) {
     if (!lenient_) obj.Fail(u + " is not supported by bdlc (pass --lenient to ignore it)");
-    spdlog::warn("{}: {}: ignoring {}", obj.loc.str(), obj.Describe(), u);
+    Skip("<" + obj.tag + " type='" + obj.type + "'>: ignoring " + u, obj.loc);
   }
+}
+
+void BuildContext::Skip(const std::string& what, const SourceLocation& where) const {
+  auto [it, fresh] = skipped_.try_emplace(what, Skipped{0, where});
+  ++it->second.count;
+}
+
+std::string BuildContext::ReportSkipped() const {
+  std::string summary;
+  for (const auto& [what, s] : skipped_) {
+    spdlog::warn("{}: {} ({} {}; skipped: --lenient)", s.first.str(), what, s.count,
+                 s.count == 1 ? "time" : "times, the first here");
+    summary += (summary.empty() ? "" : "; ") + what + " (" + std::to_string(s.count) + "x)";
+  }
+  return summary;
 }
 
 namespace {

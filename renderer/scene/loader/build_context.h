@@ -41,6 +41,9 @@ class BuildContext {
   void Unsupported(const SceneObject& obj, const std::string& what) const;
   // Reports parameters and children that `obj`'s factory did not use.
   void CheckUnused(const SceneObject& obj) const;
+  // Under --lenient: one warning per kind of skipped element, with its count
+  // and where it first appeared. Returns them in one line ("" if none).
+  std::string ReportSkipped() const;
 
   // A colour parameter that may also be a texture (nested or referenced).
   TextureRef GetTexture(const SceneObject& obj, const std::string& name, Color def);
@@ -61,7 +64,14 @@ class BuildContext {
   TextureRef BuildBitmap(const SceneObject& obj);
   std::shared_ptr<const Bsdf> BuildBsdf(const SceneObject& obj);
 
+  struct Skipped {
+    int count;
+    SourceLocation first;
+  };
+  void Skip(const std::string& what, const SourceLocation& where) const;
+
   bool lenient_;
+  mutable std::map<std::string, Skipped> skipped_;  // what --lenient skipped, by kind
   bool allow_files_;
   bool texture_footprints_ = false;
   int version_major_;

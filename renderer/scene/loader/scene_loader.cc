@@ -315,6 +315,9 @@ std::unique_ptr<Scene> Build(const ParsedScene& parsed, const SceneLoadOptions& 
   root.TakeChildren("bsdf");
   root.TakeChildren("texture");
   ctx.CheckUnused(root);
+  std::string skipped = ctx.ReportSkipped();
+  if (scene->lights().empty() && !skipped.empty())
+    root.Fail("no light is left after skipping what bdlc does not support (" + skipped + ")");
   if (scene->lights().empty()) spdlog::warn("{}: the scene has no emitters", root.loc.str());
   if (ctx.texture_footprints()) scene->EnableTextureFootprints();
   return scene;

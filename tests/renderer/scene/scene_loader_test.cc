@@ -1,5 +1,6 @@
 // Scene loading: every malformed file of the corpus fails with a message
 // naming file and line; valid constructs load; the public scenes load.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -7,6 +8,8 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 
 #include "renderer/core/error.h"
 #include "renderer/lights/area_light.h"
@@ -101,17 +104,55 @@ TEST(SceneLoader, DefaultsAndDefinesSubstitute) {
   EXPECT_EQ(b->hints().spp, 4);
 }
 
-TEST(SceneLoader, LenientSkipsWhatIsUnsupported) {
+TEST(SceneLoader, LenientSkipsWhatIsUnsupportedWarningOncePerKind) {
   std::string xml = R"(<scene version="3.0.0">
     <sensor type="perspective"><float name="exposure_bias" value="1"/></sensor>
     <shape type="sphere">
-      <bsdf type="bumpmap"><texture type="bitmap"/><bsdf type="diffuse"/></bsdf>
+      <bsdf type="bumpmap"><bsdf type="diffuse"/></bsdf>
+    </shape>
+    <shape type="sphere">
+      <bsdf type="bumpmap"><bsdf type="diffuse"/></bsdf>
+    </shape>
+    <shape type="sphere">
+      <bsdf type="bumpmap"><bsdf type="diffuse"/></bsdf>
     </shape>
     <shape type="instance"/>
+    <emitter type="constant"/>
   </scene>)";
   EXPECT_THROW(LoadSceneFromString(xml, "l.xml", "."), InputError);
+  std::ostringstream log;
+  auto previous = spdlog::default_logger();
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::ostream_sink_st>(log)));
   auto scene = LoadSceneFromString(xml, "l.xml", ".", {{}, true});
-  EXPECT_EQ(scene->shapes().size(), 1u);
+  spdlog::set_default_logger(previous);
+  EXPECT_EQ(scene->shapes().size(), 3u);
+  std::string out = log.str();
+  // One line per kind: three bump maps, one instance, one sensor parameter.
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 3) << out;
+  EXPECT_NE(out.find("l.xml:4: <bsdf>: BSDF type 'bumpmap' is not supported yet; using its nested BSDF (3 times, the first here"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("shape type 'instance' is not supported yet (1 time"), std::string::npos) << out;
+  EXPECT_NE(out.find("ignoring parameter 'exposure_bias'"), std::string::npos) << out;
+}
+
+TEST(SceneLoader, NoLightLeftAfterSkippingIsAnErrorNamingWhatWasSkipped) {
+  // Lenient or not, a render without light is refused rather than black.
+  std::string xml = R"(<scene version="0.6.0">
+    <sensor type="perspective"/>
+    <shape type="rectangle"/>
+    <emitter type="sunsky"><float name="turbidity" value="3"/></emitter>
+  </scene>)";
+  for (bool lenient : {false, true}) {
+    try {
+      LoadSceneFromString(xml, "s.xml", ".", {{}, lenient});
+      ADD_FAILURE() << "loaded a scene without light";
+    } catch (const InputError& e) {
+      std::string m = e.what();
+      EXPECT_NE(m.find("sunsky"), std::string::npos) << m;
+      if (lenient) EXPECT_NE(m.find("no light is left after skipping"), std::string::npos) << m;
+    }
+  }
 }
 
 TEST(SceneLoader, ReferencesMayPrecedeDefinitions) {

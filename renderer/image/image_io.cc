@@ -15,6 +15,7 @@
 #include <stb_image_write.h>
 
 #include "renderer/core/error.h"
+#include "renderer/image/srgb.h"
 
 namespace bdlc {
 namespace {
@@ -27,10 +28,6 @@ void CommitFile(const std::string& tmp, const std::string& path) {
   if (ec) ThrowInputError(path, "cannot rename {} into place: {}", tmp, ec.message());
 }
 
-float ToSrgb(float v) {
-  v = std::clamp(v, 0.f, 1.f);
-  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f;
-}
 
 }  // namespace
 
@@ -121,7 +118,7 @@ std::vector<uint8_t> ToneMap(const Image& image, float exposure_stops) {
     for (int c = 0; c < 3; ++c) {
       float v = image.pixels[i][c] * scale;
       if (!std::isfinite(v)) v = 0;
-      bytes[3 * i + c] = static_cast<uint8_t>(std::lround(ToSrgb(v) * 255.f));
+      bytes[3 * i + c] = static_cast<uint8_t>(std::lround(LinearToSrgb(v) * 255.f));
     }
   }
   return bytes;

@@ -59,8 +59,4 @@ Color SpectrumToRgb(std::span<const SpectrumSample> samples) {
   return Color(std::max(rgb.r, 0.f), std::max(rgb.g, 0.f), std::max(rgb.b, 0.f));
 }
 
-float SrgbToLinear(float v) {
-  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-}
-
 }  // namespace bdlc

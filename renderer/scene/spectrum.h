@@ -24,7 +24,5 @@ struct SpectrumSample {
 Color SpectrumToRgb(std::span<const SpectrumSample> samples);
 Vec3 SpectrumToXyz(std::span<const SpectrumSample> samples);
 Color XyzToLinearRgb(const Vec3& xyz);
-// Inverse of the sRGB transfer curve, for <srgb> values.
-float SrgbToLinear(float v);
 
 }  // namespace bdlc

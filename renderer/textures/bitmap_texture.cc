@@ -4,14 +4,9 @@
 #include <cmath>
 
 #include "renderer/core/error.h"
+#include "renderer/image/srgb.h"
 
 namespace bdlc {
-namespace {
-
-float SrgbToLinear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
-
-}  // namespace
-
 float UvTransform::Stretch() const { return std::sqrt(std::abs(a * d - b * c)); }
 
 Image DecodeBitmap(const BitmapFile& file, const BitmapDecoding& how, const std::string& file_name) {

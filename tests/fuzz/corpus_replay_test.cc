@@ -15,16 +15,20 @@ extern "C" int LLVMFuzzerTestOneInputBitmap(const uint8_t* data, size_t size);
 namespace bdlc {
 namespace {
 
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 TEST(FuzzCorpus, EveryFileAndMutationIsHandled) {
   namespace fs = std::filesystem;
   fs::path dir = fs::path(BDLC_SOURCE_DIR) / "tests/renderer/scene/corpus";
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".xml") continue;
-    std::ifstream in(e.path(), std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string base = ss.str();
+    std::string base = ReadFile(e.path());
     LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(base.data()), base.size());
     // Byte flips, insertions of XML metacharacters, truncations.
     Sampler s(2024, 9, uint64_t(files), 0);
@@ -53,10 +57,7 @@ TEST(FuzzCorpus, EveryImageSeedAndMutationIsDecodedOrRefused) {
   namespace fs = std::filesystem;
   int files = 0;
   for (const auto& e : fs::directory_iterator(fs::path(BDLC_SOURCE_DIR) / "tests/fuzz/bitmap_corpus")) {
-    std::ifstream in(e.path(), std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string base = ss.str();
+    std::string base = ReadFile(e.path());
     LLVMFuzzerTestOneInputBitmap(reinterpret_cast<const uint8_t*>(base.data()), base.size());
     Sampler s(77, 9, uint64_t(files), 0);
     for (int m = 0; m < 500; ++m) {

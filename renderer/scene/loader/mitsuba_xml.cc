@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "renderer/core/error.h"
+#include "renderer/image/srgb.h"
 #include "renderer/scene/spectrum.h"
 
 namespace bdlc {

@@ -150,7 +150,9 @@ TEST(SceneLoader, NoLightLeftAfterSkippingIsAnErrorNamingWhatWasSkipped) {
     } catch (const InputError& e) {
       std::string m = e.what();
       EXPECT_NE(m.find("sunsky"), std::string::npos) << m;
-      if (lenient) EXPECT_NE(m.find("no light is left after skipping"), std::string::npos) << m;
+      if (lenient) {
+        EXPECT_NE(m.find("no light is left after skipping"), std::string::npos) << m;
+      }
     }
   }
 }

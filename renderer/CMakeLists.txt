@@ -20,12 +20,16 @@ add_library(bdlc_renderer
   lights/area_light.cc
   lights/delta_lights.cc
   lights/environment_light.cc
+  lights/hosek_wilkie_data.cc
+  lights/hosek_wilkie_sky.cc
+  lights/sun_light.cc
   camera/camera.cc
   camera/pixel_filter.cc
   geometry/accel.cc
   geometry/shape.cc
   geometry/surface_hit.cc
   scene/spectrum.cc
+  scene/sun_model.cc
   scene/scene.cc
   scene/loader/file_locator.cc
   scene/loader/scene_object.cc
@@ -33,6 +37,7 @@ add_library(bdlc_renderer
   scene/loader/ior_tables.cc
   scene/loader/bsdf_factory.cc
   scene/loader/texture_factory.cc
+  scene/loader/daylight_factory.cc
   scene/loader/scene_loader.cc
   scene/loader/builtin_scene.cc
   scene/loader/obj_reader.cc

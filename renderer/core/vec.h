@@ -96,6 +96,7 @@ struct Color {
 
   constexpr bool IsBlack() const { return r == 0 && g == 0 && b == 0; }
   constexpr float Max() const { return std::max(r, std::max(g, b)); }
+  constexpr float Min() const { return std::min(r, std::min(g, b)); }
   constexpr float Average() const { return (r + g + b) * (1.f / 3.f); }
   // Rec. 709 luminance.
   constexpr float Luminance() const { return 0.212671f * r + 0.715160f * g + 0.072169f * b; }

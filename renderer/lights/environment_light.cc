@@ -4,6 +4,7 @@
 
 #include "renderer/core/frame.h"
 #include "renderer/core/math.h"
+#include "renderer/lights/infinite_emission.h"
 #include "renderer/sampling/warp.h"
 
 namespace bdlc {
@@ -19,27 +20,6 @@ LightSample ConstantLight::SampleLi(const Vec3& ref, Vec2 u) const {
 }
 
 float ConstantLight::PdfBackground(const Vec3&) const { return UniformSpherePdf(); }
-
-namespace {
-// A path from an infinite light arriving from direction `toward_light`:
-// it enters through a disk of the scene's bounding radius.
-EmissionSample InfiniteEmission(const Vec3& toward_light, Color radiance, float pdf_dir,
-                                const Vec3& center, float radius, Vec2 u_disk) {
-  EmissionSample e;
-  if (!(pdf_dir > 0)) return e;
-  Frame f = Frame::FromNormal(toward_light);
-  Vec2 disk = SquareToDisk(u_disk) * radius;
-  e.p = center + toward_light * radius + f.s * disk.x + f.t * disk.y;
-  e.n = toward_light;
-  e.d = -toward_light;
-  e.weight = radiance * (kPi * radius * radius / pdf_dir);
-  e.vpl_intensity = e.weight;
-  e.vpl_alpha_d = kPi * radius * radius;  // as InfiniteVplAlpha()
-  e.pattern = EmitterPattern::kInfinite;
-  e.valid = true;
-  return e;
-}
-}  // namespace
 
 EmissionSample ConstantLight::SampleLe(Vec2 u_pos, Vec2 u_dir) const {
   return InfiniteEmission(SquareToUniformSphere(u_pos), L_, UniformSpherePdf(), center_, radius_,

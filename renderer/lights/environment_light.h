@@ -2,7 +2,7 @@
 // map (`envmap`) with importance sampling by luminance × sin θ.
 //
 // Map convention (Mitsuba's): in the light's local frame, +y is up;
-// u = atan2(x, -z) / 2π + 1/2 (wrapped), v = acos(y) / π.
+// u = atan2(x, -z) / 2π (wrapped to [0, 1)), v = acos(y) / π.
 #pragma once
 
 #include <memory>

@@ -1,5 +1,6 @@
 #include "tests/support/test_scenes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,7 +10,9 @@
 
 #include <fmt/format.h>
 
+#include "renderer/lights/hosek_wilkie_sky.h"
 #include "renderer/render/render_image.h"
+#include "renderer/scene/sun_model.h"
 
 namespace bdlc::test {
 
@@ -44,6 +47,44 @@ std::unique_ptr<Scene> MaskedSky() {
       <bsdf type="mask"><float name="opacity" value="0.4"/>
         <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></bsdf></bsdf></shape>)",
                           8, 8, R"(<lookat origin="0,0.5,0" target="0.2,0,0.1" up="0,0,1"/>)", 40));
+}
+
+namespace {
+const Vec3 kSunSkyFloorSun = Normalize(Vec3(0.4f, 0.6428f, 0.6532f));
+}  // namespace
+
+std::unique_ptr<Scene> SunSkyFloor() {
+  return LoadXml(SceneXml(fmt::format(R"(<emitter type="sunsky">
+      <vector name="sun_direction" x="{}" y="{}" z="{}"/><float name="turbidity" value="3"/>
+      <float name="sun_radius_scale" value="4"/></emitter>
+    <shape type="rectangle"><transform name="to_world"><scale value="1000"/><rotate x="1" angle="-90"/></transform>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>)",
+                                      kSunSkyFloorSun.x, kSunSkyFloorSun.y, kSunSkyFloorSun.z),
+                          8, 8, R"(<lookat origin="0,0.5,0" target="0.2,0,0.1" up="0,0,1"/>)", 40));
+}
+
+Color SunSkyFloorRadiance() {
+  constexpr double kPiD = 3.14159265358979323846;
+  double sun_zenith = std::acos(double(kSunSkyFloorSun.y));
+  HosekWilkieSky sky(3, Color(0.2f), kPiD / 2 - sun_zenith);
+  // Mitsuba 0.6 divides the RGB sky by ∫ȳ dλ = 106.856980 and clamps it at 0.
+  const int n = 400, m = 800;
+  double e[3] = {0, 0, 0};
+  for (int i = 0; i < n; ++i) {
+    double t = (i + 0.5) * (kPiD / 2) / n;
+    for (int j = 0; j < m; ++j) {
+      double p = (j + 0.5) * 2 * kPiD / m;
+      double cg = std::cos(t) * std::cos(sun_zenith) + std::sin(t) * std::sin(sun_zenith) * std::cos(p);
+      Color c = sky.Radiance(t, std::acos(std::clamp(cg, -1.0, 1.0)));
+      double w = std::cos(t) * std::sin(t) * (kPiD / 2 / n) * (2 * kPiD / m) / 106.856980;
+      for (int k = 0; k < 3; ++k) e[k] += std::max(0.0, double(c[k])) * w;
+    }
+  }
+  double half = kSunHalfAngleDegrees * kPiD / 180;
+  double sun = 2 * kPiD * (1 - std::cos(half)) * std::cos(sun_zenith);
+  Color l = SunRadiance(sun_zenith, 3);
+  return Color(float(0.5 / kPiD * (e[0] + l.r * sun)), float(0.5 / kPiD * (e[1] + l.g * sun)),
+               float(0.5 / kPiD * (e[2] + l.b * sun)));
 }
 
 std::string SceneXml(const std::string& body, int width, int height, const std::string& to_world,

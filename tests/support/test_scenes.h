@@ -49,6 +49,14 @@ std::vector<std::unique_ptr<Scene>> FurnaceScenes();
 std::unique_ptr<Scene> MaskedSky();
 inline constexpr double kMaskedSkyRadiance = 0.48;
 
+// A diffuse floor of albedo 0.5 under Mitsuba's sunsky (turbidity 3, the
+// sun 40° up, its disc widened 4×), seen from above (8²). Every pixel is
+// 0.5 / π · E, E the sun and sky's irradiance on a horizontal plane,
+// computed by SunSkyFloorRadiance from the models themselves (the sky by
+// quadrature, the sun as L Ω cos θ), not from the lights the loader makes.
+std::unique_ptr<Scene> SunSkyFloor();
+Color SunSkyFloorRadiance();
+
 // Directory of the public scenes, or "" when ../shared/scenes is missing.
 std::string SharedScenes();
 

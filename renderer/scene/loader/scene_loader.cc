@@ -11,6 +11,7 @@
 #include "renderer/lights/environment_light.h"
 #include "renderer/materials/diffuse.h"
 #include "renderer/scene/loader/build_context.h"
+#include "renderer/scene/loader/daylight_factory.h"
 #include "renderer/scene/loader/mesh_io.h"
 #include "renderer/scene/loader/mitsuba_xml.h"
 
@@ -124,7 +125,7 @@ Color GetRadiance(const SceneObject& o, const std::string& name, Color def) {
   return c;
 }
 
-std::unique_ptr<Light> BuildEmitter(const SceneObject& e, BuildContext& ctx) {
+std::vector<std::unique_ptr<Light>> BuildEmitter(const SceneObject& e, BuildContext& ctx) {
   std::unique_ptr<Light> light;
   Transform to_world = e.GetTransform("to_world");
   if (e.type == "point") {
@@ -154,13 +155,20 @@ std::unique_ptr<Light> BuildEmitter(const SceneObject& e, BuildContext& ctx) {
     float scale = e.GetFloat("scale", 1.f);
     if (!(scale >= 0) || !std::isfinite(scale)) e.Fail("scale must be finite and >= 0");
     light = std::make_unique<EnvironmentMapLight>(std::move(image), to_world, scale);
+  } else if (e.type == "sun" || e.type == "sky" || e.type == "sunsky") {
+    std::vector<std::unique_ptr<Light>> lights = BuildDaylight(e);
+    IgnoreCosmetic(e, {"sampling_weight"});
+    ctx.CheckUnused(e);
+    return lights;
   } else {
     ctx.Unsupported(e, "emitter type '" + e.type + "' is not supported yet");
-    return nullptr;
+    return {};
   }
   IgnoreCosmetic(e, {"sampling_weight"});
   ctx.CheckUnused(e);
-  return light;
+  std::vector<std::unique_ptr<Light>> lights;
+  lights.push_back(std::move(light));
+  return lights;
 }
 
 std::optional<Shape> BuildShape(const SceneObject& o, BuildContext& ctx) {
@@ -308,7 +316,7 @@ std::unique_ptr<Scene> Build(const ParsedScene& parsed, const SceneLoadOptions& 
       if (e->id.empty()) e->Fail("an area emitter must be nested in (or referenced by) a shape");
       continue;
     }
-    if (auto light = BuildEmitter(*e, ctx)) scene->AddLight(std::move(light));
+    for (auto& light : BuildEmitter(*e, ctx)) scene->AddLight(std::move(light));
   }
   // Top-level BSDFs and textures exist to be referenced; anything else left
   // over is an element bdlc did not understand.

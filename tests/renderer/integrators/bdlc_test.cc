@@ -262,6 +262,27 @@ TEST(Bdlc, EveryRayTypeAgreesAboutAMask) {
   EXPECT_NEAR(pt.mean, test::kMaskedSkyRadiance, 4 * pt.stderr_mean + 2e-3) << "pt";
 }
 
+TEST(Bdlc, SunAndSkyLightAFloorAsTheirIrradianceSays) {
+  // test::SunSkyFloor: the sky map and the sun disc, as VPLs at infinity
+  // and as what eye paths escape to, must deliver the irradiance the sky
+  // and sun models integrate to.
+  auto scene = test::SunSkyFloor();
+  const double expected = test::SunSkyFloorRadiance().g;
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 8});
+  for (bool bidirectional : {false, true})
+    for (bool kk : {false, true}) {
+      if (kk && !bidirectional) continue;
+      VplRenderSettings r = Settings(f, 16, bidirectional, kk);
+      r.weights.c_clamp = kInfinity;
+      Image img = RenderCuts(*scene, f, r, 0.005f);
+      ASSERT_EQ(CountNonFinite(img), 0u);
+      EXPECT_NEAR(test::PixelStats(img, 1).mean / expected, 1, 0.01)
+          << (bidirectional ? (kk ? "bdlc-kk" : "bdlc") : "vpl");
+    }
+  test::Stats pt = test::PixelStats(test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2}), 1);
+  EXPECT_NEAR(pt.mean, expected, 4 * pt.stderr_mean + 3e-3 * expected) << "pt";
+}
+
 // Numerical hard cases (test::HardCases): bdlc and bdlc-kk render them
 // finite and, in energy, near the path tracer — never above it beyond
 // the noise (the weights only remove), and below it by what the method

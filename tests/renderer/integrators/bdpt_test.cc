@@ -126,6 +126,13 @@ TEST(Bdpt, EveryStrategyAgreesAboutAMask) {
   EXPECT_NEAR(st.mean, test::kMaskedSkyRadiance, 4 * st.stderr_mean + 2e-3);
 }
 
+TEST(Bdpt, SunAndSkyLightAFloorAsTheirIrradianceSays) {
+  Image img = RenderBdpt(*test::SunSkyFloor(), 256, 5);
+  test::Stats st = test::PixelStats(img, 1);
+  double expected = test::SunSkyFloorRadiance().g;
+  EXPECT_NEAR(st.mean, expected, 4 * st.stderr_mean + 3e-3 * expected);
+}
+
 // A small room, open toward +z for lights at infinity, around a diffuse
 // and a glossy sphere; the camera inside looks at the back wall.
 std::unique_ptr<Scene> LitRoom(const std::string& light, int res) {

@@ -141,7 +141,7 @@ TEST(SceneLoader, NoLightLeftAfterSkippingIsAnErrorNamingWhatWasSkipped) {
   std::string xml = R"(<scene version="0.6.0">
     <sensor type="perspective"/>
     <shape type="rectangle"/>
-    <emitter type="sunsky"><float name="turbidity" value="3"/></emitter>
+    <emitter type="collimated"><spectrum name="power" value="3"/></emitter>
   </scene>)";
   for (bool lenient : {false, true}) {
     try {
@@ -149,7 +149,7 @@ TEST(SceneLoader, NoLightLeftAfterSkippingIsAnErrorNamingWhatWasSkipped) {
       ADD_FAILURE() << "loaded a scene without light";
     } catch (const InputError& e) {
       std::string m = e.what();
-      EXPECT_NE(m.find("sunsky"), std::string::npos) << m;
+      EXPECT_NE(m.find("collimated"), std::string::npos) << m;
       if (lenient) {
         EXPECT_NE(m.find("no light is left after skipping"), std::string::npos) << m;
       }

@@ -31,6 +31,7 @@ target_compile_definitions(bdlc_test_support PUBLIC BDLC_SHARED_DIR="${PROJECT_S
 bdlc_test(warp_test SOURCES renderer/sampling/warp_test.cc)
 bdlc_test(path_tracer_test SOURCES renderer/integrators/path_tracer_test.cc LABELS slow)
 bdlc_test(scene_loader_test SOURCES renderer/scene/scene_loader_test.cc)
+bdlc_test(shading_normal_test SOURCES renderer/scene/shading_normal_test.cc)
 bdlc_test(loading_semantics_test SOURCES renderer/scene/loading_semantics_test.cc LIBS ZLIB::ZLIB)
 bdlc_test(corpus_replay_test SOURCES fuzz/corpus_replay_test.cc fuzz/scene_parser_fuzzer.cc
           fuzz/bitmap_decoder_fuzzer.cc)

@@ -8,6 +8,7 @@
 #include <variant>
 #include <vector>
 
+#include "renderer/core/frame.h"
 #include "renderer/core/vec.h"
 
 namespace bdlc {
@@ -35,6 +36,15 @@ struct Sphere {
   bool flip_normals = false;  // normals point inward
 };
 
+// What a bump or normal map perturbs: the shading frame before it (s
+// along ∂p/∂u), the surface's derivatives in (u, v), and the footprint.
+struct ShadingPoint {
+  Vec2 uv;
+  float uv_width = 0;
+  Frame frame;
+  Vec3 dpdu, dpdv;
+};
+
 struct Shape {
   std::string name;  // where it came from, for messages
   std::variant<TriangleMesh, Sphere> geometry;
@@ -44,6 +54,10 @@ struct Shape {
   // light path, VPL–VPS connection — passes through otherwise, decided in
   // the acceleration structure (accel.h). Empty: opaque.
   std::function<float(Vec2 uv)> opacity;
+  // A bump or normal map: the perturbed shading normal (world, any length)
+  // at a point; Scene::Intersect applies it, so every ray and every method
+  // shades with one frame there. Empty: none.
+  std::function<Vec3(const ShadingPoint&)> shading_normal;
   int light = -1;  // index into Scene::lights when the shape emits
 
   const TriangleMesh* mesh() const { return std::get_if<TriangleMesh>(&geometry); }

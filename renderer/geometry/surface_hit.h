@@ -32,6 +32,19 @@ struct SurfaceHit {
   uint32_t shape = 0, prim = 0;
   const Bsdf* bsdf = nullptr;
   const Light* light = nullptr;  // non-null on emitters
+  // Under a bump or normal map, the frame without it (Scene::Intersect).
+  Frame unperturbed;
+  bool perturbed = false;
+
+  // Chooses the frame a path arriving from `w` (unit, world, pointing away
+  // from the surface) shades with: the perturbed one, unless `w` lies in
+  // the wedge between its horizon and the geometric one. There the bumped
+  // frame would see the path arrive from behind and scatter nothing, which
+  // blackens grazing views; the frame without the bump is used instead.
+  // Call it once, where the path arrives, before the frame is read.
+  void FaceFrameTo(const Vec3& w) {
+    if (perturbed && Dot(w, ng) * Dot(w, frame.n) <= 0) frame = unperturbed;
+  }
 
   // Origin for a ray leaving toward `dir`: p pushed along ng past its error
   // bound, on dir's side, then rounded away from p.

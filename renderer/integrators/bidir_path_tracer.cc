@@ -187,6 +187,7 @@ class SampleTracer {
       eye.push_back(v);
       if (!MayContinue(depth)) break;
       PathVertex& cur = eye.back();
+      cur.hit.FaceFrameTo(cur.wo);
       const Frame& frame = cur.hit.frame;
       Vec3 wo = frame.ToLocal(cur.wo);
       if (!SameSide(cur.hit, cur.wo, wo)) break;
@@ -256,6 +257,7 @@ class SampleTracer {
       light.push_back(v);
       if (s_.max_depth >= 0 && depth == s_.max_depth - 2) break;
       PathVertex& cur = light.back();
+      cur.hit.FaceFrameTo(cur.wo);
       const Frame& frame = cur.hit.frame;
       Vec3 wo = frame.ToLocal(cur.wo);
       if (!SameSide(cur.hit, cur.wo, wo)) break;

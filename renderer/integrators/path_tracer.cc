@@ -65,6 +65,7 @@ Color PathTracer::Li(Ray ray, Sampler& sampler, RenderCounters* counters) const 
     }
     if (s_.max_depth >= 0 && depth >= s_.max_depth) break;
     const Bsdf* bsdf = hit->bsdf;
+    hit->FaceFrameTo(wo_world);
     const Frame& frame = hit->frame;
     Vec3 wo = frame.ToLocal(wo_world);
     // Shading normals must not let light through the geometric surface:

@@ -80,6 +80,35 @@ float Scene::TextureFootprint(const Vec3& p, const Vec3& ng, float uv_per_length
   return std::isfinite(w) ? w : 0;
 }
 
+namespace {
+
+// The shading frame a bump or normal map gives a hit, by a clamped-frame
+// rule: the perturbed normal is turned back toward the geometric normal
+// until it lies within kMaxBumpTilt of it. The frame stays a function of
+// the point alone (every method and both path directions evaluate one BSDF
+// there) and never flips or degenerates. Directions it and the geometric
+// normal put on different sides carry no light (the integrators' rule for
+// every shading normal), so nothing leaks through the surface; the clamp
+// bounds that wedge, and so what bumps can darken at grazing angles.
+constexpr float kCosMaxBumpTilt = 0.5f, kSinMaxBumpTilt = 0.8660254f;  // 60°
+
+Frame PerturbedFrame(const Shape& shape, const SurfaceHit& h, const Frame& frame, const Vec3& dpdu,
+                     const Vec3& dpdv) {
+  Vec3 nb = shape.shading_normal(ShadingPoint{h.uv, h.uv_width, frame, dpdu, dpdv});
+  float l2 = LengthSquared(nb);
+  if (!(l2 > 0) || !std::isfinite(l2)) return frame;
+  nb = nb / std::sqrt(l2);
+  float c = Dot(nb, h.ng);
+  if (c < kCosMaxBumpTilt) {
+    Vec3 t = nb - h.ng * c;
+    float tl = Length(t);
+    nb = tl > 0 ? Normalize(h.ng * kCosMaxBumpTilt + t * (kSinMaxBumpTilt / tl)) : h.ng;
+  }
+  return Frame::FromNormalTangent(nb, frame.s);
+}
+
+}  // namespace
+
 std::optional<SurfaceHit> Scene::Intersect(const Ray& ray) const {
   std::optional<RawHit> raw = accel_->Intersect(ray);
   if (!raw) return std::nullopt;
@@ -104,6 +133,16 @@ std::optional<SurfaceHit> Scene::Intersect(const Ray& ray) const {
     h.uv = Vec2(phi * kInv2Pi + (phi < 0 ? 1.f : 0.f), SafeAcos(n.z) * kInvPi);
     // The uv square covers the sphere's area 4πr² (on average).
     if (texture_footprints_) h.uv_width = TextureFootprint(h.p, h.ng, 1 / (2 * std::sqrt(kPi) * s->radius));
+    if (shape.shading_normal) {
+      // p = c + r (sin θ cos φ, sin θ sin φ, cos θ), u = φ / 2π, v = θ / π.
+      Vec3 o = (h.p - s->center) / s->radius;
+      float sin_theta = std::sqrt(std::max(o.x * o.x + o.y * o.y, 1e-12f));
+      Vec3 dpdu = Vec3(-o.y, o.x, 0) * (2 * kPi * s->radius);
+      Vec3 dpdv = Vec3(o.z * o.x / sin_theta, o.z * o.y / sin_theta, -sin_theta) * (kPi * s->radius);
+      h.unperturbed = Frame::FromNormalTangent(h.frame.n, dpdu);
+      h.frame = PerturbedFrame(shape, h, h.unperturbed, dpdu, dpdv);
+      h.perturbed = true;
+    }
     return h;
   }
   const TriangleMesh& m = *shape.mesh();
@@ -133,16 +172,24 @@ std::optional<SurfaceHit> Scene::Intersect(const Ray& ray) const {
     h.uv = Vec2(b1, b2);
   }
   // Tangent from the uv parameterisation when there is one (anisotropy).
-  Vec3 dpdu = p1 - p0;
+  Vec3 dpdu = p1 - p0, dpdv = p2 - p0;
   float uv_area2 = 1;  // twice the triangle's area in uv (barycentrics: 1)
   if (!m.uvs.empty()) {
     Vec2 duv1 = m.uvs[i1] - m.uvs[i0], duv2 = m.uvs[i2] - m.uvs[i0];
     float det = duv1.x * duv2.y - duv1.y * duv2.x;
-    if (std::abs(det) > 1e-20f) dpdu = ((p1 - p0) * duv2.y - (p2 - p0) * duv1.y) / det;
+    if (std::abs(det) > 1e-20f) {
+      dpdu = ((p1 - p0) * duv2.y - (p2 - p0) * duv1.y) / det;
+      dpdv = ((p2 - p0) * duv1.x - (p1 - p0) * duv2.x) / det;
+    }
     uv_area2 = std::abs(det);
   }
   if (texture_footprints_ && len > 0) h.uv_width = TextureFootprint(h.p, h.ng, std::sqrt(uv_area2 / len));
   h.frame = Frame::FromNormalTangent(ns, dpdu);
+  if (shape.shading_normal) {
+    h.unperturbed = h.frame;
+    h.frame = PerturbedFrame(shape, h, h.unperturbed, dpdu, dpdv);
+    h.perturbed = true;
+  }
   return h;
 }
 

@@ -2,6 +2,8 @@
 // affine uv transform, looked up through its mip chain.
 #pragma once
 
+#include <algorithm>
+
 #include <memory>
 #include <string>
 
@@ -43,6 +45,11 @@ class BitmapTexture final : public Texture {
     return texels_->Lookup(filter_, to_uv_.Apply(tc.uv), tc.width * stretch_);
   }
   Color Average() const override { return texels_->Average(); }
+  // One texel of the finest level, in the surface's uv.
+  float DetailWidth() const override {
+    const Image& top = texels_->level(0);
+    return 1 / (float(std::max(top.width, top.height)) * std::max(stretch_, 1e-6f));
+  }
   const MipMap& texels() const { return *texels_; }
 
  private:

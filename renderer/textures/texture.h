@@ -21,6 +21,9 @@ class Texture {
   virtual Color Eval(const TexCoord& tc) const = 0;
   // Mean over the texture's domain; used for sampling weights and albedo.
   virtual Color Average() const = 0;
+  // The uv width of its finest detail (a texel of a bitmap), 0 when it has
+  // none: the step bump mapping differentiates it over.
+  virtual float DetailWidth() const { return 0; }
 };
 
 using TextureRef = std::shared_ptr<const Texture>;
@@ -57,6 +60,7 @@ class ScaleTexture final : public Texture {
   ScaleTexture(TextureRef inner, Color scale) : inner_(std::move(inner)), scale_(scale) {}
   Color Eval(const TexCoord& tc) const override { return inner_->Eval(tc) * scale_; }
   Color Average() const override { return inner_->Average() * scale_; }
+  float DetailWidth() const override { return inner_->DetailWidth(); }
 
  private:
   TextureRef inner_;

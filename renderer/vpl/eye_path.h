@@ -144,6 +144,7 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
       }
     }
     if (s.max_depth >= 0 && depth >= s.max_depth) break;
+    hit->FaceFrameTo(wo_world);
     Vec3 wo = hit->frame.ToLocal(wo_world);
     if (Dot(wo_world, hit->ng) * wo.z <= 0) break;
     const Bsdf* bsdf = hit->bsdf;

@@ -53,8 +53,9 @@ void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
   for (int vertex = 1; vertex <= max_vertex; ++vertex) {
     std::optional<SurfaceHit> hit = scene.Intersect(ray);
     if (!hit) break;
-    const Frame& frame = hit->frame;
     Vec3 wi_world = -Normalize(ray.d);  // toward where the light came from
+    hit->FaceFrameTo(wi_world);
+    const Frame& frame = hit->frame;
     Vec3 wi = frame.ToLocal(wi_world);
     if (Dot(wi_world, hit->ng) * wi.z <= 0) break;  // shading normal disagrees: no light
     const Bsdf* bsdf = hit->bsdf;

@@ -10,9 +10,11 @@
 
 #include <fmt/format.h>
 
+#include "renderer/image/image_io.h"
 #include "renderer/lights/hosek_wilkie_sky.h"
 #include "renderer/render/render_image.h"
 #include "renderer/scene/sun_model.h"
+#include "tests/support/temp_dir.h"
 
 namespace bdlc::test {
 
@@ -47,6 +49,25 @@ std::unique_ptr<Scene> MaskedSky() {
       <bsdf type="mask"><float name="opacity" value="0.4"/>
         <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></bsdf></bsdf></shape>)",
                           8, 8, R"(<lookat origin="0,0.5,0" target="0.2,0,0.1" up="0,0,1"/>)", 40));
+}
+
+std::unique_ptr<Scene> BumpedFurnace() {
+  static const std::string file = [] {
+    Image height(256, 128);
+    for (int y = 0; y < height.height; ++y)
+      for (int x = 0; x < height.width; ++x) {
+        double u = (x + 0.5) / height.width, v = (y + 0.5) / height.height;
+        height.at(x, y) = Color(float(0.5 + 0.5 * std::sin(2 * 3.14159265 * 8 * u) * std::sin(2 * 3.14159265 * 4 * v)));
+      }
+    std::string path = (TempDir("bumped_furnace") / "height.exr").string();
+    WriteExr(path, height);
+    return path;
+  }();
+  return LoadXml(SceneXml(R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>
+    <shape type="sphere"><bsdf type="bumpmap"><float name="scale" value="0.2"/>
+      <texture type="bitmap"><string name="filename" value=")" + file + R"("/><boolean name="raw" value="true"/></texture>
+      <bsdf type="diffuse"><rgb name="reflectance" value="1"/></bsdf></bsdf></shape>)",
+                          32, 32, R"(<lookat origin="0,0,3.2" target="0,0,0" up="0,1,0"/>)", 45));
 }
 
 namespace {

@@ -49,6 +49,13 @@ std::vector<std::unique_ptr<Scene>> FurnaceScenes();
 std::unique_ptr<Scene> MaskedSky();
 inline constexpr double kMaskedSkyRadiance = 0.48;
 
+// A white diffuse sphere under a bump map (a height field of 8 × 4 bumps in
+// (u, v), tilting the shading normal up to ~40°) in a constant sky of 1,
+// seen whole (32²). Energy conservation holds every pixel at or below 1;
+// a shading frame that went black at grazing angles would show as dark
+// pixels toward the silhouette.
+std::unique_ptr<Scene> BumpedFurnace();
+
 // A diffuse floor of albedo 0.5 under Mitsuba's sunsky (turbidity 3, the
 // sun 40° up, its disc widened 4×), seen from above (8²). Every pixel is
 // 0.5 / π · E, E the sun and sky's irradiance on a horizontal plane,

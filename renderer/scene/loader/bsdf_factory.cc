@@ -252,15 +252,73 @@ std::shared_ptr<const Bsdf> BuildContext::GetBsdf(const std::shared_ptr<SceneObj
   return b;
 }
 
+namespace {
+
+bool IsSurfaceWrapper(const std::string& type) {
+  return type == "mask" || type == "bumpmap" || type == "normalmap";
+}
+
+// Mitsuba 0.6's and 3's bumpmap: a height field h = scale · texture (its
+// channels' mean) displaces the surface along the shading normal; the
+// normal of the displaced surface, ∂p/∂u + n ∂h/∂u × ∂p/∂v + n ∂h/∂v, by
+// central differences one texel (or the footprint, if wider) apart.
+Vec3 BumpNormal(const Texture& height, float scale, const ShadingPoint& sp) {
+  float step = std::max({sp.uv_width, height.DetailWidth(), 1e-4f});
+  auto at = [&](float du, float dv) {
+    return height.Eval({sp.uv + Vec2(du, dv), sp.uv_width}).Average() * scale;
+  };
+  float dhdu = (at(step, 0) - at(-step, 0)) / (2 * step);
+  float dhdv = (at(0, step) - at(0, -step)) / (2 * step);
+  const Vec3& n = sp.frame.n;
+  Vec3 nb = Cross(sp.dpdu + n * dhdu, sp.dpdv + n * dhdv);
+  return Dot(nb, n) < 0 ? -nb : nb;
+}
+
+// Mitsuba 3's normalmap: the texture's RGB in [0, 1] is a unit normal,
+// 2 rgb − 1, in the shading frame (s along ∂p/∂u).
+Vec3 MappedNormal(const Texture& normals, const ShadingPoint& sp) {
+  Color c = normals.Eval({sp.uv, sp.uv_width});
+  return sp.frame.ToWorld(Vec3(2 * c.r - 1, 2 * c.g - 1, 2 * c.b - 1));
+}
+
+}  // namespace
+
 BuildContext::Surface BuildContext::GetSurface(const std::shared_ptr<SceneObject>& obj) {
-  if (obj->type != "mask") return {GetBsdf(obj), nullptr};
-  // Mitsuba's mask: opacity (a colour or texture, default 0.5) around one BSDF.
-  std::vector<std::shared_ptr<SceneObject>> nested = obj->TakeChildren("bsdf");
-  if (auto named = obj->GetObject("bsdf")) nested.push_back(named);
-  if (nested.size() != 1) obj->Fail("a mask needs one nested BSDF");
-  if (nested[0]->type == "mask") nested[0]->Fail("a mask inside a mask: give one opacity");
-  Surface s{GetBsdf(nested[0]), GetTexture(*obj, "opacity", Color(0.5f))};
-  CheckUnused(*obj);
+  Surface s;
+  std::shared_ptr<SceneObject> o = obj;
+  // Wrappers, outermost first, each at most once: mask (opacity, a colour
+  // or texture, default 0.5), bumpmap or normalmap, around one BSDF.
+  while (IsSurfaceWrapper(o->type)) {
+    std::vector<std::shared_ptr<SceneObject>> nested = o->TakeChildren("bsdf");
+    if (auto named = o->GetObject("bsdf")) nested.push_back(named);
+    if (nested.size() != 1) o->Fail("a " + o->type + " needs one nested BSDF");
+    if (o->type == "mask") {
+      if (s.opacity) o->Fail("a mask inside a mask: give one opacity");
+      s.opacity = GetTexture(*o, "opacity", Color(0.5f));
+    } else {
+      if (s.shading_normal) o->Fail("a " + o->type + " inside a bump or normal map: give one");
+      // The texture: a nested <texture>, or a named one (Mitsuba 3's
+      // `normalmap`, or any name).
+      std::vector<std::shared_ptr<SceneObject>> textures = o->TakeChildren("texture");
+      for (const Property& p : o->props)
+        if (p.kind == Property::Kind::kObject && p.object->tag == "texture") {
+          p.used = true;
+          textures.push_back(p.object);
+        }
+      if (textures.size() != 1) o->Fail("a " + o->type + " needs one texture");
+      TextureRef t = GetTextureObject(textures[0]);
+      if (o->type == "bumpmap") {
+        float scale = o->GetFloat("scale", 1.f);
+        if (!std::isfinite(scale)) o->Fail(*o->Find("scale"), "scale must be finite");
+        s.shading_normal = [t, scale](const ShadingPoint& sp) { return BumpNormal(*t, scale, sp); };
+      } else {
+        s.shading_normal = [t](const ShadingPoint& sp) { return MappedNormal(*t, sp); };
+      }
+    }
+    CheckUnused(*o);
+    o = nested[0];
+  }
+  s.bsdf = GetBsdf(o);
   return s;
 }
 
@@ -268,6 +326,9 @@ std::shared_ptr<const Bsdf> BuildContext::BuildBsdf(const SceneObject& o) {
   if (o.tag != "bsdf") o.Fail("expected a <bsdf>");
   if (o.type == "mask")
     o.Fail("a mask must be a shape's own BSDF (its opacity belongs to the surface), not inside another BSDF");
+  if (o.type == "bumpmap" || o.type == "normalmap")
+    o.Fail("a " + o.type + " must be a shape's own BSDF (it perturbs the surface's shading frame), not inside "
+           "another BSDF");
   const auto& registry = Registry();
   auto it = registry.find(o.type);
   if (it == registry.end()) {

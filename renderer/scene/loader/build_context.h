@@ -1,11 +1,14 @@
 // State shared by the factories that turn SceneObjects into scene parts.
 #pragma once
 
+#include <functional>
+
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "renderer/geometry/shape.h"
 #include "renderer/materials/bsdf.h"
 #include "renderer/scene/loader/file_locator.h"
 #include "renderer/scene/loader/scene_object.h"
@@ -49,12 +52,14 @@ class BuildContext {
   TextureRef GetTexture(const SceneObject& obj, const std::string& name, Color def);
   // A BSDF object, built once per object (shared references share it).
   std::shared_ptr<const Bsdf> GetBsdf(const std::shared_ptr<SceneObject>& obj);
-  // What a shape's <bsdf> gives it: the BSDF and, from a `mask` around it,
-  // an opacity (see Shape::opacity). Masks are properties of surfaces, not
-  // BSDFs: one inside another BSDF is an error.
+  // What a shape's <bsdf> gives it: the BSDF and, from wrappers around it,
+  // an opacity (`mask`, see Shape::opacity) and a perturbed shading normal
+  // (`bumpmap`, `normalmap`, see Shape::shading_normal). They are
+  // properties of surfaces, not BSDFs: one inside another BSDF is an error.
   struct Surface {
     std::shared_ptr<const Bsdf> bsdf;
     TextureRef opacity;
+    std::function<Vec3(const ShadingPoint&)> shading_normal;
   };
   Surface GetSurface(const std::shared_ptr<SceneObject>& obj);
 

@@ -262,6 +262,7 @@ std::optional<Shape> BuildShape(const SceneObject& o, BuildContext& ctx) {
       shape.opacity = [opacity = surface.opacity](Vec2 uv) { return opacity->Eval({uv, 0}).Average(); };
     if (shape.opacity && shape.sphere())
       o.Fail("a mask on a sphere is not supported (use a mesh: obj, ply or serialized)");
+    shape.shading_normal = std::move(surface.shading_normal);
   }
   return shape;
 }

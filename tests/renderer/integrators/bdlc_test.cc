@@ -262,6 +262,35 @@ TEST(Bdlc, EveryRayTypeAgreesAboutAMask) {
   EXPECT_NEAR(pt.mean, test::kMaskedSkyRadiance, 4 * pt.stderr_mean + 2e-3) << "pt";
 }
 
+TEST(Bdlc, ABumpMappedFurnaceNeitherGainsEnergyNorGoesBlack) {
+  // test::BumpedFurnace: every pixel at most 1 within the methods' furnace
+  // tolerance (no shading frame leaks or adds light) and none dark (the
+  // frame faces grazing arrivals, SurfaceHit::FaceFrameTo). Measured: mean
+  // 0.947, min 0.73 (light arriving in the wedge between the bumped and the
+  // geometric horizons is not scattered), max 1.018 with 2·10⁴ VPLs and
+  // 1.016 with 2·10⁵ (the adjoint shading-normal factor on light paths);
+  // pt at 4096 spp: max 1.004. Without FaceFrameTo: min 0 (black).
+  auto scene = test::BumpedFurnace();
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 9});
+  for (bool bidirectional : {false, true})
+    for (bool kk : {false, true}) {
+      if (kk && !bidirectional) continue;
+      VplRenderSettings r = Settings(f, 16, bidirectional, kk);
+      r.weights.c_clamp = kInfinity;
+      Image img = RenderCuts(*scene, f, r, 0.005f);
+      ASSERT_EQ(CountNonFinite(img), 0u);
+      test::Stats st = test::PixelStats(img, 1);
+      std::string method = bidirectional ? (kk ? "bdlc-kk" : "bdlc") : "vpl";
+      EXPECT_LE(st.max, 1.03) << method;
+      EXPECT_GT(st.min, 0.6) << method;
+      EXPECT_GT(st.mean, 0.9) << method;
+    }
+  test::Stats pt = test::PixelStats(test::RenderPt(*scene, {.spp = 256, .max_depth = -1, .rr_depth = 5, .seed = 2}), 1);
+  EXPECT_LE(pt.max, 1.1) << "pt";
+  EXPECT_GT(pt.min, 0.6) << "pt";
+  EXPECT_GT(pt.mean, 0.9) << "pt";
+}
+
 TEST(Bdlc, SunAndSkyLightAFloorAsTheirIrradianceSays) {
   // test::SunSkyFloor: the sky map and the sun disc, as VPLs at infinity
   // and as what eye paths escape to, must deliver the irradiance the sky

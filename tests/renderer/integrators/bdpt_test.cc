@@ -126,6 +126,16 @@ TEST(Bdpt, EveryStrategyAgreesAboutAMask) {
   EXPECT_NEAR(st.mean, test::kMaskedSkyRadiance, 4 * st.stderr_mean + 2e-3);
 }
 
+TEST(Bdpt, ABumpMappedFurnaceNeitherGainsEnergyNorGoesBlack) {
+  // As Bdlc.ABumpMappedFurnaceNeitherGainsEnergyNorGoesBlack.
+  Image img = RenderBdpt(*test::BumpedFurnace(), 256, 5);
+  ASSERT_EQ(CountNonFinite(img), 0u);
+  test::Stats st = test::PixelStats(img, 1);
+  EXPECT_LE(st.max, 1.1);
+  EXPECT_GT(st.min, 0.6);
+  EXPECT_GT(st.mean, 0.9);
+}
+
 TEST(Bdpt, SunAndSkyLightAFloorAsTheirIrradianceSays) {
   Image img = RenderBdpt(*test::SunSkyFloor(), 256, 5);
   test::Stats st = test::PixelStats(img, 1);

@@ -108,13 +108,13 @@ TEST(SceneLoader, LenientSkipsWhatIsUnsupportedWarningOncePerKind) {
   std::string xml = R"(<scene version="3.0.0">
     <sensor type="perspective"><float name="exposure_bias" value="1"/></sensor>
     <shape type="sphere">
-      <bsdf type="bumpmap"><bsdf type="diffuse"/></bsdf>
+      <bsdf type="coating"><bsdf type="diffuse"/></bsdf>
     </shape>
     <shape type="sphere">
-      <bsdf type="bumpmap"><bsdf type="diffuse"/></bsdf>
+      <bsdf type="coating"><bsdf type="diffuse"/></bsdf>
     </shape>
     <shape type="sphere">
-      <bsdf type="bumpmap"><bsdf type="diffuse"/></bsdf>
+      <bsdf type="coating"><bsdf type="diffuse"/></bsdf>
     </shape>
     <shape type="instance"/>
     <emitter type="constant"/>
@@ -127,9 +127,9 @@ TEST(SceneLoader, LenientSkipsWhatIsUnsupportedWarningOncePerKind) {
   spdlog::set_default_logger(previous);
   EXPECT_EQ(scene->shapes().size(), 3u);
   std::string out = log.str();
-  // One line per kind: three bump maps, one instance, one sensor parameter.
+  // One line per kind: three coatings, one instance, one sensor parameter.
   EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 3) << out;
-  EXPECT_NE(out.find("l.xml:4: <bsdf>: BSDF type 'bumpmap' is not supported yet; using its nested BSDF (3 times, the first here"),
+  EXPECT_NE(out.find("l.xml:4: <bsdf>: BSDF type 'coating' is not supported yet; using its nested BSDF (3 times, the first here"),
             std::string::npos)
       << out;
   EXPECT_NE(out.find("shape type 'instance' is not supported yet (1 time"), std::string::npos) << out;

@@ -131,9 +131,12 @@ int RunRender(const RenderCommandOptions& o) {
     settings_json["spp"] = pt.spp;
     settings_json["rr_depth"] = pt.rr_depth;
   } else {
-    spdlog::info("vpl: {} VPLs from {} light paths in {:.2f} s, tree {:.2f} s, L_a {:.4g} ({}), "
+    spdlog::info("vpl: {} VPLs from {} light paths in {:.2f} s{}, tree {:.2f} s, L_a {:.4g} ({}), "
                  "C_clamp {:.4g} ({})",
                  frame->vpls.vpls.size(), frame->vpls.paths, frame->vpls.seconds,
+                 frame->vpls.importance
+                     ? fmt::format(" (importance: kept {:.1f} % of candidates)", 100 * frame->vpls.acceptance)
+                     : std::string(),
                  frame->tree_seconds, frame->adaptation, frame->adaptation_source, frame->c_clamp,
                  frame->clamp_source);
     if (frame->clamp_source == "unlit")
@@ -315,6 +318,9 @@ int RunRender(const RenderCommandOptions& o) {
                                          {"i_avg", frame->vpls.i_avg}}
                         : nlohmann::json(nullptr)},
         {"light_paths", frame ? frame->vpls.paths : 0},
+        {"vpl_importance", frame ? nlohmann::json({{"used", frame->vpls.importance},
+                                                   {"kept_fraction", frame->vpls.acceptance}})
+                                 : nlohmann::json(nullptr)},
         {"light_vertices", frame ? frame->vpls.vertices : 0},
         {"eye_paths_per_pixel", frame ? settings.eye_paths : pt.spp},
         {"vps_per_pixel", double(cut.sensor_points) / pixels},

@@ -60,6 +60,7 @@ add_library(bdlc_renderer
   lightcuts/multidim_solver.cc
   lightcuts/light_tree.cc
   vpl/vpl_pass.cc
+  vpl/vpl_acceptance.cc
   vpl/vpl_terms.cc
   vpl/bidir_weights.cc
   frame/vpl_frame.cc

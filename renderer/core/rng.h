@@ -24,7 +24,12 @@ constexpr uint64_t Mix64(uint64_t x) {
 constexpr uint64_t HashCombine(uint64_t seed, uint64_t v) { return Mix64(seed ^ Mix64(v)); }
 
 // Random-number domains, so independent uses of one (seed, index) differ.
-enum SamplerDomain : uint64_t { kCameraDomain = 1, kLightPathDomain = 2, kPrepassDomain = 3 };
+enum SamplerDomain : uint64_t {
+  kCameraDomain = 1,
+  kLightPathDomain = 2,
+  kPrepassDomain = 3,
+  kVplAcceptanceDomain = 4,  // sensor points, and each VPL's acceptance
+};
 
 class Sampler {
  public:

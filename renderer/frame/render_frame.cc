@@ -37,7 +37,10 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
     if (make_vpls) {
       f.vpl = PrepareVplFrame(*scene, {.vpls = settings.vpls, .seed = f.seed,
                                        .max_depth = f.max_depth, .c_d = settings.c_d,
-                                       .clamp = settings.clamp, .adaptation = settings.adaptation});
+                                       .clamp = settings.clamp, .adaptation = settings.adaptation,
+                                       .importance = settings.vpl_importance == "on"    ? VplImportance::kOn
+                                                     : settings.vpl_importance == "off" ? VplImportance::kOff
+                                                                                        : VplImportance::kAuto});
     } else {
       f.vpl = std::move(shared);
     }

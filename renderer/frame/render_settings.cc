@@ -95,6 +95,11 @@ const std::map<std::string, Setter>& Setters() {
            ThrowInputError(w, "setting 'cut': '{}' is not one of vps, pixel", v);
          s.cut = v;
        }},
+      {"vpl_importance", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         if (v != "auto" && v != "on" && v != "off")
+           ThrowInputError(w, "setting 'vpl_importance': '{}' is not one of auto, on, off", v);
+         s.vpl_importance = v;
+       }},
       {"c_d", [](RenderSettings& s, const std::string& v, const std::string& w) {
          s.c_d = v == "off" ? INFINITY : ParseFloat("c_d", v, w, 1e-6f, 1e30f);
        }},
@@ -118,7 +123,7 @@ std::vector<std::pair<std::string, std::string>> RenderSettings::Pairs() const {
       {"eye_paths", std::to_string(eye_paths)}, {"error", f(error)},
       {"max_cut", std::to_string(max_cut)},     {"c_d", f(c_d)},
       {"c_mu", f(c_mu)},                        {"c_m", f(c_m)},
-      {"cut", cut}};
+      {"cut", cut},                             {"vpl_importance", vpl_importance}};
   if (spp) p.emplace_back("spp", std::to_string(*spp));
   if (max_depth) p.emplace_back("max_depth", std::to_string(*max_depth));
   if (rr_depth) p.emplace_back("rr_depth", std::to_string(*rr_depth));

@@ -35,6 +35,12 @@
 //   c_m         float    100                bdlc: C_M, the M of gloss sharp enough to
 //                                           go on tracing the eye path through: Γ = ∞
 //                                           while Θ < sqrt(1 / (π C_M))
+//   vpl_importance string auto             vpl, bdlc: keep each candidate VPL with probability
+//                                           by its estimated contribution to points the camera
+//                                           sees, weighting kept ones by the inverse (Georgiev &
+//                                           Slusallek 2010; renderer/vpl/vpl_acceptance.h). auto:
+//                                           on where half of a pilot batch's candidates light
+//                                           none of the points tested (light ends out of view)
 //   cut         string   pixel              vpl: pixel = one multidimensional cut per pixel
 //                                           over (gather tree × light tree); vps = one
 //                                           lightcut per VPS (more accurate, ~10× the pairs)
@@ -70,6 +76,7 @@ struct RenderSettings {
   float c_mu = 1;
   float c_m = 100;
   std::string cut = "pixel";
+  std::string vpl_importance = "auto";
 
   // Every method, and whether one renders from VPLs (needs the VPL pass).
   static const std::vector<std::string>& Methods();

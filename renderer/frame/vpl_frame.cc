@@ -53,7 +53,8 @@ LightTree BuildLightTree(const Scene& scene, const VplSet& vpls, float c_d, uint
 
 VplFrame PrepareVplFrame(const Scene& scene, const VplFrameSettings& s) {
   VplFrame f;
-  f.vpls = TraceVpls(scene, {.target_vpls = s.vpls, .seed = s.seed, .max_depth = s.max_depth});
+  f.vpls = TraceVpls(scene, {.target_vpls = s.vpls, .seed = s.seed, .max_depth = s.max_depth,
+                             .importance = s.importance});
   auto t0 = std::chrono::steady_clock::now();
   f.tree = BuildLightTree(scene, f.vpls, s.c_d);
   f.tree.ReorderVpls(&f.vpls.vpls);

@@ -9,6 +9,7 @@
 #include "renderer/lightcuts/light_tree.h"
 #include "renderer/scene/scene.h"
 #include "renderer/vpl/vpl.h"
+#include "renderer/vpl/vpl_pass.h"
 
 namespace bdlc {
 
@@ -19,6 +20,7 @@ struct VplFrameSettings {
   float c_d = 1;                    // diffuse-VPL constant (infinity: off)
   std::optional<float> clamp;       // C_clamp; unset: L_a / (800 I_avg)
   std::optional<float> adaptation;  // L_a; unset: estimated by a pre-pass
+  VplImportance importance = VplImportance::kOff;  // importance-based acceptance
 };
 
 struct VplFrame {

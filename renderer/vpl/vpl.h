@@ -49,6 +49,10 @@ struct VplSet {
   uint64_t vertices = 0;
   double i_avg = 0;       // mean luminance of the intensities (for C_clamp)
   double seconds = 0;     // time of the pass
+  // Importance-based acceptance (vpl_acceptance.h): whether it ran, and the
+  // fraction of candidate VPLs it kept.
+  bool importance = false;
+  double acceptance = 1;
   size_t bytes() const { return vpls.size() * sizeof(Vpl); }
 };
 

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <optional>
 
 #include <tbb/parallel_for.h>
 
 #include "renderer/core/rng.h"
+#include "renderer/vpl/vpl_acceptance.h"
 #include "renderer/core/render_counters.h"
 #include "renderer/materials/bsdf.h"
 
@@ -144,24 +146,77 @@ VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
   VplSet set;
   if (scene.lights().empty()) return set;
   std::vector<std::vector<Vpl>> per_path(s.batch);
+  std::vector<std::vector<double>> phi(s.batch);
+  std::optional<VplAcceptance> acceptance;
+  if (s.importance != VplImportance::kOff) {
+    acceptance.emplace(scene, s.seed);
+    if (acceptance->empty()) acceptance.reset();
+  }
+  bool pilot = acceptance.has_value();
+  auto is_delta_emitter = [&](const Vpl& v) {
+    return v.kind != VplKind::kSurface && scene.lights()[v.index]->IsDelta();
+  };
   // The target counts the VPLs kept: those on point, spot and directional
   // lights merge into one per light (MergeDeltaEmitterVpls). Scenes whose
   // paths keep nothing new (a delta light over nothing, or direct light
   // only from delta lights) stop after 16 such batches in a row.
   std::vector<uint8_t> delta_seen(scene.lights().size(), 0);
-  uint64_t kept = 0;
+  uint64_t kept = 0, candidates = 0, accepted = 0;
   int barren = 0;
   while (kept < s.target_vpls && barren < 16) {
     uint64_t kept_before = kept;
     uint64_t first = set.paths;
     tbb::parallel_for(0, s.batch, [&](int i) {
       per_path[i].clear();
+      phi[i].clear();
       TracePath(scene, s, first + uint64_t(i), &per_path[i]);
+      if (!acceptance) return;
+      // Each VPL's Φ and its acceptance draw from (seed, path, vertex).
+      for (size_t k = 0; k < per_path[i].size(); ++k) {
+        Sampler sampler(s.seed, kVplAcceptanceDomain, first + uint64_t(i), k);
+        const Vpl& v = per_path[i][k];
+        phi[i].push_back(is_delta_emitter(v) ? -1 : acceptance->Contribution(v, sampler));
+      }
     });
-    for (const auto& path : per_path) {
+    if (pilot) {
+      // The first batch sets Φ̄ and, for auto, whether acceptance helps:
+      // where at least half of the candidates light none of the sensor
+      // points they were tested against (light that ends out of view).
+      // Elsewhere it would only trade VPLs between lit places.
+      pilot = false;
+      double sum = 0, n = 0;
+      for (const auto& path : phi)
+        for (double f : path)
+          if (f >= 0) sum += f, ++n;
+      acceptance->SetMean(n > 0 ? sum / n : 0);
+      double unseen = 0;
+      for (const auto& path : phi)
+        for (double f : path)
+          if (f == 0) ++unseen;
+      if (!(acceptance->mean() > 0) || (s.importance == VplImportance::kAuto && unseen < 0.5 * n))
+        acceptance.reset();
+    }
+    for (int i = 0; i < s.batch; ++i) {
+      std::vector<Vpl>& path = per_path[i];
+      if (acceptance) {
+        size_t out = 0;
+        for (size_t k = 0; k < path.size(); ++k) {
+          Vpl v = path[k];
+          if (phi[i][k] >= 0) {
+            ++candidates;
+            // Its own stream, apart from the one Contribution drew from.
+            Sampler draw(s.seed, kVplAcceptanceDomain, first + uint64_t(i), k | (uint64_t(1) << 63));
+            float p = acceptance->Probability(phi[i][k]);
+            if (draw.Next1D() >= p) continue;
+            ++accepted;
+            v.I *= 1 / p;
+          }
+          path[out++] = v;
+        }
+        path.resize(out);
+      }
       for (const Vpl& v : path) {
-        bool delta_emitter = v.kind != VplKind::kSurface && scene.lights()[v.index]->IsDelta();
-        if (!delta_emitter) ++kept;
+        if (!is_delta_emitter(v)) ++kept;
         else if (!delta_seen[v.index]) kept += (delta_seen[v.index] = 1);
       }
       set.vpls.insert(set.vpls.end(), path.begin(), path.end());
@@ -169,6 +224,8 @@ VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
     set.paths += uint64_t(s.batch);
     barren = kept > kept_before ? 0 : barren + 1;
   }
+  set.importance = acceptance.has_value();
+  set.acceptance = candidates > 0 ? double(accepted) / double(candidates) : 1;
   double sum = 0;
   float inv = 1.f / float(set.paths);
   for (Vpl& v : set.vpls) {

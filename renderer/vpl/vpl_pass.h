@@ -13,6 +13,11 @@
 
 namespace bdlc {
 
+// Importance-based acceptance (vpl_acceptance.h): off, on, or auto — on
+// where at least half of a pilot batch's candidates light none of the
+// sensor points they are tested against (most light ends out of view).
+enum class VplImportance { kOff, kOn, kAuto };
+
 struct VplPassSettings {
   uint64_t target_vpls = 100000;  // stop after the batch whose kept VPLs reach this count
   uint64_t seed = 0;
@@ -20,6 +25,7 @@ struct VplPassSettings {
   // vertex j lights camera paths of j + 2 segments, so j ≤ max_depth − 2.
   int max_depth = -1;
   int batch = 4096;  // paths per batch (part of the result: fixed, not tuned per machine)
+  VplImportance importance = VplImportance::kOff;
 };
 
 VplSet TraceVpls(const Scene& scene, const VplPassSettings& settings);

@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <vector>
+
+#include <tbb/global_control.h>
 
 #include "renderer/core/rng.h"
 #include "renderer/frame/vpl_frame.h"
@@ -310,6 +313,69 @@ TEST(Bdlc, SunAndSkyLightAFloorAsTheirIrradianceSays) {
     }
   test::Stats pt = test::PixelStats(test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2}), 1);
   EXPECT_NEAR(pt.mean, expected, 4 * pt.stderr_mean + 3e-3 * expected) << "pt";
+}
+
+// A floor and a back wall under a light, and far off a closed box with a
+// light four times stronger inside: most light paths, and so most VPLs,
+// end in the box, where no camera ray goes.
+std::unique_ptr<Scene> FloorAndHiddenRoom() {
+  return test::LoadXml(test::SceneXml(R"(
+    <shape type="rectangle"><transform name="to_world"><scale value="2"/><rotate x="1" angle="-90"/></transform>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.6"/></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="2"/><translate y="2" z="-2"/></transform>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.6"/></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="0.3"/><rotate x="1" angle="90"/><translate y="1.5"/></transform>
+      <emitter type="area"><rgb name="radiance" value="4"/></emitter></shape>
+    <shape type="cube"><transform name="to_world"><translate x="50"/></transform>
+      <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="0.6"/></bsdf></bsdf></shape>
+    <shape type="sphere"><point name="center" x="50" y="0" z="0"/><float name="radius" value="0.2"/>
+      <emitter type="area"><rgb name="radiance" value="20"/></emitter></shape>)",
+                                      16, 16, R"(<lookat origin="0,1.2,3" target="0,0.6,-1" up="0,1,0"/>)", 60));
+}
+
+TEST(VplImportance, KeepsTheVplsTheCameraSeesWithoutChangingTheImage) {
+  auto scene = FloorAndHiddenRoom();
+  auto in_view = [](const VplSet& set) {
+    double n = 0;
+    for (const Vpl& v : set.vpls) n += v.kind == VplKind::kSurface && v.p.x < 25;
+    return n / double(set.vpls.size());
+  };
+  // The reference without acceptance has 4× the VPLs: its few in view
+  // make the image, and their noise is shared by every pixel.
+  VplFrame off = PrepareVplFrame(*scene, {.vpls = 200000, .seed = 3, .importance = VplImportance::kOff});
+  VplFrame automatic = PrepareVplFrame(*scene, {.vpls = 50000, .seed = 3, .importance = VplImportance::kAuto});
+  EXPECT_FALSE(off.vpls.importance);
+  ASSERT_TRUE(automatic.vpls.importance) << "most candidates light nothing in view: auto turns it on";
+  // Hidden candidates are still kept with p_min = 0.05 (unbiased), so the
+  // share in view grows about fivefold here, not to one.
+  EXPECT_GT(in_view(automatic.vpls), 4 * in_view(off.vpls)) << in_view(off.vpls);
+  EXPECT_GT(double(automatic.vpls.paths) / 50000, 2 * double(off.vpls.paths) / 200000)
+      << "more paths per VPL";
+  // Unbiased: the same image in the mean (the hidden VPLs light nothing
+  // seen, the kept ones carry 1/p).
+  VplRenderSettings r = Settings(off, 4, false);
+  r.weights.c_clamp = kInfinity;
+  test::Stats a = test::PixelStats(RenderCuts(*scene, off, r, 0.005f), 1);
+  test::Stats b = test::PixelStats(RenderCuts(*scene, automatic, r, 0.005f), 1);
+  EXPECT_NEAR(b.mean / a.mean, 1, 0.03) << a.mean << " " << b.mean;
+  // A Cornell box's VPLs are all in view: auto leaves it off.
+  VplFrame box = PrepareVplFrame(test::BuiltinScene(16), {.vpls = 20000, .seed = 3, .importance = VplImportance::kAuto});
+  EXPECT_FALSE(box.vpls.importance);
+}
+
+TEST(VplImportance, TheKeptSetIsTheSameOnAnyNumberOfThreads) {
+  auto scene = FloorAndHiddenRoom();
+  VplSet many = TraceVpls(*scene, {.target_vpls = 20000, .seed = 5, .importance = VplImportance::kOn});
+  VplSet one;
+  {
+    tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
+    one = TraceVpls(*scene, {.target_vpls = 20000, .seed = 5, .importance = VplImportance::kOn});
+  }
+  ASSERT_TRUE(many.importance);
+  ASSERT_EQ(many.vpls.size(), one.vpls.size());
+  EXPECT_EQ(std::memcmp(many.vpls.data(), one.vpls.data(), many.bytes()), 0);
+  EXPECT_GT(many.acceptance, 0.05);
+  EXPECT_LT(many.acceptance, 0.6);
 }
 
 // Numerical hard cases (test::HardCases): bdlc and bdlc-kk render them

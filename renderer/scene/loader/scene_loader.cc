@@ -327,7 +327,8 @@ std::unique_ptr<Scene> Build(const ParsedScene& parsed, const SceneLoadOptions& 
   std::string skipped = ctx.ReportSkipped();
   if (scene->lights().empty() && !skipped.empty())
     root.Fail("no light is left after skipping what bdlc does not support (" + skipped + ")");
-  if (scene->lights().empty()) spdlog::warn("{}: the scene has no emitters", root.loc.str());
+  if (scene->lights().empty())
+    root.Fail("the scene has no light: give it an emitter (area, point, spot, directional, constant, envmap, sun, sky, sunsky)");
   if (ctx.texture_footprints()) scene->EnableTextureFootprints();
   return scene;
 }

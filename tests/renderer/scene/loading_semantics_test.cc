@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 Bounds3 BoundsWith(const std::string& transform) {
   auto scene = test::LoadXml(test::SceneXml(
       R"(<shape type="rectangle"><transform name="to_world">)" + transform +
-          R"(</transform><bsdf type="diffuse"/></shape>)",
+          R"(</transform><bsdf type="diffuse"/></shape><emitter type="constant"/>)",
       4, 4, R"(<lookat origin="0,0,5" target="0,0,0" up="0,1,0"/>)", 30));
   return scene->bounds();
 }

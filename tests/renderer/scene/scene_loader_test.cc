@@ -81,6 +81,7 @@ TEST(SceneLoader, CamelCaseNamesOfVersion06AreUpgraded) {
     </sensor>
     <shape type="sphere"><bsdf type="roughplastic"><float name="intIOR" value="1.6"/>
       <rgb name="diffuseReflectance" value="0.3"/></bsdf></shape>
+    <emitter type="constant"/>
   </scene>)",
                                    "v06.xml", ".");
   EXPECT_EQ(scene->camera().params().fov_axis, CameraParams::FovAxis::kY);
@@ -96,6 +97,7 @@ TEST(SceneLoader, DefaultsAndDefinesSubstitute) {
       <sampler type="independent"><integer name="sample_count" value="$spp"/></sampler>
       <film type="hdrfilm"><integer name="width" value="$res"/><integer name="height" value="$res"/></film>
     </sensor>
+    <emitter type="constant"/>
   </scene>)";
   auto a = LoadSceneFromString(xml, "d.xml", ".");
   EXPECT_EQ(a->hints().spp, 16);
@@ -134,6 +136,21 @@ TEST(SceneLoader, LenientSkipsWhatIsUnsupportedWarningOncePerKind) {
       << out;
   EXPECT_NE(out.find("shape type 'instance' is not supported yet (1 time"), std::string::npos) << out;
   EXPECT_NE(out.find("ignoring parameter 'exposure_bias'"), std::string::npos) << out;
+}
+
+TEST(SceneLoader, ASceneWithoutAnyLightIsAnError) {
+  // It would render black: refused, lenient or not, naming the file.
+  std::string xml = R"(<scene version="3.0.0"><sensor type="perspective"/><shape type="sphere"/></scene>)";
+  for (bool lenient : {false, true}) {
+    try {
+      LoadSceneFromString(xml, "dark.xml", ".", {{}, lenient});
+      ADD_FAILURE() << "loaded a scene without light";
+    } catch (const InputError& e) {
+      std::string m = e.what();
+      EXPECT_NE(m.find("dark.xml:1"), std::string::npos) << m;
+      EXPECT_NE(m.find("the scene has no light"), std::string::npos) << m;
+    }
+  }
 }
 
 TEST(SceneLoader, NoLightLeftAfterSkippingIsAnErrorNamingWhatWasSkipped) {

@@ -1,0 +1,18 @@
+# The public kitchen (skipped with a message when ../shared/scenes is
+# absent) at 128², against a path-traced reference: vpl and bdlc with and
+# without VPLs where the camera looks (vpl_importance off / auto, which is
+# on here), at the paper's 10^6 VPLs, beside pt and bdpt. Hours on 2 cores
+# (the lightcut methods' cuts reach max_cut over much of the image).
+scenes:
+  - name: kitchen
+    scene: ../../../shared/scenes/kitchen/kitchen.xml
+    res: 128x128
+    reference: {method: pt, spp: 16384}
+runs:
+  - {method: vpl, vpl_importance: "off", eye_paths: [4, 16]}
+  - {method: vpl, eye_paths: [4, 16]}
+  - {method: bdlc, vpl_importance: "off", eye_paths: [4, 16]}
+  - {method: bdlc, eye_paths: [4, 16]}
+  - {method: pt, spp: [64, 256, 1024]}
+  - {method: bdpt, spp: [16, 64, 256]}
+seeds: 2

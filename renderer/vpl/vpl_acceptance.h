@@ -29,8 +29,8 @@ namespace bdlc {
 
 struct VplAcceptanceSettings {
   int sensors = 256;    // sensor points
-  int tests = 8;        // of them, tested per candidate
-  float p_min = 0.05f;  // the least probability of keeping a candidate
+  int tests = 16;       // of them, tested per candidate
+  float p_min = 0.01f;  // the least probability of keeping a candidate
 };
 
 class VplAcceptance {

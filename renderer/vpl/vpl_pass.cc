@@ -15,6 +15,9 @@
 namespace bdlc {
 namespace {
 
+// Light paths of the acceptance pilot (vpl_acceptance.h).
+constexpr int kPilotPaths = 1024;
+
 VplKind KindOf(EmitterPattern p) {
   switch (p) {
     case EmitterPattern::kCosine: return VplKind::kCosine;
@@ -152,10 +155,34 @@ VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
     acceptance.emplace(scene, s.seed);
     if (acceptance->empty()) acceptance.reset();
   }
-  bool pilot = acceptance.has_value();
   auto is_delta_emitter = [&](const Vpl& v) {
     return v.kind != VplKind::kSurface && scene.lights()[v.index]->IsDelta();
   };
+  if (acceptance) {
+    // A pilot of its own light paths (indices apart from the pass's) sets
+    // Φ̄ and, for auto, whether acceptance helps: where at least half of
+    // the candidates light none of the sensor points they were tested
+    // against (light that ends out of view). Elsewhere it would only trade
+    // VPLs between lit places. Its VPLs are not kept: a fixed cost, small
+    // beside any frame's pixel pass.
+    constexpr uint64_t kPilotIndex = uint64_t(1) << 62;
+    std::vector<std::vector<double>> per(kPilotPaths);
+    tbb::parallel_for(0, kPilotPaths, [&](int i) {
+      std::vector<Vpl> path;
+      TracePath(scene, s, kPilotIndex + uint64_t(i), &path);
+      for (size_t k = 0; k < path.size(); ++k) {
+        if (is_delta_emitter(path[k])) continue;
+        Sampler sampler(s.seed, kVplAcceptanceDomain, kPilotIndex + uint64_t(i), k);
+        per[i].push_back(acceptance->Contribution(path[k], sampler));
+      }
+    });
+    double sum = 0, n = 0, unseen = 0;
+    for (const auto& path : per)
+      for (double f : path) sum += f, ++n, unseen += f == 0;
+    acceptance->SetMean(n > 0 ? sum / n : 0);
+    if (!(acceptance->mean() > 0) || (s.importance == VplImportance::kAuto && unseen < 0.5 * n))
+      acceptance.reset();
+  }
   // The target counts the VPLs kept: those on point, spot and directional
   // lights merge into one per light (MergeDeltaEmitterVpls). Scenes whose
   // paths keep nothing new (a delta light over nothing, or direct light
@@ -178,24 +205,6 @@ VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
         phi[i].push_back(is_delta_emitter(v) ? -1 : acceptance->Contribution(v, sampler));
       }
     });
-    if (pilot) {
-      // The first batch sets Φ̄ and, for auto, whether acceptance helps:
-      // where at least half of the candidates light none of the sensor
-      // points they were tested against (light that ends out of view).
-      // Elsewhere it would only trade VPLs between lit places.
-      pilot = false;
-      double sum = 0, n = 0;
-      for (const auto& path : phi)
-        for (double f : path)
-          if (f >= 0) sum += f, ++n;
-      acceptance->SetMean(n > 0 ? sum / n : 0);
-      double unseen = 0;
-      for (const auto& path : phi)
-        for (double f : path)
-          if (f == 0) ++unseen;
-      if (!(acceptance->mean() > 0) || (s.importance == VplImportance::kAuto && unseen < 0.5 * n))
-        acceptance.reset();
-    }
     for (int i = 0; i < s.batch; ++i) {
       std::vector<Vpl>& path = per_path[i];
       if (acceptance) {

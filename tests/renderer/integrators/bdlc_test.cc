@@ -346,8 +346,8 @@ TEST(VplImportance, KeepsTheVplsTheCameraSeesWithoutChangingTheImage) {
   VplFrame automatic = PrepareVplFrame(*scene, {.vpls = 50000, .seed = 3, .importance = VplImportance::kAuto});
   EXPECT_FALSE(off.vpls.importance);
   ASSERT_TRUE(automatic.vpls.importance) << "most candidates light nothing in view: auto turns it on";
-  // Hidden candidates are still kept with p_min = 0.05 (unbiased), so the
-  // share in view grows about fivefold here, not to one.
+  // Hidden candidates are still kept with p_min = 0.01 (unbiased), so the
+  // share in view grows severalfold here, not to one.
   EXPECT_GT(in_view(automatic.vpls), 4 * in_view(off.vpls)) << in_view(off.vpls);
   EXPECT_GT(double(automatic.vpls.paths) / 50000, 2 * double(off.vpls.paths) / 200000)
       << "more paths per VPL";
@@ -374,7 +374,7 @@ TEST(VplImportance, TheKeptSetIsTheSameOnAnyNumberOfThreads) {
   ASSERT_TRUE(many.importance);
   ASSERT_EQ(many.vpls.size(), one.vpls.size());
   EXPECT_EQ(std::memcmp(many.vpls.data(), one.vpls.data(), many.bytes()), 0);
-  EXPECT_GT(many.acceptance, 0.05);
+  EXPECT_GT(many.acceptance, 0.01);
   EXPECT_LT(many.acceptance, 0.6);
 }
 

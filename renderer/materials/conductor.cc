@@ -19,36 +19,39 @@ Color Conductor::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
   return f * ks_->Eval(ctx.tex());
 }
 
-RoughConductor::RoughConductor(Microfacet distribution, ConductorIor ior,
+RoughConductor::RoughConductor(Roughness distribution, ConductorIor ior,
                                TextureRef specular_reflectance)
-    : Bsdf(kGlossyReflection), mf_(distribution), ior_(ior), ks_(std::move(specular_reflectance)) {}
+    : Bsdf(kGlossyReflection), rough_(std::move(distribution)), ior_(ior), ks_(std::move(specular_reflectance)) {}
 
 Color RoughConductor::Fresnel(float cos_i) const {
   return ior_.perfect_mirror ? Color(1.f) : FresnelConductor(cos_i, ior_.eta, ior_.k);
 }
 
 Color RoughConductor::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  const Microfacet mf = rough_.At(ctx);
   if (wo.z <= 0 || wi.z <= 0) return {};
   Vec3 m = Normalize(wo + wi);
-  float d = mf_.D(m);
+  float d = mf.D(m);
   if (d == 0) return {};
-  float g = mf_.G(wo, wi, m);
+  float g = mf.G(wo, wi, m);
   // cosθi cancels against the cosine factor of Eval's contract.
   return Fresnel(Dot(wi, m)) * ks_->Eval(ctx.tex()) * (d * g / (4 * wo.z));
 }
 
-float RoughConductor::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext&) const {
+float RoughConductor::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  const Microfacet mf = rough_.At(ctx);
   if (wo.z <= 0 || wi.z <= 0) return 0;
   Vec3 m = Normalize(wo + wi);
   float dot = Dot(wo, m);
   if (!(dot > 0)) return 0;
-  return mf_.Pdf(wo, m) / (4 * dot);
+  return mf.Pdf(wo, m) / (4 * dot);
 }
 
 std::optional<BsdfSample> RoughConductor::Sample(const Vec3& wo, float, Vec2 u,
                                                  const BsdfContext& ctx) const {
+  const Microfacet mf = rough_.At(ctx);
   if (wo.z <= 0) return std::nullopt;
-  Vec3 m = mf_.Sample(wo, u);
+  Vec3 m = mf.Sample(wo, u);
   Vec3 wi = Reflect(wo, m);
   if (wi.z <= 0) return std::nullopt;
   return SampleFor(wo, wi, ctx);
@@ -66,13 +69,14 @@ namespace bdlc {
 
 float RoughConductor::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                                       const BsdfContext& ctx) const {
+  const Microfacet mf = rough_.At(ctx);
   if (wo.z <= 0) return 0;
   const Cone& c = cone;
   if (MaxCosTo(c, Vec3(0, 0, 1)) == 0) return 0;  // the whole cone is below the horizon
   Cone h;
   if (!HalfVectorCone(wo, c, &h)) return kInfinity;
   // F G ≤ 1: Eval ≤ ks D(h) / (4 cosθo).
-  return ks_->Eval(ctx.tex()).Max() * MaxDOverCone(mf_, h) / (4 * wo.z);
+  return ks_->Eval(ctx.tex()).Max() * MaxDOverCone(mf, h) / (4 * wo.z);
 }
 
 }  // namespace bdlc
@@ -80,8 +84,9 @@ float RoughConductor::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
 namespace bdlc {
 
 std::optional<LobeBound> RoughConductor::BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const {
+  const Microfacet mf = rough_.At(ctx);
   if (wo.z <= 0) return LobeBound{};
-  DistributionBound d = BoundOfD(mf_);
+  DistributionBound d = BoundOfD(mf);
   // F G ≤ 1: Eval ≤ ks D(h) / (4 cosθo), and θh ≥ δ/2 (see Ward::BoundingLobe).
   return LobeBound{0, Vec3(-wo.x, -wo.y, wo.z), ks_->Eval(ctx.tex()).Max() * d.scale / (4 * wo.z),
                    d.rate, d.shape};

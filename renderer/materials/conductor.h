@@ -8,6 +8,7 @@
 
 #include "renderer/materials/bsdf.h"
 #include "renderer/materials/microfacet.h"
+#include "renderer/materials/roughness.h"
 #include "renderer/textures/texture.h"
 
 namespace bdlc {
@@ -31,7 +32,7 @@ class Conductor final : public DeltaBsdf {
 
 class RoughConductor final : public Bsdf {
  public:
-  RoughConductor(Microfacet distribution, ConductorIor ior, TextureRef specular_reflectance);
+  RoughConductor(Roughness distribution, ConductorIor ior, TextureRef specular_reflectance);
   Color Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const override;
   float Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const override;
   std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
@@ -44,7 +45,7 @@ class RoughConductor final : public Bsdf {
  private:
   Color Fresnel(float cos_i) const;
 
-  Microfacet mf_;
+  Roughness rough_;
   ConductorIor ior_;
   TextureRef ks_;
 };

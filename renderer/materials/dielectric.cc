@@ -69,8 +69,8 @@ Color ThinDielectric::Albedo(const Vec3& wo, const BsdfContext& ctx) const {
          p_.specular_transmittance->Eval(ctx.tex()) * (1 - r);
 }
 
-RoughDielectric::RoughDielectric(DielectricParams params, Microfacet distribution)
-    : Bsdf(kGlossyReflection | kGlossyTransmission), p_(std::move(params)), mf_(distribution) {}
+RoughDielectric::RoughDielectric(DielectricParams params, Roughness distribution)
+    : Bsdf(kGlossyReflection | kGlossyTransmission), p_(std::move(params)), rough_(std::move(distribution)) {}
 
 namespace {
 // Generalised half vector (Walter et al. 2007, eq. 16), oriented to +z.
@@ -89,15 +89,16 @@ bool HalfVector(const Vec3& wo, const Vec3& wi, float eta, Vec3* m, bool* reflec
 }  // namespace
 
 Color RoughDielectric::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  const Microfacet mf = rough_.At(ctx);
   if (wo.z == 0 || wi.z == 0) return {};
   Vec3 m;
   bool reflect;
   if (!HalfVector(wo, wi, p_.eta, &m, &reflect)) return {};
-  float d = mf_.D(m);
+  float d = mf.D(m);
   if (d == 0) return {};
   float cos_t;
   float f = FresnelDielectric(Dot(wo, m), p_.eta, &cos_t);
-  float g = mf_.G(wo, wi, m);
+  float g = mf.G(wo, wi, m);
   if (g == 0) return {};
   if (reflect) {
     return p_.specular_reflectance->Eval(ctx.tex()) * (f * d * g / (4 * std::abs(wo.z)));
@@ -112,7 +113,8 @@ Color RoughDielectric::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& c
   return c.IsFinite() ? c : Color();
 }
 
-float RoughDielectric::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext&) const {
+float RoughDielectric::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  const Microfacet mf = rough_.At(ctx);
   if (wo.z == 0 || wi.z == 0) return 0;
   Vec3 m;
   bool reflect;
@@ -121,7 +123,7 @@ float RoughDielectric::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext&) c
   if (Dot(wo, m) * wo.z <= 0 || Dot(wi, m) * wi.z <= 0) return 0;
   float f = FresnelDielectric(Dot(wo, m), p_.eta);
   Vec3 wo_up = wo.z > 0 ? wo : -wo;
-  float pdf_m = mf_.Pdf(wo_up, m);
+  float pdf_m = mf.Pdf(wo_up, m);
   float jacobian;
   float prob;
   if (reflect) {
@@ -139,9 +141,10 @@ float RoughDielectric::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext&) c
 
 std::optional<BsdfSample> RoughDielectric::Sample(const Vec3& wo, float u_lobe, Vec2 u,
                                                   const BsdfContext& ctx) const {
+  const Microfacet mf = rough_.At(ctx);
   if (wo.z == 0) return std::nullopt;
   Vec3 wo_up = wo.z > 0 ? wo : -wo;
-  Vec3 m = mf_.Sample(wo_up, u);
+  Vec3 m = mf.Sample(wo_up, u);
   float cos_t;
   float f = FresnelDielectric(Dot(wo, m), p_.eta, &cos_t);
   Vec3 wi;

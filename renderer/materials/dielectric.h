@@ -6,6 +6,7 @@
 
 #include "renderer/materials/bsdf.h"
 #include "renderer/materials/microfacet.h"
+#include "renderer/materials/roughness.h"
 #include "renderer/textures/texture.h"
 
 namespace bdlc {
@@ -40,7 +41,7 @@ class ThinDielectric final : public DeltaBsdf {
 
 class RoughDielectric final : public Bsdf {
  public:
-  RoughDielectric(DielectricParams params, Microfacet distribution);
+  RoughDielectric(DielectricParams params, Roughness distribution);
   Color Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const override;
   float Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const override;
   std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
@@ -49,7 +50,7 @@ class RoughDielectric final : public Bsdf {
 
  private:
   DielectricParams p_;
-  Microfacet mf_;
+  Roughness rough_;
 };
 
 }  // namespace bdlc

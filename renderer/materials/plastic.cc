@@ -6,10 +6,10 @@
 
 namespace bdlc {
 
-Plastic::Plastic(PlasticParams params, std::optional<Microfacet> distribution)
+Plastic::Plastic(PlasticParams params, std::optional<Roughness> distribution)
     : Bsdf(kDiffuseReflection | (distribution ? kGlossyReflection : kDeltaReflection)),
       p_(std::move(params)),
-      mf_(distribution),
+      rough_(std::move(distribution)),
       fdr_int_(FresnelDiffuseReflectance(1 / p_.eta)) {}
 
 float Plastic::SpecularProbability(float cos_o, const BsdfContext& ctx) const {
@@ -32,40 +32,46 @@ Color Plastic::DiffusePart(const Vec3& wo, const Vec3& wi, const BsdfContext& ct
 }
 
 Color Plastic::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  std::optional<Microfacet> mf;
+  if (rough_) mf = rough_->At(ctx);
   if (wo.z <= 0 || wi.z <= 0) return {};
   Color result = DiffusePart(wo, wi, ctx);
-  if (mf_) {
+  if (mf) {
     Vec3 m = Normalize(wo + wi);
-    float d = mf_->D(m);
+    float d = mf->D(m);
     if (d > 0) {
       float f = FresnelDielectric(Dot(wi, m), p_.eta);
-      result += p_.specular->Eval(ctx.tex()) * (f * d * mf_->G(wo, wi, m) / (4 * wo.z));
+      result += p_.specular->Eval(ctx.tex()) * (f * d * mf->G(wo, wi, m) / (4 * wo.z));
     }
   }
   return result;
 }
 
 float Plastic::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
+  std::optional<Microfacet> mf;
+  if (rough_) mf = rough_->At(ctx);
   if (wo.z <= 0 || wi.z <= 0) return 0;
   float ps = SpecularProbability(wo.z, ctx);
   float pdf = (1 - ps) * wi.z * kInvPi;
-  if (mf_) {
+  if (mf) {
     Vec3 m = Normalize(wo + wi);
     float dot = Dot(wo, m);
-    if (dot > 0) pdf += ps * mf_->Pdf(wo, m) / (4 * dot);
+    if (dot > 0) pdf += ps * mf->Pdf(wo, m) / (4 * dot);
   }
   return pdf;
 }
 
 std::optional<BsdfSample> Plastic::Sample(const Vec3& wo, float u_lobe, Vec2 u,
                                           const BsdfContext& ctx) const {
+  std::optional<Microfacet> mf;
+  if (rough_) mf = rough_->At(ctx);
   if (wo.z <= 0) return std::nullopt;
   float ps = SpecularProbability(wo.z, ctx);
-  if (u_lobe < ps && !mf_) {
+  if (u_lobe < ps && !mf) {
     float f = FresnelDielectric(wo.z, p_.eta);
     return BsdfSample{Vec3(-wo.x, -wo.y, wo.z), p_.specular->Eval(ctx.tex()) * (f / ps), ps, true};
   }
-  Vec3 wi = u_lobe < ps ? Reflect(wo, mf_->Sample(wo, u)) : SquareToCosineHemisphere(u);
+  Vec3 wi = u_lobe < ps ? Reflect(wo, mf->Sample(wo, u)) : SquareToCosineHemisphere(u);
   if (wi.z <= 0) return std::nullopt;
   return SampleFor(wo, wi, ctx);
 }
@@ -82,6 +88,8 @@ namespace bdlc {
 
 float Plastic::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
                                const BsdfContext& ctx) const {
+  std::optional<Microfacet> mf;
+  if (rough_) mf = rough_->At(ctx);
   if (wo.z <= 0) return 0;
   const Cone& c = cone;
   float cos_i = MaxCosTo(c, Vec3(0, 0, 1));
@@ -90,14 +98,14 @@ float Plastic::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
   Color base = Base(ctx);
   float t_i = 1 - FresnelDielectric(cos_i, p_.eta), t_o = 1 - FresnelDielectric(wo.z, p_.eta);
   float bound = base.Max() * kInvPi / (p_.eta * p_.eta) * t_i * t_o * cos_i;
-  if (mf_) {
+  if (mf) {
     // Coat: F D G / (4 cosθo), G ≤ 1, F(θd) largest at the largest θd.
     Cone h;
     float cos_d_min;
     if (!HalfVectorCone(wo, c, &h, &cos_d_min)) return kInfinity;
     float f_max = FresnelDielectric(cos_d_min, p_.eta);
     bound += p_.specular->Eval(ctx.tex()).Max() * f_max *
-             MaxDOverCone(*mf_, h) / (4 * wo.z);
+             MaxDOverCone(*mf, h) / (4 * wo.z);
   }
   return bound;
 }
@@ -107,13 +115,15 @@ float Plastic::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
 namespace bdlc {
 
 std::optional<LobeBound> Plastic::BoundingLobe(const Vec3& wo, const BsdfContext& ctx) const {
+  std::optional<Microfacet> mf;
+  if (rough_) mf = rough_->At(ctx);
   if (wo.z <= 0) return LobeBound{};
   // Diffuse layer with 1 − F(θi) ≤ 1; the coat as a rough conductor with F ≤ 1.
   Color base = Base(ctx);
   float t_o = 1 - FresnelDielectric(wo.z, p_.eta);
   LobeBound b{base.Max() * kInvPi / (p_.eta * p_.eta) * t_o};
-  if (!mf_) return b;  // a smooth coat is a delta lobe
-  DistributionBound d = BoundOfD(*mf_);
+  if (!mf) return b;  // a smooth coat is a delta lobe
+  DistributionBound d = BoundOfD(*mf);
   b.axis = Vec3(-wo.x, -wo.y, wo.z);
   b.peak = p_.specular->Eval(ctx.tex()).Max() * d.scale / (4 * wo.z);
   b.rate = d.rate;

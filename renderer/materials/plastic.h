@@ -12,6 +12,7 @@
 
 #include "renderer/materials/bsdf.h"
 #include "renderer/materials/microfacet.h"
+#include "renderer/materials/roughness.h"
 #include "renderer/textures/texture.h"
 
 namespace bdlc {
@@ -25,7 +26,7 @@ struct PlasticParams {
 class Plastic final : public Bsdf {
  public:
   // No distribution: smooth coat (a delta lobe); otherwise a rough one.
-  Plastic(PlasticParams params, std::optional<Microfacet> distribution);
+  Plastic(PlasticParams params, std::optional<Roughness> distribution);
   Color Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const override;
   float Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const override;
   std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,
@@ -42,7 +43,7 @@ class Plastic final : public Bsdf {
   Color DiffusePart(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const;
 
   PlasticParams p_;
-  std::optional<Microfacet> mf_;
+  std::optional<Roughness> rough_;
   float fdr_int_;
 };
 

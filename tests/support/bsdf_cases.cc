@@ -71,6 +71,14 @@ std::vector<BsdfCase> Cases() {
                                                  C(1));
        },
        0.02f},
+      // Roughness from a texture: 0.3 at the cases' uv (0.5, 0.5), 0.05 on
+      // the other squares (Roughness reads it at the context's point).
+      {"RoughConductorBeckmannTexturedRoughness",
+       [] {
+         auto alpha = std::make_shared<CheckerboardTexture>(Color(0.3f), Color(0.05f), Vec2(1, 1), Vec2(0, 0));
+         return std::make_shared<RoughConductor>(Roughness(MT::kBeckmann, alpha, alpha), Gold(), C(1));
+       },
+       0.6f},
       {"RoughConductorGGXAnisotropic",
        [] {
          return std::make_shared<RoughConductor>(Microfacet(MT::kGGX, 0.05f, 0.4f), Gold(), C(1));

@@ -90,15 +90,29 @@ float RelativeEta(const SceneObject& o, float int_def, float ext_def) {
   return eta;
 }
 
-Microfacet GetDistribution(const SceneObject& o, bool anisotropic_ok) {
+// The distribution and its roughness: `alpha` (or `alpha_u`/`alpha_v`), a
+// value or a texture (its channels' mean at each point).
+Roughness GetRoughness(const SceneObject& o, BuildContext& ctx, bool anisotropic_ok) {
   std::string name = o.GetString("distribution", "beckmann");
   MicrofacetType type;
   if (name == "beckmann") type = MicrofacetType::kBeckmann;
   else if (name == "ggx") type = MicrofacetType::kGGX;
   else o.Fail(*o.Find("distribution"), "unsupported distribution '" + name + "' (beckmann, ggx)");
+  bool anisotropic = o.Has("alpha_u") || o.Has("alpha_v");
+  if (anisotropic && !anisotropic_ok) o.Fail("anisotropic roughness is not available for this material");
+  auto textured = [&](const char* n) {
+    const Property* p = o.Find(n);
+    return p && p->kind == Property::Kind::kObject;
+  };
+  if (textured("alpha") || textured("alpha_u") || textured("alpha_v")) {
+    TextureRef au = ctx.GetTexture(o, anisotropic ? "alpha_u" : "alpha", Color(0.1f));
+    TextureRef av = anisotropic ? ctx.GetTexture(o, "alpha_v", Color(0.1f)) : au;
+    if (!(au->Average().Average() > 0) || !(av->Average().Average() > 0))
+      o.Fail("a roughness texture must not be zero everywhere");
+    return Roughness(type, au, av);
+  }
   float au, av;
-  if (o.Has("alpha_u") || o.Has("alpha_v")) {
-    if (!anisotropic_ok) o.Fail("anisotropic roughness is not available for this material");
+  if (anisotropic) {
     au = o.GetFloat("alpha_u", 0.1f);
     av = o.GetFloat("alpha_v", 0.1f);
   } else {
@@ -106,7 +120,7 @@ Microfacet GetDistribution(const SceneObject& o, bool anisotropic_ok) {
   }
   if (!(au > 0) || !(av > 0) || !std::isfinite(au) || !std::isfinite(av))
     o.Fail("roughness must be positive and finite");
-  return Microfacet(type, au, av);
+  return Roughness(Microfacet(type, au, av));
 }
 
 // Explicit complex index of refraction, relative to the exterior medium.
@@ -171,7 +185,7 @@ std::shared_ptr<const Bsdf> MakeConductor(const SceneObject& o, BuildContext& ct
 
 std::shared_ptr<const Bsdf> MakeRoughConductor(const SceneObject& o, BuildContext& ctx) {
   ConductorIor ior = ConductorFromMaterial(o, ctx);
-  return std::make_shared<RoughConductor>(GetDistribution(o, true), ior,
+  return std::make_shared<RoughConductor>(GetRoughness(o, ctx, true), ior,
                                           ctx.GetTexture(o, "specular_reflectance", Color(1.f)));
 }
 
@@ -190,7 +204,7 @@ std::shared_ptr<const Bsdf> MakePlastic(const SceneObject& o, BuildContext& ctx)
 
 std::shared_ptr<const Bsdf> MakeRoughPlastic(const SceneObject& o, BuildContext& ctx) {
   PlasticParams p = GetPlastic(o, ctx);
-  return std::make_shared<Plastic>(std::move(p), GetDistribution(o, false));
+  return std::make_shared<Plastic>(std::move(p), GetRoughness(o, ctx, false));
 }
 
 DielectricParams GetDielectric(const SceneObject& o, BuildContext& ctx) {
@@ -211,7 +225,7 @@ std::shared_ptr<const Bsdf> MakeThinDielectric(const SceneObject& o, BuildContex
 
 std::shared_ptr<const Bsdf> MakeRoughDielectric(const SceneObject& o, BuildContext& ctx) {
   DielectricParams p = GetDielectric(o, ctx);
-  return std::make_shared<RoughDielectric>(std::move(p), GetDistribution(o, true));
+  return std::make_shared<RoughDielectric>(std::move(p), GetRoughness(o, ctx, true));
 }
 
 std::shared_ptr<const Bsdf> MakeTwoSided(const SceneObject& o, BuildContext& ctx) {

@@ -173,10 +173,11 @@ TEST(ClusterBounds, NodeBoundCoversVplsOnTheBackOfTwoSidedSurfaces) {
 }
 
 TEST(ClusterBounds, BoundsHoldOnATexturedGlossyFloor) {
-  // A rough-plastic floor whose diffuse and specular reflectances are
-  // bitmaps of random texels, seen from near to far (footprints of a few to
-  // hundreds of texels): every VPL and VPS bounds its material by the value
-  // at its own point and footprint, which Eval then uses too.
+  // A rough-plastic floor whose diffuse and specular reflectances and
+  // roughness are bitmaps of random texels (α from 0 to 0.3), seen from near
+  // to far (footprints of a few to hundreds of texels): every VPL and VPS
+  // bounds its material by the values at its own point and footprint,
+  // which Eval then uses too.
   std::filesystem::path dir = test::TempDir("textured_floor");
   std::mt19937 rng(7);
   std::vector<uint8_t> texels(64 * 64 * 3);
@@ -186,7 +187,10 @@ TEST(ClusterBounds, BoundsHoldOnATexturedGlossyFloor) {
     <shape type="rectangle"><transform name="to_world"><scale x="0.5" y="0.5"/><translate y="1.9"/></transform>
       <emitter type="area"><rgb name="radiance" value="20"/></emitter></shape>
     <shape type="rectangle"><transform name="to_world"><rotate x="1" angle="-90"/><scale value="4"/></transform>
-      <bsdf type="roughplastic"><float name="alpha" value="0.05"/><string name="distribution" value="ggx"/>
+      <bsdf type="roughplastic"><string name="distribution" value="ggx"/>
+        <texture type="scale" name="alpha"><float name="scale" value="0.3"/>
+          <texture type="bitmap"><string name="filename" value="t.png"/><string name="filter_type" value="trilinear"/>
+            <transform name="to_uv"><scale value="5"/></transform></texture></texture>
         <texture type="bitmap" name="diffuse_reflectance"><string name="filename" value="t.png"/>
           <string name="filter_type" value="trilinear"/><transform name="to_uv"><scale value="8"/></transform></texture>
         <texture type="bitmap" name="specular_reflectance"><string name="filename" value="t.png"/>

@@ -172,20 +172,21 @@ std::optional<SurfaceHit> Scene::Intersect(const Ray& ray) const {
     h.uv = Vec2(b1, b2);
   }
   // Tangent from the uv parameterisation when there is one (anisotropy).
-  Vec3 dpdu = p1 - p0, dpdv = p2 - p0;
+  Vec3 dpdu = p1 - p0;
+  Vec2 duv1(1, 0), duv2(0, 1);  // barycentrics when there are no uvs
+  float det = 1;
   float uv_area2 = 1;  // twice the triangle's area in uv (barycentrics: 1)
   if (!m.uvs.empty()) {
-    Vec2 duv1 = m.uvs[i1] - m.uvs[i0], duv2 = m.uvs[i2] - m.uvs[i0];
-    float det = duv1.x * duv2.y - duv1.y * duv2.x;
-    if (std::abs(det) > 1e-20f) {
-      dpdu = ((p1 - p0) * duv2.y - (p2 - p0) * duv1.y) / det;
-      dpdv = ((p2 - p0) * duv1.x - (p1 - p0) * duv2.x) / det;
-    }
+    duv1 = m.uvs[i1] - m.uvs[i0];
+    duv2 = m.uvs[i2] - m.uvs[i0];
+    det = duv1.x * duv2.y - duv1.y * duv2.x;
+    if (std::abs(det) > 1e-20f) dpdu = ((p1 - p0) * duv2.y - (p2 - p0) * duv1.y) / det;
     uv_area2 = std::abs(det);
   }
   if (texture_footprints_ && len > 0) h.uv_width = TextureFootprint(h.p, h.ng, std::sqrt(uv_area2 / len));
   h.frame = Frame::FromNormalTangent(ns, dpdu);
   if (shape.shading_normal) {
+    Vec3 dpdv = std::abs(det) > 1e-20f ? ((p2 - p0) * duv1.x - (p1 - p0) * duv2.x) / det : p2 - p0;
     h.unperturbed = h.frame;
     h.frame = PerturbedFrame(shape, h, h.unperturbed, dpdu, dpdv);
     h.perturbed = true;

@@ -24,15 +24,48 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-std::string MethodColor(const std::string& method) {
+// A method's colour; a variant of it (a curve named with settings) the
+// lighter shade of the same hue.
+std::string MethodColor(const std::string& curve) {
+  const std::string method = curve.substr(0, curve.find(' '));
   static const std::map<std::string, std::string> kColors = {
       {"pt", "#1f77b4"}, {"bdpt", "#17becf"}, {"vpl", "#ff7f0e"}, {"bdlc", "#d62728"}, {"bdlc-kk", "#9467bd"}};
-  auto it = kColors.find(method);
-  return it == kColors.end() ? "#555555" : it->second;
+  static const std::map<std::string, std::string> kVariants = {
+      {"pt", "#aec7e8"}, {"bdpt", "#9edae5"}, {"vpl", "#ffbb78"}, {"bdlc", "#ff9896"}, {"bdlc-kk", "#c5b0d5"}};
+  const auto& colors = method == curve ? kColors : kVariants;
+  auto it = colors.find(method);
+  return it == colors.end() ? "#555555" : it->second;
 }
 
+// A curve's name: its method, then the settings in which this method's
+// rows differ, other than the budget (two runs of one method that differ in
+// a setting are two curves, e.g. "vpl vpl_importance=off" beside "vpl").
+std::string CurveName(const json& row, const std::vector<const json*>& rows) {
+  std::string method = row["method"];
+  std::string name = method, budget = row.value("budget_key", "");
+  auto setting = [](const json& r, const std::string& k) {
+    return r.contains("settings") && r["settings"].contains(k) && r["settings"][k].is_string()
+               ? r["settings"][k].get<std::string>()
+               : std::string();
+  };
+  if (!row.contains("settings") || !row["settings"].is_object()) return name;
+  for (const auto& [k, v] : row["settings"].items()) {
+    if (k == budget || !v.is_string()) continue;
+    bool differs = false;
+    for (const json* other : rows)
+      if ((*other)["method"] == method && setting(*other, k) != v.get<std::string>()) differs = true;
+    if (differs) name += " " + k + "=" + v.get<std::string>();
+  }
+  return name;
+}
+// The method a curve's name starts with.
+std::string MethodOf(const std::string& curve) { return curve.substr(0, curve.find(' ')); }
+
 // Unbiased methods' error is all variance: extrapolated as 1/time.
-bool Unbiased(const std::string& method) { return method == "pt" || method == "bdpt"; }
+bool Unbiased(const std::string& curve) {
+  std::string method = MethodOf(curve);
+  return method == "pt" || method == "bdpt";
+}
 
 std::string Sci(double v) { return fmt::format("{:.3g}", v); }
 std::string Sci(const json& v) { return v.is_number() ? Sci(v.get<double>()) : "—"; }
@@ -131,7 +164,7 @@ class SceneReport {
   SceneReport(const fs::path& dir, const json& ref, std::vector<const json*> rows, const BenchScene* scene)
       : dir_(dir), ref_(ref), scene_(scene) {
     for (const json* r : rows) {
-      std::string m = (*r)["method"];
+      std::string m = CurveName(*r, rows);
       auto it = std::find_if(curves_.begin(), curves_.end(), [&](const MethodCurve& c) { return c.method == m; });
       if (it == curves_.end()) it = curves_.insert(curves_.end(), MethodCurve{m, {}, {}});
       it->rows.push_back(r);

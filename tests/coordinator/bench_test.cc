@@ -91,6 +91,29 @@ TEST(Bench, TheCiSweepRecordsEveryMethodAndResumesWithoutRedoingRuns) {
   fs::remove_all(d);
 }
 
+TEST(Bench, RunsOfOneMethodThatDifferInASettingAreTwoCurves) {
+  // vpl with and without VPL importance: two curves, named by the setting
+  // that tells them apart; pt, alone of its method, keeps its plain name.
+  fs::path d = test::TempDir("bench_variants");
+  std::ofstream(d / "sweep.yaml") << R"(scenes:
+  - {name: builtin, scene: "", res: 16x16, reference: {method: pt, spp: 1024}}
+runs:
+  - {method: vpl, vpls: 5000, vpl_importance: "off", eye_paths: [2]}
+  - {method: vpl, vpls: 5000, vpl_importance: "on", eye_paths: [2]}
+  - {method: pt, spp: [16]}
+seeds: 1
+)";
+  test::CommandResult r = test::Bdlc("bench " + (d / "sweep.yaml").string() + " -o " + (d / "out").string() +
+                                     " --log-level warn --reference-cache \"\"");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream html_in(d / "out" / "report.html");
+  std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("vpl vpl_importance=off"), std::string::npos);
+  EXPECT_NE(html.find("vpl vpl_importance=on"), std::string::npos);
+  EXPECT_EQ(html.find("pt spp="), std::string::npos) << "the budget is no part of a name";
+  fs::remove_all(d);
+}
+
 TEST(Bench, RefusesAReferenceTooNoisyForTheErrorItWouldMeasure) {
   fs::path d = test::TempDir("bench_refuse");
   std::ofstream(d / "sweep.yaml") << R"(scenes:

@@ -4,45 +4,27 @@
 
 #include "renderer/core/frame.h"
 #include "renderer/core/math.h"
-#include "renderer/lights/infinite_emission.h"
 #include "renderer/sampling/warp.h"
 
 namespace bdlc {
 
 LightSample ConstantLight::SampleLi(const Vec3& ref, Vec2 u) const {
-  LightSample ls;
-  ls.wi = SquareToUniformSphere(u);
-  ls.radiance = L_;
-  ls.distance = kInfinity;
-  ls.p = ref + ls.wi * (2 * radius_);
-  ls.pdf = UniformSpherePdf();
-  return ls;
+  return SampleToward(ref, SquareToUniformSphere(u), L_, UniformSpherePdf());
 }
 
 float ConstantLight::PdfBackground(const Vec3&) const { return UniformSpherePdf(); }
 
 EmissionSample ConstantLight::SampleLe(Vec2 u_pos, Vec2 u_dir) const {
-  return InfiniteEmission(SquareToUniformSphere(u_pos), L_, UniformSpherePdf(), center_, radius_,
-                          u_dir);
+  return EmissionToward(SquareToUniformSphere(u_pos), L_, UniformSpherePdf(), u_dir);
 }
 
 EmissionSample EnvironmentMapLight::SampleLe(Vec2 u_pos, Vec2 u_dir) const {
   LightSample ls = SampleLi(center_, u_pos);
-  return InfiniteEmission(ls.wi, ls.radiance, ls.pdf, center_, radius_, u_dir);
-}
-
-// A path travelling along d comes from the light's direction -d.
-EmissionPdf ConstantLight::PdfLe(const Vec3&, const Vec3& d) const {
-  return {1 / (kPi * radius_ * radius_), PdfBackground(-d)};
-}
-
-EmissionPdf EnvironmentMapLight::PdfLe(const Vec3&, const Vec3& d) const {
-  return {1 / (kPi * radius_ * radius_), PdfBackground(-d)};
+  return EmissionToward(ls.wi, ls.radiance, ls.pdf, u_dir);
 }
 
 EnvironmentMapLight::EnvironmentMapLight(Image image, const Transform& to_world, float scale)
-    : Light(Kind::kInfinite),
-      image_(std::move(image)),
+    : image_(std::move(image)),
       to_world_(to_world),
       to_local_(to_world.Inverse()),
       scale_(scale) {
@@ -111,13 +93,7 @@ LightSample EnvironmentMapLight::SampleLi(const Vec3& ref, Vec2 u) const {
   Vec2 uv = distribution_.Sample(u, &pdf_uv);
   float sin_theta = std::sin(uv.y * kPi);
   if (!(pdf_uv > 0) || !(sin_theta > 0)) return {};
-  LightSample ls;
-  ls.wi = UvToDirection(uv);
-  ls.radiance = Lookup(uv);
-  ls.distance = kInfinity;
-  ls.p = ref + ls.wi * (2 * radius_);
-  ls.pdf = pdf_uv / (2 * kPi * kPi * sin_theta);
-  return ls;
+  return SampleToward(ref, UvToDirection(uv), Lookup(uv), pdf_uv / (2 * kPi * kPi * sin_theta));
 }
 
 Color EnvironmentMapLight::Power() const {

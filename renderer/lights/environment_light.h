@@ -9,46 +9,32 @@
 
 #include "renderer/core/transform.h"
 #include "renderer/image/image.h"
-#include "renderer/lights/light.h"
+#include "renderer/lights/infinite_light.h"
 #include "renderer/sampling/distribution.h"
 
 namespace bdlc {
 
-class ConstantLight final : public Light {
+class ConstantLight final : public InfiniteLight {
  public:
-  explicit ConstantLight(Color radiance) : Light(Kind::kInfinite), L_(radiance) {}
-  void Prepare(const Vec3& center, float radius) override {
-    center_ = center;
-    radius_ = radius;
-  }
+  explicit ConstantLight(Color radiance) : L_(radiance) {}
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Background(const Vec3& d) const override { return L_; }
   float PdfBackground(const Vec3& d) const override;
-  float InfiniteVplAlpha() const override { return kPi * radius_ * radius_; }
   Color Power() const override { return L_ * (4 * kPi * kPi * radius_ * radius_); }
   EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
-  EmissionPdf PdfLe(const Vec3& n, const Vec3& d) const override;
 
  private:
   Color L_;
-  Vec3 center_;
-  float radius_ = 1;
 };
 
-class EnvironmentMapLight final : public Light {
+class EnvironmentMapLight final : public InfiniteLight {
  public:
   EnvironmentMapLight(Image image, const Transform& to_world, float scale);
-  void Prepare(const Vec3& center, float radius) override {
-    center_ = center;
-    radius_ = radius;
-  }
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Background(const Vec3& d) const override;
   float PdfBackground(const Vec3& d) const override;
-  float InfiniteVplAlpha() const override { return kPi * radius_ * radius_; }
   Color Power() const override;
   EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
-  EmissionPdf PdfLe(const Vec3& n, const Vec3& d) const override;
 
  private:
   Vec2 DirectionToUv(const Vec3& world_dir) const;
@@ -60,8 +46,6 @@ class EnvironmentMapLight final : public Light {
   float scale_;
   Distribution2D distribution_;
   Color average_;
-  Vec3 center_;
-  float radius_ = 1;
 };
 
 }  // namespace bdlc

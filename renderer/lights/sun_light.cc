@@ -3,12 +3,11 @@
 #include <cmath>
 
 #include "renderer/core/math.h"
-#include "renderer/lights/infinite_emission.h"
 
 namespace bdlc {
 
 SunLight::SunLight(const Vec3& toward_sun, float half_angle, Color radiance)
-    : Light(Kind::kInfinite), frame_(Frame::FromNormal(Normalize(toward_sun))), L_(radiance) {
+    : frame_(Frame::FromNormal(Normalize(toward_sun))), L_(radiance) {
   double s = std::sin(0.5 * double(half_angle));
   one_minus_cos_ = float(2 * s * s);
   chord2_ = 2 * one_minus_cos_;
@@ -31,13 +30,7 @@ Vec3 SunLight::SampleDirection(Vec2 u) const {
 }
 
 LightSample SunLight::SampleLi(const Vec3& ref, Vec2 u) const {
-  LightSample ls;
-  ls.wi = SampleDirection(u);
-  ls.radiance = L_;
-  ls.distance = kInfinity;
-  ls.p = ref + ls.wi * (2 * radius_);
-  ls.pdf = 1 / solid_angle_;
-  return ls;
+  return SampleToward(ref, SampleDirection(u), L_, 1 / solid_angle_);
 }
 
 Color SunLight::Background(const Vec3& d) const { return InDisc(d) ? L_ : Color(0.f); }
@@ -45,12 +38,7 @@ Color SunLight::Background(const Vec3& d) const { return InDisc(d) ? L_ : Color(
 float SunLight::PdfBackground(const Vec3& d) const { return InDisc(d) ? 1 / solid_angle_ : 0; }
 
 EmissionSample SunLight::SampleLe(Vec2 u_pos, Vec2 u_dir) const {
-  return InfiniteEmission(SampleDirection(u_pos), L_, 1 / solid_angle_, center_, radius_, u_dir);
-}
-
-// A path travelling along d comes from the light's direction -d.
-EmissionPdf SunLight::PdfLe(const Vec3&, const Vec3& d) const {
-  return {1 / (kPi * radius_ * radius_), PdfBackground(-d)};
+  return EmissionToward(SampleDirection(u_pos), L_, 1 / solid_angle_, u_dir);
 }
 
 }  // namespace bdlc

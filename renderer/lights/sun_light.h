@@ -8,27 +8,21 @@
 #pragma once
 
 #include "renderer/core/frame.h"
-#include "renderer/lights/light.h"
+#include "renderer/lights/infinite_light.h"
 
 namespace bdlc {
 
-class SunLight final : public Light {
+class SunLight final : public InfiniteLight {
  public:
   // `toward_sun`: unit, world space; `half_angle` in (0, π/2) radians;
   // `radiance` of the disc [W/(m² sr)].
   SunLight(const Vec3& toward_sun, float half_angle, Color radiance);
 
-  void Prepare(const Vec3& center, float radius) override {
-    center_ = center;
-    radius_ = radius;
-  }
   LightSample SampleLi(const Vec3& ref, Vec2 u) const override;
   Color Background(const Vec3& d) const override;
   float PdfBackground(const Vec3& d) const override;
-  float InfiniteVplAlpha() const override { return kPi * radius_ * radius_; }
   Color Power() const override { return L_ * (solid_angle_ * kPi * radius_ * radius_); }
   EmissionSample SampleLe(Vec2 u_pos, Vec2 u_dir) const override;
-  EmissionPdf PdfLe(const Vec3& n, const Vec3& d) const override;
 
   float solid_angle() const { return solid_angle_; }
 
@@ -41,8 +35,6 @@ class SunLight final : public Light {
   float one_minus_cos_;  // 1 − cos θ_s
   float chord2_;         // |d − toward_sun|² at the disc's rim: 2 (1 − cos θ_s)
   float solid_angle_;    // 2π (1 − cos θ_s)
-  Vec3 center_;
-  float radius_ = 1;
 };
 
 }  // namespace bdlc

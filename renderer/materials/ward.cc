@@ -1,5 +1,6 @@
 #include "renderer/materials/ward.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "renderer/materials/cone_bound.h"
@@ -12,9 +13,22 @@ Ward::Ward(TextureRef diffuse, TextureRef specular, float alpha_u, float alpha_v
     : Bsdf(kDiffuseReflection | kGlossyReflection),
       kd_(std::move(diffuse)),
       ks_(std::move(specular)),
-      au_(alpha_u),
-      av_(alpha_v),
+      fixed_{alpha_u, alpha_v},
       variant_(variant) {}
+
+Ward::Ward(TextureRef diffuse, TextureRef specular, TextureRef alpha_u, TextureRef alpha_v,
+           WardVariant variant)
+    : Ward(std::move(diffuse), std::move(specular), 0.1f, 0.1f, variant) {
+  au_tex_ = std::move(alpha_u);
+  av_tex_ = std::move(alpha_v);
+}
+
+Ward::Alpha Ward::AlphaAt(const BsdfContext& ctx) const {
+  if (!au_tex_) return fixed_;
+  // Below 1e-4 the lobe underflows in float, as for Microfacet.
+  TexCoord tc = ctx.tex();
+  return {std::max(au_tex_->Eval(tc).Average(), 1e-4f), std::max(av_tex_->Eval(tc).Average(), 1e-4f)};
+}
 
 float Ward::SpecularProbability(const BsdfContext& ctx) const {
   float d = kd_->Eval(ctx.tex()).Average(), s = ks_->Eval(ctx.tex()).Average();
@@ -24,18 +38,19 @@ float Ward::SpecularProbability(const BsdfContext& ctx) const {
 Color Ward::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
   if (wo.z <= 0 || wi.z <= 0) return {};
   Color result = kd_->Eval(ctx.tex()) * kInvPi;
+  auto [au, av] = AlphaAt(ctx);
   Vec3 h = wi + wo;
-  float exponent = (Sqr(h.x / au_) + Sqr(h.y / av_)) / Sqr(h.z);
+  float exponent = (Sqr(h.x / au) + Sqr(h.y / av)) / Sqr(h.z);
   float spec;
   switch (variant_) {
     case WardVariant::kWard:
-      spec = 1 / (4 * kPi * au_ * av_ * std::sqrt(wi.z * wo.z));
+      spec = 1 / (4 * kPi * au * av * std::sqrt(wi.z * wo.z));
       break;
     case WardVariant::kWardDuer:
-      spec = 1 / (4 * kPi * au_ * av_ * wi.z * wo.z);
+      spec = 1 / (4 * kPi * au * av * wi.z * wo.z);
       break;
     default:
-      spec = Dot(h, h) / (kPi * au_ * av_ * Sqr(Sqr(h.z)));
+      spec = Dot(h, h) / (kPi * au * av * Sqr(Sqr(h.z)));
       break;
   }
   spec *= std::exp(-exponent);
@@ -45,18 +60,19 @@ Color Ward::Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
   return value.IsFinite() ? value : Color();
 }
 
-float Ward::SpecularPdf(const Vec3& wo, const Vec3& wi) const {
+float Ward::SpecularPdf(const Vec3& wo, const Vec3& wi, Alpha a) {
+  auto [au, av] = a;
   Vec3 h = Normalize(wi + wo);
   if (!(h.z > 0)) return 0;
-  float exponent = (Sqr(h.x / au_) + Sqr(h.y / av_)) / Sqr(h.z);
-  float pdf = std::exp(-exponent) / (4 * kPi * au_ * av_ * Dot(h, wo) * h.z * h.z * h.z);
+  float exponent = (Sqr(h.x / au) + Sqr(h.y / av)) / Sqr(h.z);
+  float pdf = std::exp(-exponent) / (4 * kPi * au * av * Dot(h, wo) * h.z * h.z * h.z);
   return std::isfinite(pdf) ? pdf : 0.f;
 }
 
 float Ward::Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const {
   if (wo.z <= 0 || wi.z <= 0) return 0;
   float ps = SpecularProbability(ctx);
-  return ps * SpecularPdf(wo, wi) + (1 - ps) * wi.z * kInvPi;
+  return ps * SpecularPdf(wo, wi, AlphaAt(ctx)) + (1 - ps) * wi.z * kInvPi;
 }
 
 std::optional<BsdfSample> Ward::Sample(const Vec3& wo, float u_lobe, Vec2 u,
@@ -65,15 +81,16 @@ std::optional<BsdfSample> Ward::Sample(const Vec3& wo, float u_lobe, Vec2 u,
   Vec3 wi;
   if (u_lobe < SpecularProbability(ctx)) {
     // Walter 2005: φ from the elliptical marginal, then tan²θ_h exponential.
+    auto [au, av] = AlphaAt(ctx);
     float phi;
-    if (au_ == av_) {
+    if (au == av) {
       phi = 2 * kPi * u.y;
     } else {
-      phi = std::atan(av_ / au_ * std::tan(2 * kPi * u.y + 0.5f * kPi));
+      phi = std::atan(av / au * std::tan(2 * kPi * u.y + 0.5f * kPi));
       if (u.y > 0.5f) phi += kPi;
     }
     float c = std::cos(phi), s = std::sin(phi);
-    float tan2 = -std::log1p(-u.x) / (c * c / (au_ * au_) + s * s / (av_ * av_));
+    float tan2 = -std::log1p(-u.x) / (c * c / (au * au) + s * s / (av * av));
     float cos_h = 1 / std::sqrt(1 + tan2);
     float sin_h = std::sqrt(tan2) * cos_h;  // not sqrt(1 - cos²): that cancels for sharp lobes
     Vec3 h(sin_h * c, sin_h * s, cos_h);
@@ -109,22 +126,23 @@ float Ward::MaxEvalOverCone(const Vec3& wo, const Cone& cone,
   // at tan²(1.5 rad), which only loosens the bound.
   float tan2_h = MinAngleTan2(h, Vec3(0, 0, 1));
   float tan2_capped = std::min(tan2_h, Sqr(std::tan(1.5f)));
-  float a_max = std::max(au_, av_);
+  auto [au, av] = AlphaAt(ctx);
+  float a_max = std::max(au, av);
   float spec;
   switch (variant_) {
     case WardVariant::kWard:  // √cosθi / (4π αu αv √cosθo) · exp
-      spec = std::sqrt(cos_i) / (4 * kPi * au_ * av_ * std::sqrt(wo.z)) *
+      spec = std::sqrt(cos_i) / (4 * kPi * au * av * std::sqrt(wo.z)) *
              std::exp(-tan2_capped / (a_max * a_max));
       break;
     case WardVariant::kWardDuer:  // 1 / (4π αu αv cosθo) · exp
-      spec = 1 / (4 * kPi * au_ * av_ * wo.z) *
+      spec = 1 / (4 * kPi * au * av * wo.z) *
              std::exp(-tan2_capped / (a_max * a_max));
       break;
     default: {
       // ⟨h,h⟩ / (π αu αv hz⁴) · cosθi with |h| = 2 cos θd:
       // = cosθi exp(..) / (4π αu αv cos²θd cos⁴θh).
       spec = cos_i * MaxGaussianLobeOverCos4FromTan2(tan2_h, a_max) /
-             (4 * kPi * au_ * av_ * cos_d * cos_d);
+             (4 * kPi * au * av * cos_d * cos_d);
       break;
     }
   }
@@ -141,8 +159,9 @@ std::optional<LobeBound> Ward::BoundingLobe(const Vec3& wo, const BsdfContext& c
   // the normal: the two half-turns compose to a rotation by 2θh, so the
   // angle δ from wi to the mirror direction is at most 2θh, and the exponent
   // (hx²/αu² + hy²/αv²)/hz² ≥ tan²θh/α_max² ≥ tan²(δ/2)/α_max².
-  float a_max = std::max(au_, av_);
-  float norm = ks_->Eval(ctx.tex()).Max() / (4 * kPi * au_ * av_);
+  auto [au, av] = AlphaAt(ctx);
+  float a_max = std::max(au, av);
+  float norm = ks_->Eval(ctx.tex()).Max() / (4 * kPi * au * av);
   float peak, rate = 1 / (a_max * a_max);
   switch (variant_) {
     case WardVariant::kWard:  // √(cosθi / cosθo)

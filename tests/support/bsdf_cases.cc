@@ -42,6 +42,21 @@ std::vector<BsdfCase> Cases() {
       {"WardBalanced03",
        [] { return std::make_shared<Ward>(C(0.2f), C(0.5f), 0.3f, 0.3f, WardVariant::kBalanced); },
        0.6f},
+      // Exponent and roughness from textures, read at the cases' uv
+      // (0.5, 0.5) as 10 and (0.05, 0.3); the other squares hold other values.
+      {"PhongTexturedExponent",
+       [] {
+         auto n = std::make_shared<CheckerboardTexture>(Color(10), Color(1000), Vec2(1, 1), Vec2(0, 0));
+         return std::make_shared<Phong>(C(0.3f), C(0.6f), n);
+       },
+       0.4f},
+      {"WardTexturedAnisotropic",
+       [] {
+         auto au = std::make_shared<CheckerboardTexture>(Color(0.05f), Color(0.01f), Vec2(1, 1), Vec2(0, 0));
+         auto av = std::make_shared<CheckerboardTexture>(Color(0.3f), Color(0.02f), Vec2(1, 1), Vec2(0, 0));
+         return std::make_shared<Ward>(C(0.1f), C(0.6f), au, av, WardVariant::kWardDuer);
+       },
+       0.3f},
       {"WardPaperBall",
        [] { return std::make_shared<Ward>(C(0.03f), C(0.22f), 0.015f, 0.015f); }, 0.03f},
       {"Ward0005",

@@ -90,6 +90,12 @@ float RelativeEta(const SceneObject& o, float int_def, float ext_def) {
   return eta;
 }
 
+// A parameter given as a nested or referenced texture rather than a value.
+bool Textured(const SceneObject& o, const char* name) {
+  const Property* p = o.Find(name);
+  return p && p->kind == Property::Kind::kObject;
+}
+
 // The distribution and its roughness: `alpha` (or `alpha_u`/`alpha_v`), a
 // value or a texture (its channels' mean at each point).
 Roughness GetRoughness(const SceneObject& o, BuildContext& ctx, bool anisotropic_ok) {
@@ -100,11 +106,7 @@ Roughness GetRoughness(const SceneObject& o, BuildContext& ctx, bool anisotropic
   else o.Fail(*o.Find("distribution"), "unsupported distribution '" + name + "' (beckmann, ggx)");
   bool anisotropic = o.Has("alpha_u") || o.Has("alpha_v");
   if (anisotropic && !anisotropic_ok) o.Fail("anisotropic roughness is not available for this material");
-  auto textured = [&](const char* n) {
-    const Property* p = o.Find(n);
-    return p && p->kind == Property::Kind::kObject;
-  };
-  if (textured("alpha") || textured("alpha_u") || textured("alpha_v")) {
+  if (Textured(o, "alpha") || Textured(o, "alpha_u") || Textured(o, "alpha_v")) {
     TextureRef au = ctx.GetTexture(o, anisotropic ? "alpha_u" : "alpha", Color(0.1f));
     TextureRef av = anisotropic ? ctx.GetTexture(o, "alpha_v", Color(0.1f)) : au;
     if (!(au->Average().Average() > 0) || !(av->Average().Average() > 0))
@@ -139,10 +141,12 @@ std::shared_ptr<const Bsdf> MakeDiffuse(const SceneObject& o, BuildContext& ctx)
 }
 
 std::shared_ptr<const Bsdf> MakePhong(const SceneObject& o, BuildContext& ctx) {
+  TextureRef kd = ctx.GetTexture(o, "diffuse_reflectance", Color(0.5f));
+  TextureRef ks = ctx.GetTexture(o, "specular_reflectance", Color(0.2f));
+  if (Textured(o, "exponent")) return std::make_shared<Phong>(kd, ks, ctx.GetTexture(o, "exponent", Color(30)));
   float n = o.GetFloat("exponent", 30);
   if (!(n >= 0) || !std::isfinite(n)) o.Fail("exponent must be non-negative");
-  return std::make_shared<Phong>(ctx.GetTexture(o, "diffuse_reflectance", Color(0.5f)),
-                                 ctx.GetTexture(o, "specular_reflectance", Color(0.2f)), n);
+  return std::make_shared<Phong>(kd, ks, n);
 }
 
 std::shared_ptr<const Bsdf> MakeWard(const SceneObject& o, BuildContext& ctx) {
@@ -152,12 +156,20 @@ std::shared_ptr<const Bsdf> MakeWard(const SceneObject& o, BuildContext& ctx) {
   else if (v == "ward-duer") variant = WardVariant::kWardDuer;
   else if (v == "balanced") variant = WardVariant::kBalanced;
   else o.Fail(*o.Find("variant"), "unknown Ward variant '" + v + "' (ward, ward-duer, balanced)");
+  TextureRef kd = ctx.GetTexture(o, "diffuse_reflectance", Color(0.5f));
+  TextureRef ks = ctx.GetTexture(o, "specular_reflectance", Color(0.2f));
+  bool isotropic = o.Has("alpha");
+  if (Textured(o, "alpha") || Textured(o, "alpha_u") || Textured(o, "alpha_v")) {
+    TextureRef au = ctx.GetTexture(o, isotropic ? "alpha" : "alpha_u", Color(0.1f));
+    TextureRef av = isotropic ? au : ctx.GetTexture(o, "alpha_v", Color(0.1f));
+    if (!(au->Average().Average() > 0) || !(av->Average().Average() > 0))
+      o.Fail("a roughness texture must not be zero everywhere");
+    return std::make_shared<Ward>(kd, ks, au, av, variant);
+  }
   float au = o.GetFloat("alpha_u", 0.1f), av = o.GetFloat("alpha_v", 0.1f);
-  if (o.Has("alpha")) au = av = o.GetFloat("alpha", 0.1f);
+  if (isotropic) au = av = o.GetFloat("alpha", 0.1f);
   if (!(au > 0) || !(av > 0)) o.Fail("roughness must be positive");
-  return std::make_shared<Ward>(ctx.GetTexture(o, "diffuse_reflectance", Color(0.5f)),
-                                ctx.GetTexture(o, "specular_reflectance", Color(0.2f)), au, av,
-                                variant);
+  return std::make_shared<Ward>(kd, ks, au, av, variant);
 }
 
 ConductorIor ConductorFromMaterial(const SceneObject& o, BuildContext& ctx) {

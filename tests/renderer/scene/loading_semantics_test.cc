@@ -183,5 +183,36 @@ TEST(MitsubaSemantics, CheckerboardFollowsMitsubasPatternAndUvTransform) {
   EXPECT_NE(top, bottom);
 }
 
+TEST(MitsubaSemantics, PhongExponentAndWardRoughnessMayBeTextures) {
+  // Mitsuba 0.6 takes phong's exponent and ward's alphaU/alphaV (alpha_u
+  // and alpha_v) as
+  // textures. A checkerboard of 10 and 1000 (phong) or of 0.3 and 0.02
+  // (ward's alphaU) makes the mirror-direction value differ between the
+  // two squares by the lobe's peak, (n + 2)/2π or 1/(4π αu αv cos²).
+  auto scene = test::LoadXml(test::SceneXml(
+      R"(<emitter type="constant"><rgb name="radiance" value="1"/></emitter>
+         <shape type="rectangle"><bsdf type="phong"><texture type="checkerboard" name="exponent">
+           <float name="color0" value="10"/><float name="color1" value="1000"/></texture></bsdf></shape>
+         <shape type="rectangle"><bsdf type="ward"><float name="alpha_v" value="0.02"/>
+           <texture type="checkerboard" name="alpha_u">
+           <float name="color0" value="0.3"/><float name="color1" value="0.02"/></texture></bsdf></shape>)",
+      8, 8, R"(<lookat origin="0,0,2" target="0,0,0" up="0,1,0"/>)"));
+  Vec3 wo = Normalize(Vec3(0.3f, 0.2f, 1.f)), mirror(-wo.x, -wo.y, wo.z);
+  BsdfContext c0{Vec2(0.25f, 0.25f)}, c1{Vec2(0.75f, 0.25f)};
+  const Bsdf& phong = *scene->shapes()[0].bsdf;
+  float phong_ratio = (phong.Eval(wo, mirror, c1).g - 0.5f * kInvPi * mirror.z) /
+                      (phong.Eval(wo, mirror, c0).g - 0.5f * kInvPi * mirror.z);
+  EXPECT_NEAR(phong_ratio, 1002.f / 12.f, 1e-2f * 1002.f / 12.f);
+  const Bsdf& ward = *scene->shapes()[1].bsdf;
+  float ward_ratio = (ward.Eval(wo, mirror, c1).g - 0.5f * kInvPi * mirror.z) /
+                     (ward.Eval(wo, mirror, c0).g - 0.5f * kInvPi * mirror.z);
+  EXPECT_NEAR(ward_ratio, 0.3f / 0.02f, 1e-2f * 15.f);
+  // The bounds follow the point's own lobe: the sharp square's peak bound
+  // is at least its value.
+  Cone at_mirror = Cone::FromSine(mirror, 1e-3f);
+  EXPECT_GE(phong.MaxEvalOverCone(wo, at_mirror, c1), phong.Eval(wo, mirror, c1).Max());
+  EXPECT_GE(ward.MaxEvalOverCone(wo, at_mirror, c1), ward.Eval(wo, mirror, c1).Max());
+}
+
 }  // namespace
 }  // namespace bdlc

@@ -32,6 +32,13 @@ VplRenderSettings Settings(const VplFrame& f, int eye_paths, bool bidirectional,
           .bidirectional = bidirectional};
 }
 
+// The three lightcut methods, for tests that hold each to one expectation.
+struct CutMethod {
+  const char* name;
+  bool bidirectional, kk;
+};
+constexpr CutMethod kCutMethods[] = {{"vpl", false, false}, {"bdlc", true, false}, {"bdlc-kk", true, true}};
+
 Image RenderCuts(const Scene& scene, const VplFrame& f, const VplRenderSettings& r,
                  float error = 0.02f, int threads = 0, ImageRenderStats* stats = nullptr) {
   VplLightcutSettings s{.render = r, .error = error, .max_cut = 20000};
@@ -251,17 +258,15 @@ TEST(Bdlc, EveryRayTypeAgreesAboutAMask) {
   // mask by VPLs at infinity (shadow rays) and by eye paths (bounce rays).
   auto scene = test::MaskedSky();
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 4});
-  for (bool bidirectional : {false, true})
-    for (bool kk : {false, true}) {
-      if (kk && !bidirectional) continue;
-      VplRenderSettings r = Settings(f, 16, bidirectional, kk);
-      r.weights.c_clamp = kInfinity;
-      Image img = RenderCuts(*scene, f, r, 0.005f);
-      ASSERT_EQ(CountNonFinite(img), 0u);
-      EXPECT_NEAR(test::PixelStats(img, 1).mean, test::kMaskedSkyRadiance, 0.015)
-          << (bidirectional ? (kk ? "bdlc-kk" : "bdlc") : "vpl");
-    }
-  test::Stats pt = test::PixelStats(test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2}), 1);
+  for (const CutMethod& m : kCutMethods) {
+    VplRenderSettings r = Settings(f, 16, m.bidirectional, m.kk);
+    r.weights.c_clamp = kInfinity;
+    Image img = RenderCuts(*scene, f, r, 0.005f);
+    ASSERT_EQ(CountNonFinite(img), 0u);
+    EXPECT_NEAR(test::PixelStats(img, 1).mean, test::kMaskedSkyRadiance, 0.015) << m.name;
+  }
+  test::Stats pt = test::PixelStats(
+      test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2}), 1);
   EXPECT_NEAR(pt.mean, test::kMaskedSkyRadiance, 4 * pt.stderr_mean + 2e-3) << "pt";
 }
 
@@ -275,20 +280,18 @@ TEST(Bdlc, ABumpMappedFurnaceNeitherGainsEnergyNorGoesBlack) {
   // pt at 4096 spp: max 1.004. Without FaceFrameTo: min 0 (black).
   auto scene = test::BumpedFurnace();
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 9});
-  for (bool bidirectional : {false, true})
-    for (bool kk : {false, true}) {
-      if (kk && !bidirectional) continue;
-      VplRenderSettings r = Settings(f, 16, bidirectional, kk);
-      r.weights.c_clamp = kInfinity;
-      Image img = RenderCuts(*scene, f, r, 0.005f);
-      ASSERT_EQ(CountNonFinite(img), 0u);
-      test::Stats st = test::PixelStats(img, 1);
-      std::string method = bidirectional ? (kk ? "bdlc-kk" : "bdlc") : "vpl";
-      EXPECT_LE(st.max, 1.03) << method;
-      EXPECT_GT(st.min, 0.6) << method;
-      EXPECT_GT(st.mean, 0.9) << method;
-    }
-  test::Stats pt = test::PixelStats(test::RenderPt(*scene, {.spp = 256, .max_depth = -1, .rr_depth = 5, .seed = 2}), 1);
+  for (const CutMethod& m : kCutMethods) {
+    VplRenderSettings r = Settings(f, 16, m.bidirectional, m.kk);
+    r.weights.c_clamp = kInfinity;
+    Image img = RenderCuts(*scene, f, r, 0.005f);
+    ASSERT_EQ(CountNonFinite(img), 0u);
+    test::Stats st = test::PixelStats(img, 1);
+    EXPECT_LE(st.max, 1.03) << m.name;
+    EXPECT_GT(st.min, 0.6) << m.name;
+    EXPECT_GT(st.mean, 0.9) << m.name;
+  }
+  test::Stats pt = test::PixelStats(
+      test::RenderPt(*scene, {.spp = 256, .max_depth = -1, .rr_depth = 5, .seed = 2}), 1);
   EXPECT_LE(pt.max, 1.1) << "pt";
   EXPECT_GT(pt.min, 0.6) << "pt";
   EXPECT_GT(pt.mean, 0.9) << "pt";
@@ -301,17 +304,15 @@ TEST(Bdlc, SunAndSkyLightAFloorAsTheirIrradianceSays) {
   auto scene = test::SunSkyFloor();
   const double expected = test::SunSkyFloorRadiance().g;
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 8});
-  for (bool bidirectional : {false, true})
-    for (bool kk : {false, true}) {
-      if (kk && !bidirectional) continue;
-      VplRenderSettings r = Settings(f, 16, bidirectional, kk);
-      r.weights.c_clamp = kInfinity;
-      Image img = RenderCuts(*scene, f, r, 0.005f);
-      ASSERT_EQ(CountNonFinite(img), 0u);
-      EXPECT_NEAR(test::PixelStats(img, 1).mean / expected, 1, 0.01)
-          << (bidirectional ? (kk ? "bdlc-kk" : "bdlc") : "vpl");
-    }
-  test::Stats pt = test::PixelStats(test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2}), 1);
+  for (const CutMethod& m : kCutMethods) {
+    VplRenderSettings r = Settings(f, 16, m.bidirectional, m.kk);
+    r.weights.c_clamp = kInfinity;
+    Image img = RenderCuts(*scene, f, r, 0.005f);
+    ASSERT_EQ(CountNonFinite(img), 0u);
+    EXPECT_NEAR(test::PixelStats(img, 1).mean / expected, 1, 0.01) << m.name;
+  }
+  test::Stats pt = test::PixelStats(
+      test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2}), 1);
   EXPECT_NEAR(pt.mean, expected, 4 * pt.stderr_mean + 3e-3 * expected) << "pt";
 }
 

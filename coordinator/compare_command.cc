@@ -46,6 +46,7 @@ int RunCompare(const std::vector<std::string>& image_paths, const std::string& r
                         {"height", image.height},
                         {"relmse", m.rel_mse},
                         {"relmse_epsilon", 0.01},
+                        {"relmse_trimmed", m.rel_mse_trimmed},
                         {"rmse", m.rmse},
                         {"mean_luminance", m.mean_luminance},
                         {"reference_mean_luminance", m.reference_mean_luminance},
@@ -62,6 +63,8 @@ int RunCompare(const std::vector<std::string>& image_paths, const std::string& r
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     fmt::print("relMSE (eps 0.01)    {:.6g}\n", m.rel_mse);
+    fmt::print("relMSE, 0.1 % trimmed {:.6g} (without the {} pixels of largest error)\n", m.rel_mse_trimmed,
+               (image.pixels.size() - m.nonfinite_pixels) / 1000);
     fmt::print("RMSE                 {:.6g}\n", m.rmse);
     fmt::print("mean luminance       {:.6g} (reference {:.6g})\n", m.mean_luminance,
                m.reference_mean_luminance);

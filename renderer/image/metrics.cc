@@ -32,6 +32,8 @@ ImageMetrics CompareImages(const Image& image, const Image& reference) {
   ImageMetrics m;
   double sum_rel = 0, sum_sq = 0, lum = 0, ref_lum = 0;
   size_t n = 0;
+  std::vector<double> per_pixel;  // relMSE of each finite pixel, for the trimmed mean
+  per_pixel.reserve(image.pixels.size());
   for (size_t i = 0; i < image.pixels.size(); ++i) {
     const Color& x = image.pixels[i];
     const Color& r = reference.pixels[i];
@@ -39,18 +41,26 @@ ImageMetrics CompareImages(const Image& image, const Image& reference) {
     m.nonfinite_pixels += !fx;
     m.reference_nonfinite_pixels += !fr;
     if (!fx || !fr) continue;
+    double pixel_rel = 0;
     for (int c = 0; c < 3; ++c) {
       double d = double(x[c]) - r[c];
-      sum_rel += d * d / (double(r[c]) * r[c] + kEpsilon);
+      pixel_rel += d * d / (double(r[c]) * r[c] + kEpsilon);
       sum_sq += d * d;
       m.max_abs_error = std::max(m.max_abs_error, std::abs(d));
     }
+    sum_rel += pixel_rel;
+    per_pixel.push_back(pixel_rel);
     lum += x.Luminance();
     ref_lum += r.Luminance();
     ++n;
   }
   if (n) {
     m.rel_mse = sum_rel / (3.0 * n);
+    size_t kept = n - n / 1000;
+    std::nth_element(per_pixel.begin(), per_pixel.begin() + ptrdiff_t(kept - 1), per_pixel.end());
+    double sum_kept = 0;
+    for (size_t i = 0; i < kept; ++i) sum_kept += per_pixel[i];
+    m.rel_mse_trimmed = sum_kept / (3.0 * double(kept));
     m.rmse = std::sqrt(sum_sq / (3.0 * n));
     m.mean_luminance = lum / n;
     m.reference_mean_luminance = ref_lum / n;

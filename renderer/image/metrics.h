@@ -10,6 +10,10 @@ namespace bdlc {
 
 struct ImageMetrics {
   double rel_mse = 0;  // mean over pixels and channels of (x-r)²/(r²+ε), ε = 0.01
+  // The same without the pixels of the largest error, a 1/1000th of them
+  // (rounded down), as Müller et al. 2017 report it: a few fireflies in a
+  // path-traced reference or image otherwise decide relMSE alone.
+  double rel_mse_trimmed = 0;
   double rmse = 0;     // sqrt(mean (x-r)²)
   double mean_luminance = 0, reference_mean_luminance = 0;
   double energy_ratio = 0;  // mean_luminance / reference_mean_luminance

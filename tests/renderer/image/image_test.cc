@@ -135,6 +135,26 @@ TEST(Metrics, KnownValues) {
   EXPECT_EQ(m.nonfinite_pixels, 0u);
 }
 
+TEST(Metrics, TrimmedRelMseLeavesOutTheThousandthOfWorstPixels) {
+  // 2000 pixels of reference 1: 1997 off by 0.1, one by 0.2, and two
+  // fireflies of 100. Trimming drops the two largest (2000 / 1000).
+  Image ref(2000, 1), img(2000, 1);
+  for (int x = 0; x < 2000; ++x) ref.at(x, 0) = Color(1.f), img.at(x, 0) = Color(1.1f);
+  img.at(7, 0) = Color(1.2f);
+  img.at(500, 0) = img.at(1500, 0) = Color(101.f);
+  ImageMetrics m = CompareImages(img, ref);
+  double small = 0.01 / 1.01, mid = 0.04 / 1.01, firefly = 1e4 / 1.01;
+  EXPECT_NEAR(m.rel_mse, (1997 * small + mid + 2 * firefly) / 2000, 1e-6 * m.rel_mse);
+  EXPECT_NEAR(m.rel_mse_trimmed, (1997 * small + mid) / 1998, 1e-5 * small);
+  // Fewer than 1000 pixels: nothing is left out.
+  Image ones(10, 1), spot(10, 1);
+  for (int x = 0; x < 10; ++x) ones.at(x, 0) = spot.at(x, 0) = Color(1.f);
+  spot.at(3, 0) = Color(101.f);
+  ImageMetrics few = CompareImages(spot, ones);
+  EXPECT_GT(few.rel_mse, 100);
+  EXPECT_EQ(few.rel_mse_trimmed, few.rel_mse);
+}
+
 TEST(Metrics, CountsNonFiniteAndRefusesSizeMismatch) {
   Image a(2, 2), b(2, 2), c(3, 2);
   a.at(0, 0) = Color(INFINITY, 0, 0);

@@ -3,8 +3,13 @@
 # paper's settings (Walter, Khungurn & Bala 2012, §7): 512², 1 M VPLs, 64 eye
 # paths per pixel, 2 % lightcut error, maximum cut 20000, automatic clamp.
 #   bdlc render ../shared/scenes/kitchen/kitchen.xml -c configs/kitchen.yaml
-# VPLs where the camera looks (vpl_importance: auto) turn on here: most
-# light paths end on the house's outer walls.
+# VPLs where the camera looks stay off (auto, under the clamp): measured
+# here, they gave the same noise for 45 s more of VPL pass (docs/kitchen).
+# Clusters of sky and sun VPLs within 30° of each other are estimated by
+# each VPS's own representative instead of refined (infinite_leaf,
+# render_settings.h): the walls hide most of the sky, which its bounds
+# cannot know. At 128² and 16 eye paths it made the pixel pass 2.3× faster
+# for a relMSE change of 0.005 (docs/kitchen).
 method: bdlc
 width: 512
 height: 512
@@ -16,3 +21,4 @@ clamp: auto
 c_d: 1
 cut: pixel
 vpl_importance: auto
+infinite_leaf: 30

@@ -65,6 +65,7 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
     // hundredth of mid-grey.
     ls.floor = 0.01f * f.vpl->adaptation;
     ls.multidimensional = settings.cut == "pixel";
+    ls.infinite_leaf_chord2 = InfiniteLeafChord2(settings.infinite_leaf);
     f.integrator = std::make_unique<VplLightcuts>(*scene, f.vpl->vpls, f.vpl->tree, ls);
   }
   f.scene = std::move(scene);

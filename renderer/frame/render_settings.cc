@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/vec.h"
 
 namespace bdlc {
 namespace {
@@ -100,6 +101,9 @@ const std::map<std::string, Setter>& Setters() {
            ThrowInputError(w, "setting 'vpl_importance': '{}' is not one of auto, on, off", v);
          s.vpl_importance = v;
        }},
+      {"infinite_leaf", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         s.infinite_leaf = v == "off" ? 0.f : ParseFloat("infinite_leaf", v, w, 0.f, 180.f);
+       }},
       {"c_d", [](RenderSettings& s, const std::string& v, const std::string& w) {
          s.c_d = v == "off" ? INFINITY : ParseFloat("c_d", v, w, 1e-6f, 1e30f);
        }},
@@ -124,6 +128,7 @@ std::vector<std::pair<std::string, std::string>> RenderSettings::Pairs() const {
       {"max_cut", std::to_string(max_cut)},     {"c_d", f(c_d)},
       {"c_mu", f(c_mu)},                        {"c_m", f(c_m)},
       {"cut", cut},                             {"vpl_importance", vpl_importance}};
+  if (infinite_leaf > 0) p.emplace_back("infinite_leaf", f(infinite_leaf));
   if (spp) p.emplace_back("spp", std::to_string(*spp));
   if (max_depth) p.emplace_back("max_depth", std::to_string(*max_depth));
   if (rr_depth) p.emplace_back("rr_depth", std::to_string(*rr_depth));
@@ -175,6 +180,12 @@ void RenderSettings::LoadYaml(const std::string& path) {
       ThrowInputError(where, "setting '{}' must be a single value", key);
     Set(key, kv.second.as<std::string>(), where);
   }
+}
+
+float InfiniteLeafChord2(float degrees) {
+  if (!(degrees > 0)) return 0;
+  float chord = 2 * std::sin(0.5f * degrees * kPi / 180);
+  return chord * chord;
 }
 
 }  // namespace bdlc

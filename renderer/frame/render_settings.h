@@ -39,8 +39,19 @@
 //                                           by its estimated contribution to points the camera
 //                                           sees, weighting kept ones by the inverse (Georgiev &
 //                                           Slusallek 2010; renderer/vpl/vpl_acceptance.h). auto:
-//                                           on where half of a pilot batch's candidates light
-//                                           none of the points tested (light ends out of view)
+//                                           with clamp off, on where half of a pilot batch's
+//                                           candidates light none of the points tested (light
+//                                           ends out of view); under a clamp, off (it measured
+//                                           no gain there: renderer/frame/vpl_frame.cc)
+//   infinite_leaf float  off                vpl, bdlc: clusters of VPLs at infinity (sky, sun) whose
+//                                           directions all lie within this many degrees of each
+//                                           other are not refined: each VPS's pair with one is
+//                                           estimated from its representative (a VPL drawn ∝
+//                                           intensity, another per eye path), unbiased, with no
+//                                           error bound. Our extension beyond the paper: where
+//                                           walls hide most of the sky its bounds cannot shrink,
+//                                           and cuts refine to single sky VPLs (the kitchen:
+//                                           configs/kitchen.yaml, docs/kitchen)
 //   cut         string   pixel              vpl: pixel = one multidimensional cut per pixel
 //                                           over (gather tree × light tree); vps = one
 //                                           lightcut per VPS (more accurate, ~10× the pairs)
@@ -77,6 +88,7 @@ struct RenderSettings {
   float c_m = 100;
   std::string cut = "pixel";
   std::string vpl_importance = "auto";
+  float infinite_leaf = 0;  // degrees; 0: off
 
   // Every method, and whether one renders from VPLs (needs the VPL pass).
   static const std::vector<std::string>& Methods();
@@ -92,5 +104,8 @@ struct RenderSettings {
   // (floats to 9 significant digits: exact).
   std::vector<std::pair<std::string, std::string>> Pairs() const;
 };
+
+// The chord² of `infinite_leaf` degrees (NarrowAtInfinity), 0 when off.
+float InfiniteLeafChord2(float degrees);
 
 }  // namespace bdlc

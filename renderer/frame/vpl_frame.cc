@@ -53,8 +53,14 @@ LightTree BuildLightTree(const Scene& scene, const VplSet& vpls, float c_d, uint
 
 VplFrame PrepareVplFrame(const Scene& scene, const VplFrameSettings& s) {
   VplFrame f;
+  // Under a clamp, auto leaves acceptance off: the kitchen (docs/kitchen),
+  // where most candidates light nothing in view, measured the same noise
+  // with and without it, for 45 s more of VPL pass. The clamp cuts the 1/p
+  // that kept VPLs carry. Without one it was 22× less relMSE there.
+  bool clamped = !s.clamp || std::isfinite(*s.clamp);
+  VplImportance importance = s.importance == VplImportance::kAuto && clamped ? VplImportance::kOff : s.importance;
   f.vpls = TraceVpls(scene, {.target_vpls = s.vpls, .seed = s.seed, .max_depth = s.max_depth,
-                             .importance = s.importance});
+                             .importance = importance});
   auto t0 = std::chrono::steady_clock::now();
   f.tree = BuildLightTree(scene, f.vpls, s.c_d);
   f.tree.ReorderVpls(&f.vpls.vpls);

@@ -17,7 +17,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
   const VplRenderSettings& r = s_.render;
   uint64_t pixel = uint64_t(y) * cam.width() + x;
   float inv_e = 1.f / float(r.eye_paths);
-  LightcutSettings lc{s_.error, s_.max_cut, r.weights, 0, s_.floor};
+  LightcutSettings lc{s_.error, s_.max_cut, r.weights, 0, s_.floor, s_.infinite_leaf_chord2};
   LightcutStats st;
   std::vector<Vps> vps;
   std::vector<uint32_t> eye;
@@ -28,6 +28,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
     Ray ray = CameraRay(scene_, x, y, sampler);
     ++counters->camera_samples;
     lc.representative_set = uint32_t(e % s_.representatives);
+    lc.narrow_set = NarrowSet(HashCombine(r.seed, pixel), uint32_t(e));
     Color Le = TraceEyePath(scene_, ray, Color(inv_e), r.eye(), sampler, counters,
                             [&](const Vps& v) {
                               ++made;
@@ -46,7 +47,8 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
   }
   if (s_.multidimensional && !vps.empty()) {
     GatherTree gather(vps, HashCombine(r.seed, pixel));
-    MultidimSettings md{s_.error, s_.max_cut, r.weights, s_.floor, s_.representatives};
+    MultidimSettings md{s_.error, s_.max_cut, r.weights, s_.floor, s_.representatives,
+                        s_.infinite_leaf_chord2, HashCombine(r.seed, pixel)};
     uint64_t before = st.cut_size;
     Color c = SolveMultidimensional(scene_, vpls_, tree_, vps, eye, gather, md, &st);
     RecordCut(st.cut_size - before, counters);

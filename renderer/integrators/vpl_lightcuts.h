@@ -20,6 +20,7 @@ struct VplLightcutSettings {
   int max_cut = 20000;
   float floor = 0;          // see LightcutSettings::floor
   int representatives = 64;
+  float infinite_leaf_chord2 = 0;  // see LightcutSettings
   // One cut per pixel over (gather × light); false: one per VPS. The
   // per-VPS cuts are within the error threshold of the exhaustive sum far
   // more often (lightcut_test states both fractions) for ~10× the pairs.

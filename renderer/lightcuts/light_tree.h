@@ -44,6 +44,22 @@ struct LightNode {
   uint16_t slot = 0xffff;
 };
 
+// A cluster at infinity (not a leaf) whose members' directions all lie
+// within the angle of chord sqrt(chord2) of each other: its direction box's
+// diagonal, which bounds every member-to-member chord, is at most that.
+// chord2 = 0: none is.
+inline bool NarrowAtInfinity(const LightNode& n, float chord2) {
+  return chord2 > 0 && n.infinite && !n.leaf && LengthSquared(n.hi - n.lo) <= chord2;
+}
+// The representative set that estimates such a cluster for one eye path of
+// one pixel: its own for every (pixel, eye path), so the representatives'
+// error is noise that averages over eye paths and pixels. The shared sets
+// (eye path mod 64) would be one coherent error across the whole image,
+// which no bound limits here.
+inline uint32_t NarrowSet(uint64_t pixel_salt, uint32_t eye) {
+  return 64 + uint32_t(Mix64(pixel_salt ^ (uint64_t(eye) << 40)) >> 33);
+}
+
 class LightTree {
  public:
   // For a set of glossy VPLs, the upper bound of min(D, C_D) over a cone of

@@ -37,7 +37,7 @@ Color PairValue(const Scene& scene, const Vps& vps, const Vpl& vpl, const Weight
 float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
                      const LightcutSettings& s) {
   const LightNode& n = tree.nodes()[node];
-  if (n.leaf) return 0;
+  if (n.leaf || NarrowAtInfinity(n, s.infinite_leaf_chord2)) return 0;
   const SurfaceHit& x = vps.hit;
   float c_clamp = float(s.weights.c_clamp);
   Cone c = DirectionConeToCluster(x.p, n);
@@ -65,6 +65,11 @@ Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tre
 
   auto make = [&](uint32_t node, uint32_t rep, const Color* known_value) {
     const LightNode& n = nodes[node];
+    if (NarrowAtInfinity(n, s.infinite_leaf_chord2)) {
+      uint32_t own = tree.Representative(node, s.narrow_set);
+      if (own != rep) known_value = nullptr;
+      rep = own;
+    }
     Color value = known_value ? *known_value
                               : PairValue(scene, vps, vpls.vpls[rep], s.weights, stats);
     // Lightcuts' cluster estimate: the representative's terms, the cluster's intensity.

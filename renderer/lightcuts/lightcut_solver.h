@@ -24,6 +24,11 @@ struct LightcutSettings {
   // Estimates are compared with max(estimate, floor × S): a dark or occluded
   // point does not refine to the maximum cut. In radiance units.
   float floor = 0;
+  // Clusters at infinity narrower than this (NarrowAtInfinity's chord²)
+  // are not refined: their representative estimates them, without a bound.
+  // Our extension (render_settings.h: infinite_leaf); 0: off, as the paper.
+  float infinite_leaf_chord2 = 0;
+  uint32_t narrow_set = 0;  // NarrowSet of this VPS's pixel and eye path
 };
 
 struct LightcutStats {

@@ -56,7 +56,7 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
                      const LightTree& lights, uint32_t l, const MultidimSettings& s) {
   const LightNode& L = lights.nodes()[l];
   const GatherNode& G = gather.nodes()[g];
-  if (G.leaf && L.leaf) return 0;
+  if (G.leaf && (L.leaf || NarrowAtInfinity(L, s.infinite_leaf_chord2))) return 0;
   float c_clamp = float(s.weights.c_clamp);
   // Members that only reflect see nothing of lights behind them.
   if (G.lobed && G.lobeless_count == 0 && !L.infinite &&
@@ -113,6 +113,13 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
   auto set_of = [&](uint32_t gv) { return eye[gv] % uint32_t(s.representatives); };
   auto make = [&](uint32_t g, uint32_t l, uint32_t gv, uint32_t lv, uint32_t salt,
                   const Color* known) {
+    // A VPS's pair with a narrow cluster at infinity is final (PairErrorBound
+    // 0): its VPL comes from the (pixel, eye path)'s own set.
+    if (gn[g].leaf && NarrowAtInfinity(ln[l], s.infinite_leaf_chord2)) {
+      uint32_t own = lights.Representative(l, NarrowSet(s.pixel_salt, eye[gv]));
+      if (own != lv) known = nullptr;
+      lv = own;
+    }
     Color value = known ? *known : PairValue(scene, vps[gv], vpls.vpls[lv], s.weights, stats);
     return Entry{g, l, gv, lv, salt, PairErrorBound(vps, gather, g, lights, l, s), value,
                  gn[g].S * value * ln[l].I};
@@ -139,7 +146,7 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
     // Split the side whose cluster is larger (the other one when it is a leaf).
     bool split_light;
     if (G.leaf) split_light = true;
-    else if (L.leaf) split_light = false;
+    else if (L.leaf || NarrowAtInfinity(L, s.infinite_leaf_chord2)) split_light = false;
     else if (L.infinite) split_light = true;
     else split_light = LengthSquared(L.hi - L.lo) >= LengthSquared(G.hi - G.lo);
     // The two children as (gather, light, VPS, VPL, salt); `keep`: the pair

@@ -21,6 +21,10 @@ struct MultidimSettings {
   WeightSettings weights;   // C_clamp, C_D (must match the tree's), ...
   float floor = 0;          // in radiance: estimates are compared with max(estimate, floor · S)
   int representatives = 64; // light representative set = eye path of the VPS mod this
+  // As LightcutSettings::infinite_leaf_chord2: a pair of a VPS and such a
+  // cluster is not refined (the gather side still is, down to each VPS).
+  float infinite_leaf_chord2 = 0;
+  uint64_t pixel_salt = 0;  // NarrowSet's: the pixel's
 };
 
 // `eye` holds each VPS's eye path index (it picks the light representative set).
@@ -31,7 +35,8 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
 
 // Bound of the pair (gather node, light node): S_G I_L min(C_clamp, M̂ T̂ D̂),
 // with M̂ the largest material bound of the gather cluster's VPSs over the
-// cone of directions between the two boxes. 0 when both are leaves.
+// cone of directions between the two boxes. 0 when both are leaves (a
+// narrow cluster at infinity counting as one).
 float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint32_t g,
                      const LightTree& lights, uint32_t l, const MultidimSettings& settings);
 

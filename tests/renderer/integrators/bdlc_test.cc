@@ -11,6 +11,7 @@
 #include <tbb/global_control.h>
 
 #include "renderer/core/rng.h"
+#include "renderer/frame/render_settings.h"
 #include "renderer/frame/vpl_frame.h"
 #include "renderer/image/metrics.h"
 #include "renderer/integrators/camera_sample.h"
@@ -40,9 +41,11 @@ struct CutMethod {
 constexpr CutMethod kCutMethods[] = {{"vpl", false, false}, {"bdlc", true, false}, {"bdlc-kk", true, true}};
 
 Image RenderCuts(const Scene& scene, const VplFrame& f, const VplRenderSettings& r,
-                 float error = 0.02f, int threads = 0, ImageRenderStats* stats = nullptr) {
+                 float error = 0.02f, int threads = 0, ImageRenderStats* stats = nullptr,
+                 float infinite_leaf_chord2 = 0) {
   VplLightcutSettings s{.render = r, .error = error, .max_cut = 20000};
   s.floor = 0.01f * f.adaptation;
+  s.infinite_leaf_chord2 = infinite_leaf_chord2;
   VplLightcuts lc(scene, f.vpls, f.tree, s);
   return RenderImage(lc, scene.camera().width(), scene.camera().height(), 8, threads, stats);
 }
@@ -316,6 +319,38 @@ TEST(Bdlc, SunAndSkyLightAFloorAsTheirIrradianceSays) {
   EXPECT_NEAR(pt.mean, expected, 4 * pt.stderr_mean + 3e-3 * expected) << "pt";
 }
 
+TEST(Bdlc, NarrowSkyClustersAsLeavesKeepTheSkylightAndCutThePairs) {
+  // A glossy floor under a black roof at height 1 with a slot 0.1 wide,
+  // under a sky of radiance 1: the roof hides most of the sky, so the cut
+  // refines the sky's clusters toward single VPLs, the gloss keeping their
+  // bounds high. With infinite_leaf (30°) a VPS's pair with a cluster of
+  // sky VPLs within 30° of each other is estimated by a representative of
+  // its own (pixel, eye path) instead: the same light, fewer pairs.
+  // Measured over VPL seeds 3, 5, 7, 11 (vpl, bdlc, bdlc-kk alike here):
+  // pairs 0.54–0.57 of the full cut's, means −0.4 % to +2.4 % from it.
+  auto scene = test::LoadXml(test::SceneXml(R"(
+    <emitter type="constant"><rgb name="radiance" value="1"/></emitter>
+    <shape type="rectangle"><transform name="to_world"><scale value="1000"/><rotate x="1" angle="-90"/></transform>
+      <bsdf type="roughplastic"><float name="alpha" value="0.1"/><rgb name="diffuse_reflectance" value="0.8"/></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale x="500" y="1000" z="1"/><rotate x="1" angle="90"/><translate x="-500.05" y="1"/></transform>
+      <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale x="500" y="1000" z="1"/><rotate x="1" angle="90"/><translate x="500.05" y="1"/></transform>
+      <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></bsdf></shape>)",
+      16, 16, R"(<lookat origin="0,0.5,0" target="0,0,0" up="0,0,1"/>)", 10));
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 3});
+  const float chord2 = InfiniteLeafChord2(30);
+  for (const CutMethod& m : kCutMethods) {
+    VplRenderSettings r = Settings(f, 16, m.bidirectional, m.kk);
+    r.weights.c_clamp = kInfinity;
+    ImageRenderStats full, narrow;
+    double a = test::PixelStats(RenderCuts(*scene, f, r, 0.02f, 0, &full), 1).mean;
+    Image b = RenderCuts(*scene, f, r, 0.02f, 0, &narrow, chord2);
+    ASSERT_EQ(CountNonFinite(b), 0u) << m.name;
+    EXPECT_NEAR(test::PixelStats(b, 1).mean / a, 1, 0.03) << m.name;
+    EXPECT_LT(narrow.counters.pairs * 4, full.counters.pairs * 3) << m.name;
+  }
+}
+
 // A floor and a back wall under a light, and far off a closed box with a
 // light four times stronger inside: most light paths, and so most VPLs,
 // end in the box, where no camera ray goes.
@@ -344,9 +379,12 @@ TEST(VplImportance, KeepsTheVplsTheCameraSeesWithoutChangingTheImage) {
   // The reference without acceptance has 4× the VPLs: its few in view
   // make the image, and their noise is shared by every pixel.
   VplFrame off = PrepareVplFrame(*scene, {.vpls = 200000, .seed = 3, .importance = VplImportance::kOff});
-  VplFrame automatic = PrepareVplFrame(*scene, {.vpls = 50000, .seed = 3, .importance = VplImportance::kAuto});
+  VplFrame automatic =
+      PrepareVplFrame(*scene, {.vpls = 50000, .seed = 3, .clamp = kInfinity, .importance = VplImportance::kAuto});
   EXPECT_FALSE(off.vpls.importance);
   ASSERT_TRUE(automatic.vpls.importance) << "most candidates light nothing in view: auto turns it on";
+  VplFrame clamped = PrepareVplFrame(*scene, {.vpls = 1000, .seed = 3, .importance = VplImportance::kAuto});
+  EXPECT_FALSE(clamped.vpls.importance) << "under a clamp auto leaves it off";
   // Hidden candidates are still kept with p_min = 0.01 (unbiased), so the
   // share in view grows severalfold here, not to one.
   EXPECT_GT(in_view(automatic.vpls), 4 * in_view(off.vpls)) << in_view(off.vpls);
@@ -360,7 +398,8 @@ TEST(VplImportance, KeepsTheVplsTheCameraSeesWithoutChangingTheImage) {
   test::Stats b = test::PixelStats(RenderCuts(*scene, automatic, r, 0.005f), 1);
   EXPECT_NEAR(b.mean / a.mean, 1, 0.03) << a.mean << " " << b.mean;
   // A Cornell box's VPLs are all in view: auto leaves it off.
-  VplFrame box = PrepareVplFrame(test::BuiltinScene(16), {.vpls = 20000, .seed = 3, .importance = VplImportance::kAuto});
+  VplFrame box = PrepareVplFrame(test::BuiltinScene(16),
+                                 {.vpls = 20000, .seed = 3, .clamp = kInfinity, .importance = VplImportance::kAuto});
   EXPECT_FALSE(box.vpls.importance);
 }
 

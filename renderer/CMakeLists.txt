@@ -17,6 +17,8 @@ add_library(bdlc_renderer
   materials/plastic.cc
   materials/dielectric.cc
   materials/twosided.cc
+  media/henyey_greenstein.cc
+  media/homogeneous_medium.cc
   lights/area_light.cc
   lights/delta_lights.cc
   lights/environment_light.cc

@@ -29,6 +29,8 @@ target_sources(bdlc_test_support PRIVATE support/test_scenes.cc support/hard_cas
 target_compile_definitions(bdlc_test_support PUBLIC BDLC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
                            PRIVATE BDLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bdlc_test(warp_test SOURCES renderer/sampling/warp_test.cc)
+bdlc_test(phase_function_test SOURCES renderer/media/phase_function_test.cc)
+bdlc_test(homogeneous_medium_test SOURCES renderer/media/homogeneous_medium_test.cc)
 bdlc_test(path_tracer_test SOURCES renderer/integrators/path_tracer_test.cc LABELS slow)
 bdlc_test(scene_loader_test SOURCES renderer/scene/scene_loader_test.cc)
 bdlc_test(shading_normal_test SOURCES renderer/scene/shading_normal_test.cc)

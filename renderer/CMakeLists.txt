@@ -19,6 +19,8 @@ add_library(bdlc_renderer
   materials/twosided.cc
   media/henyey_greenstein.cc
   media/homogeneous_medium.cc
+  media/voxel_grid.cc
+  media/grid_volume.cc
   lights/area_light.cc
   lights/delta_lights.cc
   lights/environment_light.cc

@@ -11,6 +11,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 extern "C" int LLVMFuzzerTestOneInputBitmap(const uint8_t* data, size_t size);
+extern "C" int LLVMFuzzerTestOneInputVol(const uint8_t* data, size_t size);
 
 namespace bdlc {
 namespace {
@@ -76,6 +77,37 @@ TEST(FuzzCorpus, EveryImageSeedAndMutationIsDecodedOrRefused) {
     ++files;
   }
   EXPECT_GE(files, 8);
+}
+
+TEST(FuzzCorpus, EveryGridSeedAndMutationIsDecodedOrRefused) {
+  // The .vol decoder's seeds (make_vol_corpus.py) with byte flips, header
+  // fields set to extremes, truncations and insertions.
+  namespace fs = std::filesystem;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(BDLC_SOURCE_DIR) / "tests/fuzz/vol_corpus")) {
+    std::string base = ReadFile(e.path());
+    LLVMFuzzerTestOneInputVol(reinterpret_cast<const uint8_t*>(base.data()), base.size());
+    Sampler s(78, 9, uint64_t(files), 0);
+    for (int m = 0; m < 500; ++m) {
+      std::string v = base;
+      int edits = 1 + int(s.Next1D() * 3);
+      for (int k = 0; k < edits && !v.empty(); ++k) {
+        size_t pos = size_t(s.Next1D() * v.size()) % v.size();
+        float op = s.Next1D();
+        if (op < 0.4f) v[pos] = char(int(s.Next1D() * 256));
+        else if (op < 0.6f && v.size() >= 48) {
+          // A header int (encoding, resolution, channels) or float (box).
+          size_t field = 4 + 4 * size_t(s.Next1D() * 11);
+          const char* kExtremes[] = {"\xff\xff\xff\x7f", "\x00\x00\x00\x80", "\x00\x00\xc0\x7f", "\x00\x00\x00\x00"};
+          v.replace(field, 4, kExtremes[size_t(s.Next1D() * 4) % 4], 4);
+        } else if (op < 0.8f) v.insert(pos, 1, char(int(s.Next1D() * 256)));
+        else v.resize(pos);
+      }
+      LLVMFuzzerTestOneInputVol(reinterpret_cast<const uint8_t*>(v.data()), v.size());
+    }
+    ++files;
+  }
+  EXPECT_GE(files, 4);
 }
 
 }  // namespace

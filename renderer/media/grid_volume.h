@@ -1,0 +1,66 @@
+// A voxel grid placed in the scene and looked up at world points
+// (Mitsuba's `gridvolume`; MEDIA.md §1). Both Mitsubas' conventions:
+// - Mitsuba 0.6, vertex-centred: the grid's nodes sit at
+//   min + (i, j, k)·(max − min)/(res − 1); trilinear between nodes, and 0
+//   wherever a node of the cell is missing (on and beyond the max faces).
+// - Mitsuba 3, cell-centred: node i sits at (i + ½)/res of the box;
+//   indices outside wrap (clamp, repeat, mirror); trilinear or nearest.
+// The box is the file's unless the scene replaces it (0.6 `min`/`max`;
+// Mitsuba 3 spans the unit cube unless `use_grid_bbox`), under `toWorld`.
+#pragma once
+
+#include <memory>
+
+#include "renderer/core/transform.h"
+#include "renderer/core/vec.h"
+#include "renderer/media/voxel_grid.h"
+
+namespace bdlc {
+
+enum class GridConvention { kVertexCentred, kCellCentred };
+enum class GridWrap { kClamp, kRepeat, kMirror };
+enum class GridFilter { kTrilinear, kNearest };
+
+struct GridPlacement {
+  Transform to_world;
+  Bounds3 box;  // volume space
+  GridConvention convention = GridConvention::kVertexCentred;
+  GridWrap wrap = GridWrap::kClamp;          // cell-centred only
+  GridFilter filter = GridFilter::kTrilinear;  // cell-centred only
+};
+
+class GridVolume {
+ public:
+  GridVolume(std::shared_ptr<const VoxelGrid> grid, const GridPlacement& placement);
+
+  const VoxelGrid& grid() const { return *grid_; }
+  const GridPlacement& placement() const { return placement_; }
+  int channels() const { return grid_->channels; }
+
+  // Channel c at world point p.
+  float Lookup(const Vec3& p, int c = 0) const;
+  // RGB at p: three channels, or one repeated.
+  Color LookupColor(const Vec3& p) const;
+  // A 3-channel grid of directions at p, interpolated as structure tensors
+  // (sign-free: d and −d are one fiber), in world space; zero where the
+  // grid holds none.
+  Vec3 LookupDirection(const Vec3& p) const;
+
+  // Continuous grid coordinates of p: node i at coordinate i.
+  Vec3 GridCoordinates(const Vec3& p) const;
+  // The box in world space (the bounds of its eight transformed corners).
+  Bounds3 WorldBounds() const;
+
+ private:
+  // Calls visit(weight, x, y, z) for the nodes that interpolate at p
+  // (none outside a vertex-centred grid).
+  template <class Visit>
+  void ForEachNode(const Vec3& p, Visit&& visit) const;
+  int Wrap(int i, int res) const;
+
+  std::shared_ptr<const VoxelGrid> grid_;
+  GridPlacement placement_;
+  Transform to_local_;  // world → volume space
+};
+
+}  // namespace bdlc

@@ -21,6 +21,8 @@ add_library(bdlc_renderer
   media/homogeneous_medium.cc
   media/voxel_grid.cc
   media/grid_volume.cc
+  media/majorant_grid.cc
+  media/heterogeneous_medium.cc
   lights/area_light.cc
   lights/delta_lights.cc
   lights/environment_light.cc

@@ -1,23 +1,47 @@
 #include "renderer/media/grid_volume.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bdlc {
+namespace {
+
+Vec3 DivideEach(const Vec3& a, const Vec3& b) { return {a.x / b.x, a.y / b.y, a.z / b.z}; }
+
+}  // namespace
 
 GridVolume::GridVolume(std::shared_ptr<const VoxelGrid> grid, const GridPlacement& placement)
     : grid_(std::move(grid)), placement_(placement), to_local_(placement.to_world.Inverse()) {}
 
-Vec3 GridVolume::GridCoordinates(const Vec3& p) const {
-  Vec3 l = to_local_.Point(p);
+Vec3 GridVolume::BoxPoint(const Vec3& p) const {
   const Bounds3& box = placement_.box;
+  return DivideEach(to_local_.Point(p) - box.lo, box.Diagonal());
+}
+
+Vec3 GridVolume::BoxVector(const Vec3& d) const {
+  return DivideEach(to_local_.Vector(d), placement_.box.Diagonal());
+}
+
+Vec3 GridVolume::GridFromBox(const Vec3& u) const {
   Vec3 g;
-  for (int a = 0; a < 3; ++a) {
-    float u = (l[a] - box.lo[a]) / (box.hi[a] - box.lo[a]);
-    g[a] = placement_.convention == GridConvention::kVertexCentred
-               ? (grid_->res[a] - 1) * u
-               : grid_->res[a] * u - 0.5f;
-  }
+  for (int a = 0; a < 3; ++a)
+    g[a] = placement_.convention == GridConvention::kVertexCentred ? (grid_->res[a] - 1) * u[a]
+                                                                   : grid_->res[a] * u[a] - 0.5f;
   return g;
+}
+
+Vec3 GridVolume::GridCoordinates(const Vec3& p) const { return GridFromBox(BoxPoint(p)); }
+
+int GridVolume::NodeIndex(int i, int axis) const {
+  int res = grid_->res[axis];
+  if (placement_.convention == GridConvention::kVertexCentred) return i >= 0 && i < res ? i : -1;
+  return Wrap(i, res);
+}
+
+float GridVolume::Max() const {
+  float m = 0;
+  for (int c = 0; c < grid_->channels; ++c) m = std::max(m, grid_->Max(c));
+  return m;
 }
 
 int GridVolume::Wrap(int i, int res) const {

@@ -13,6 +13,7 @@
 
 #include "renderer/core/transform.h"
 #include "renderer/core/vec.h"
+#include "renderer/media/volume.h"
 #include "renderer/media/voxel_grid.h"
 
 namespace bdlc {
@@ -29,7 +30,7 @@ struct GridPlacement {
   GridFilter filter = GridFilter::kTrilinear;  // cell-centred only
 };
 
-class GridVolume {
+class GridVolume final : public Volume {
  public:
   GridVolume(std::shared_ptr<const VoxelGrid> grid, const GridPlacement& placement);
 
@@ -37,17 +38,27 @@ class GridVolume {
   const GridPlacement& placement() const { return placement_; }
   int channels() const { return grid_->channels; }
 
+  float Lookup(const Vec3& p) const override { return Lookup(p, 0); }
   // Channel c at world point p.
-  float Lookup(const Vec3& p, int c = 0) const;
-  // RGB at p: three channels, or one repeated.
-  Color LookupColor(const Vec3& p) const;
+  float Lookup(const Vec3& p, int c) const;
+  Color LookupColor(const Vec3& p) const override;
   // A 3-channel grid of directions at p, interpolated as structure tensors
-  // (sign-free: d and −d are one fiber), in world space; zero where the
-  // grid holds none.
-  Vec3 LookupDirection(const Vec3& p) const;
+  // (sign-free: d and −d are one fiber), in world space.
+  Vec3 LookupDirection(const Vec3& p) const override;
+  float Max() const override;
+
+  // The node index the lookups use for index i along `axis` (wrapped for
+  // cell-centred grids), or −1 where a vertex-centred grid has none.
+  int NodeIndex(int i, int axis) const;
 
   // Continuous grid coordinates of p: node i at coordinate i.
   Vec3 GridCoordinates(const Vec3& p) const;
+  // The same from coordinates in the box, [0, 1]³ inside it.
+  Vec3 GridFromBox(const Vec3& u) const;
+  // World point and direction to box coordinates (affine: a ray keeps its
+  // parameter t).
+  Vec3 BoxPoint(const Vec3& p) const;
+  Vec3 BoxVector(const Vec3& d) const;
   // The box in world space (the bounds of its eight transformed corners).
   Bounds3 WorldBounds() const;
 

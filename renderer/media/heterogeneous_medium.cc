@@ -1,0 +1,62 @@
+#include "renderer/media/heterogeneous_medium.h"
+
+#include <cmath>
+
+namespace bdlc {
+
+HeterogeneousMedium::HeterogeneousMedium(std::shared_ptr<const GridVolume> density,
+                                         std::shared_ptr<const Volume> albedo, float scale,
+                                         std::unique_ptr<PhaseFunction> phase,
+                                         float majorant_scale)
+    : Medium(std::move(phase)),
+      density_(std::move(density)),
+      albedo_(std::move(albedo)),
+      scale_(scale),
+      majorant_(*density_, scale * majorant_scale) {}
+
+MediumSample HeterogeneousMedium::SampleDistance(const Vec3& o, const Vec3& d, float length,
+                                                 Sampler& sampler) const {
+  MediumSample s;
+  s.t = length;
+  s.weight = Color(1);
+  majorant_.Walk(o, d, length, [&](float t0, float t1, float sigma_bar) {
+    if (!(sigma_bar > 0)) return true;
+    for (float t = t0;;) {
+      t -= std::log1p(-sampler.Next1D()) / sigma_bar;
+      if (!(t < t1)) return true;  // past the cell: start afresh in the next
+      Vec3 p = o + d * t;
+      float sigma_t = SigmaT(p);
+      if (sampler.Next1D() * sigma_bar < sigma_t) {
+        // A real collision: the albedo is the weight (σ_s/σ_t).
+        s.scattered = true;
+        s.t = t;
+        s.weight = albedo_->LookupColor(p);
+        s.sigma_s = s.weight * sigma_t;
+        return false;
+      }
+    }
+  });
+  return s;
+}
+
+Color HeterogeneousMedium::Transmittance(const Vec3& o, const Vec3& d, float length,
+                                         Sampler& sampler) const {
+  float tr = 1;
+  majorant_.Walk(o, d, length, [&](float t0, float t1, float sigma_bar) {
+    if (!(sigma_bar > 0)) return true;
+    for (float t = t0;;) {
+      t -= std::log1p(-sampler.Next1D()) / sigma_bar;
+      if (!(t < t1)) return true;
+      float null = std::max(0.f, 1 - SigmaT(o + d * t) / sigma_bar);
+      if (tr >= 0.1f) {
+        tr *= null;  // ratio tracking
+      } else if (sampler.Next1D() >= null) {
+        tr = 0;  // delta tracking from here: survive with the null probability
+      }
+      if (tr == 0) return false;
+    }
+  });
+  return Color(tr);
+}
+
+}  // namespace bdlc

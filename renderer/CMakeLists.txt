@@ -44,6 +44,8 @@ add_library(bdlc_renderer
   scene/loader/bsdf_factory.cc
   scene/loader/texture_factory.cc
   scene/loader/daylight_factory.cc
+  scene/loader/medium_presets.cc
+  scene/loader/medium_factory.cc
   scene/loader/scene_loader.cc
   scene/loader/builtin_scene.cc
   scene/loader/obj_reader.cc
@@ -57,6 +59,8 @@ add_library(bdlc_renderer
   integrators/bdpt_weights.cc
   integrators/bidir_path_tracer.cc
   integrators/path_tracer.cc
+  integrators/medium_transport.cc
+  integrators/volume_path_tracer.cc
   integrators/vpl_exhaustive.cc
   integrators/vpl_lightcuts.cc
   lightcuts/cluster_bound.cc

@@ -23,6 +23,9 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
   const SceneHints& hints = scene->hints();
   f.seed = settings.seed.value_or(hints.seed.value_or(0));
   f.max_depth = settings.max_depth.value_or(hints.max_depth);
+  if (scene->has_media() && settings.method != "pt")
+    ThrowInputError("settings", "method '{}' does not render participating media or index-matched "
+                    "boundaries yet (issue 21); --method pt does", settings.method);
   if (!RenderSettings::UsesVpls(settings.method)) {
     f.pt.spp = settings.spp.value_or(hints.spp > 0 ? hints.spp : 64);
     f.pt.max_depth = f.max_depth;
@@ -31,6 +34,8 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
     if (settings.method == "bdpt")
       f.integrator = std::make_unique<BidirPathTracer>(
           *scene, BdptSettings{f.pt.spp, f.pt.max_depth, f.pt.rr_depth, f.pt.seed});
+    else if (scene->has_media())
+      f.integrator = std::make_unique<VolumePathTracer>(*scene, f.pt);
     else
       f.integrator = std::make_unique<PathTracer>(*scene, f.pt);
   } else {

@@ -14,6 +14,7 @@
 #include "renderer/integrators/bidir_path_tracer.h"
 #include "renderer/integrators/integrator.h"
 #include "renderer/integrators/path_tracer.h"
+#include "renderer/integrators/volume_path_tracer.h"
 #include "renderer/integrators/vpl_lightcuts.h"
 #include "renderer/scene/scene.h"
 

@@ -48,7 +48,14 @@ struct ShadingPoint {
 struct Shape {
   std::string name;  // where it came from, for messages
   std::variant<TriangleMesh, Sphere> geometry;
+  // Null for an index-matched medium boundary (Mitsuba's `null` BSDF, or a
+  // Mitsuba 0.6 medium transition without one): not a vertex; rays go on
+  // through it in the same direction (MEDIA.md §1).
   std::shared_ptr<const Bsdf> bsdf;
+  // Mitsuba's interior and exterior media: indices into Scene::media(), −1
+  // for vacuum. A shape with either is a medium transition: a ray leaving
+  // it along d is in `exterior` if d·ng > 0, else in `interior`.
+  int interior = -1, exterior = -1;
   // Mitsuba's `mask`: the probability, at texture coordinates (u, v), that
   // a ray hitting the shape stops there. Every ray — camera, bounce, shadow,
   // light path, VPL–VPS connection — passes through otherwise, decided in
@@ -59,6 +66,10 @@ struct Shape {
   // shades with one frame there. Empty: none.
   std::function<Vec3(const ShadingPoint&)> shading_normal;
   int light = -1;  // index into Scene::lights when the shape emits
+
+  bool IsMediumTransition() const { return interior >= 0 || exterior >= 0; }
+  // The medium a ray leaving the surface along `d` enters.
+  int MediumToward(const Vec3& d, const Vec3& ng) const { return Dot(d, ng) > 0 ? exterior : interior; }
 
   const TriangleMesh* mesh() const { return std::get_if<TriangleMesh>(&geometry); }
   const Sphere* sphere() const { return std::get_if<Sphere>(&geometry); }

@@ -13,6 +13,7 @@ Scene::Scene(CameraParams camera, PixelFilter filter)
     : camera_(camera), filter_(std::move(filter)) {}
 
 uint32_t Scene::AddShape(Shape shape) {
+  null_boundaries_ |= !shape.bsdf;
   shapes_.push_back(std::move(shape));
   return uint32_t(shapes_.size() - 1);
 }
@@ -26,6 +27,11 @@ void Scene::AddAreaLight(uint32_t shape_index, Color radiance) {
 }
 
 void Scene::AddLight(std::unique_ptr<Light> light) { lights_.push_back(std::move(light)); }
+
+int Scene::AddMedium(std::shared_ptr<const Medium> medium) {
+  media_.push_back(std::move(medium));
+  return int(media_.size() - 1);
+}
 
 void Scene::Finalize() {
   for (const PendingArea& a : pending_area_)

@@ -14,6 +14,7 @@
 #include "renderer/geometry/accel.h"
 #include "renderer/lights/light.h"
 #include "renderer/materials/bsdf.h"
+#include "renderer/media/medium.h"
 #include "renderer/sampling/distribution.h"
 #include "renderer/geometry/shape.h"
 
@@ -43,6 +44,12 @@ class Scene {
   // Attaches a diffuse area emitter to shape `index`.
   void AddAreaLight(uint32_t shape_index, Color radiance);
   void AddLight(std::unique_ptr<Light> light);
+  // Participating media, referred to by index (Shape::interior/exterior,
+  // the camera's and the lights' media).
+  int AddMedium(std::shared_ptr<const Medium> medium);
+  void SetCameraMedium(int medium) { camera_medium_ = medium; }
+  // The medium a point, spot or directional light sits in (−1: vacuum).
+  void SetLightMedium(const Light* light, int medium) { light_media_[light] = medium; }
   SceneHints& hints() { return hints_; }
   // Builds the acceleration structure and the light-selection distribution.
   void Finalize();
@@ -55,6 +62,17 @@ class Scene {
   const std::vector<std::unique_ptr<Light>>& lights() const { return lights_; }
   const std::vector<const Light*>& infinite_lights() const { return infinite_lights_; }
   const Bounds3& bounds() const { return bounds_; }
+  // Media, or index-matched boundaries (shapes without a BSDF): only
+  // methods that track media render such a scene. One without pays for
+  // none of it.
+  bool has_media() const { return !media_.empty() || null_boundaries_; }
+  const std::vector<std::shared_ptr<const Medium>>& media() const { return media_; }
+  const Medium* medium(int index) const { return index >= 0 ? media_[index].get() : nullptr; }
+  int camera_medium() const { return camera_medium_; }
+  int LightMedium(const Light* light) const {
+    auto it = light_media_.find(light);
+    return it == light_media_.end() ? -1 : it->second;
+  }
 
   std::optional<SurfaceHit> Intersect(const Ray& ray) const;
   bool Occluded(const Ray& ray) const { return accel_->Occluded(ray); }
@@ -76,6 +94,10 @@ class Scene {
   std::unordered_map<const Light*, float> pmf_by_light_;
   Distribution1D light_distribution_;
   Bounds3 bounds_;
+  std::vector<std::shared_ptr<const Medium>> media_;
+  int camera_medium_ = -1;
+  bool null_boundaries_ = false;
+  std::unordered_map<const Light*, int> light_media_;
   std::unique_ptr<Accel> accel_;
   struct PendingArea {
     uint32_t shape;

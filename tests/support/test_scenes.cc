@@ -133,8 +133,11 @@ std::unique_ptr<Scene> LoadXml(const std::string& xml, const SceneLoadOptions& o
 }
 
 Image RenderPt(const Scene& scene, const PathTracerSettings& settings, int threads, int tile_size) {
-  PathTracer pt(scene, settings);
-  return RenderImage(pt, scene.camera().width(), scene.camera().height(), tile_size, threads,
+  // As --method pt chooses: the volumetric tracer where the scene has media.
+  std::unique_ptr<Integrator> pt;
+  if (scene.has_media()) pt = std::make_unique<VolumePathTracer>(scene, settings);
+  else pt = std::make_unique<PathTracer>(scene, settings);
+  return RenderImage(*pt, scene.camera().width(), scene.camera().height(), tile_size, threads,
                      nullptr);
 }
 

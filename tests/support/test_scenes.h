@@ -7,6 +7,7 @@
 
 #include "renderer/image/image.h"
 #include "renderer/integrators/path_tracer.h"
+#include "renderer/integrators/volume_path_tracer.h"
 #include "renderer/scene/loader/scene_loader.h"
 
 namespace bdlc::test {
@@ -18,7 +19,8 @@ std::string SceneXml(const std::string& body, int width, int height, const std::
 // Loads and finalises an inline scene.
 std::unique_ptr<Scene> LoadXml(const std::string& xml, const SceneLoadOptions& options = {});
 
-// Renders with the path tracer; `threads` 0 = all.
+// Renders with the path tracer (the volumetric one for a scene with
+// media, as --method pt does); `threads` 0 = all.
 Image RenderPt(const Scene& scene, const PathTracerSettings& settings, int threads = 0,
                int tile_size = 16);
 

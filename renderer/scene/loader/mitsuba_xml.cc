@@ -38,9 +38,10 @@ namespace {
 constexpr int kMaxIncludeDepth = 32;
 constexpr const char* kRefTag = "<ref>";
 
-const std::set<std::string> kObjectTags = {"integrator", "sensor", "film",  "sampler", "rfilter",
-                                           "shape",      "bsdf",   "emitter", "texture"};
-const std::set<std::string> kUnsupportedObjectTags = {"medium", "phase", "volume", "subsurface"};
+const std::set<std::string> kObjectTags = {"integrator", "sensor",  "film",    "sampler",
+                                           "rfilter",    "shape",   "bsdf",    "emitter",
+                                           "texture",    "medium",  "phase",   "volume"};
+const std::set<std::string> kUnsupportedObjectTags = {"subsurface"};
 
 // One XML document being read: its text (for line numbers) and name.
 struct Document {

@@ -12,6 +12,7 @@
 #include "renderer/materials/diffuse.h"
 #include "renderer/scene/loader/build_context.h"
 #include "renderer/scene/loader/daylight_factory.h"
+#include "renderer/scene/loader/medium_factory.h"
 #include "renderer/scene/loader/mesh_io.h"
 #include "renderer/scene/loader/mitsuba_xml.h"
 
@@ -171,7 +172,7 @@ std::vector<std::unique_ptr<Light>> BuildEmitter(const SceneObject& e, BuildCont
   return lights;
 }
 
-std::optional<Shape> BuildShape(const SceneObject& o, BuildContext& ctx) {
+std::optional<Shape> BuildShape(const SceneObject& o, BuildContext& ctx, MediumFactory& media) {
   Shape shape;
   shape.name = o.Describe() + " at " + o.loc.str();
   Transform to_world = o.GetTransform("to_world");
@@ -247,11 +248,19 @@ std::optional<Shape> BuildShape(const SceneObject& o, BuildContext& ctx) {
     if (flip) mesh.FlipNormals();
     shape.geometry = std::move(mesh);
   }
+  // Media on either side (MEDIA.md §1).
+  shape.interior = media.Named(o, "interior");
+  shape.exterior = media.Named(o, "exterior");
   // Material: a nested <bsdf>, a <ref> to one, or a named 'bsdf' property.
   std::vector<std::shared_ptr<SceneObject>> bsdfs = o.TakeChildren("bsdf");
   if (auto named = o.GetObject("bsdf")) bsdfs.push_back(named);
   if (bsdfs.size() > 1) o.Fail("has more than one BSDF");
-  if (bsdfs.empty()) {
+  if (!bsdfs.empty() && bsdfs[0]->type == "null") {
+    // Index-matched: not a vertex (Shape::bsdf).
+    ctx.CheckUnused(*bsdfs[0]);
+  } else if (bsdfs.empty() && ctx.version_major() < 2 && shape.IsMediumTransition()) {
+    // Mitsuba 0.6 gives a medium transition without a BSDF the null one.
+  } else if (bsdfs.empty()) {
     shape.bsdf = std::make_shared<Diffuse>(MakeConstant(Color(0.5f)));
   } else {
     BuildContext::Surface surface = ctx.GetSurface(bsdfs[0]);
@@ -275,8 +284,13 @@ std::unique_ptr<Scene> Build(const ParsedScene& parsed, const SceneLoadOptions& 
   if (sensors.empty()) root.Fail("the scene has no <sensor>");
   if (sensors.size() > 1)
     spdlog::warn("{}: the scene has {} sensors; rendering the first", root.loc.str(), sensors.size());
+  // The sensor's medium is built once the scene exists to hold it.
+  std::vector<std::shared_ptr<SceneObject>> sensor_media = sensors[0]->TakeChildren("medium");
+  if (sensor_media.size() > 1) sensors[0]->Fail("has more than one medium");
   SensorResult sensor = BuildSensor(*sensors[0], ctx);
   auto scene = std::make_unique<Scene>(sensor.camera, sensor.filter);
+  MediumFactory media(ctx, *scene);
+  if (!sensor_media.empty()) scene->SetCameraMedium(media.Get(sensor_media[0]));
   scene->hints().spp = sensor.spp;
   scene->hints().seed = sensor.seed;
 
@@ -293,7 +307,7 @@ std::unique_ptr<Scene> Build(const ParsedScene& parsed, const SceneLoadOptions& 
                     integrator->type, u);
   }
   for (const auto& obj : root.TakeChildren("shape")) {
-    std::optional<Shape> shape = BuildShape(*obj, ctx);
+    std::optional<Shape> shape = BuildShape(*obj, ctx, media);
     std::vector<std::shared_ptr<SceneObject>> emitters = obj->TakeChildren("emitter");
     if (auto named = obj->GetObject("emitter")) emitters.push_back(named);
     if (!shape) continue;
@@ -302,6 +316,8 @@ std::unique_ptr<Scene> Build(const ParsedScene& parsed, const SceneLoadOptions& 
     if (!emitters.empty()) {
       const SceneObject& e = *emitters[0];
       if (e.type != "area") e.Fail("only 'area' emitters can be attached to a shape");
+      if (!scene->shapes()[index].bsdf)
+        e.Fail("an emitter on a shape with a null (index-matched) BSDF: give the shape a BSDF");
       if (scene->shapes()[index].opacity)
         e.Fail("an emitter on a masked shape: a mask makes a surface partly transparent, and emitted light "
                "would then have to pass through it (remove the mask or the emitter)");
@@ -317,12 +333,21 @@ std::unique_ptr<Scene> Build(const ParsedScene& parsed, const SceneLoadOptions& 
       if (e->id.empty()) e->Fail("an area emitter must be nested in (or referenced by) a shape");
       continue;
     }
-    for (auto& light : BuildEmitter(*e, ctx)) scene->AddLight(std::move(light));
+    int medium = media.Child(*e);
+    for (auto& light : BuildEmitter(*e, ctx)) {
+      if (medium >= 0) {
+        if (light->IsInfinite())
+          e->Fail("a light at infinity cannot sit in a medium (Mitsuba's neither): remove the <medium>");
+        scene->SetLightMedium(light.get(), medium);
+      }
+      scene->AddLight(std::move(light));
+    }
   }
   // Top-level BSDFs and textures exist to be referenced; anything else left
   // over is an element bdlc did not understand.
   root.TakeChildren("bsdf");
   root.TakeChildren("texture");
+  root.TakeChildren("medium");
   ctx.CheckUnused(root);
   std::string skipped = ctx.ReportSkipped();
   if (scene->lights().empty() && !skipped.empty())

@@ -1,0 +1,176 @@
+// Volumetric path tracing against closed forms (MEDIA.md §5): slab
+// transmittance, furnaces that every medium must leave at L_e, the golden
+// single-scattering integrals from a point light, and the methods that do
+// not track media refusing such scenes.
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "renderer/core/error.h"
+#include "renderer/frame/render_frame.h"
+#include "renderer/image/metrics.h"
+#include "renderer/integrators/volume_path_tracer.h"
+#include "renderer/media/voxel_grid.h"
+#include "tests/support/temp_dir.h"
+#include "tests/support/test_scenes.h"
+
+namespace bdlc {
+namespace {
+
+using test::LoadXml;
+using test::PixelStats;
+using test::RenderPt;
+
+// A Mitsuba 0.6 document: `media` first, a sensor at `eye` looking at the
+// origin (carrying `sensor_extra`, e.g. a medium), then `body`.
+std::string Scene06(const std::string& media, const std::string& body, const std::string& eye,
+                    int res, float fov, const std::string& sensor_extra = "") {
+  return fmt::format(R"(<scene version="0.6.0">{}
+  <sensor type="perspective">{}
+    <float name="fov" value="{}"/>
+    <transform name="toWorld"><lookat origin="{}" target="0,0,0" up="0,1,0"/></transform>
+    <film type="hdrfilm"><integer name="width" value="{}"/><integer name="height" value="{}"/></film>
+  </sensor>{}
+</scene>)",
+                     media, sensor_extra, fov, eye, res, res, body);
+}
+
+TEST(VolumePathTracer, ASlabTransmitsExpPerChannelAtEveryAngle) {
+  // A slab 1 thick (null boundaries, no scattering) between the camera and
+  // an emitter of radiance 1: a pixel is e^{−σ_c/|cos θ|}.
+  const std::string media = R"(<medium type="homogeneous" id="slab">
+    <rgb name="sigmaT" value="0.5, 1, 2"/><float name="albedo" value="0"/></medium>)";
+  const std::string body = R"(
+  <shape type="cube"><transform name="toWorld"><scale x="50" y="50" z="0.5"/></transform>
+    <ref name="interior" id="slab"/></shape>
+  <shape type="rectangle"><transform name="toWorld"><scale value="200"/><translate z="-3"/></transform>
+    <emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>)";
+  for (float cos_theta : {1.f, 0.5f}) {
+    float s = std::sqrt(1 - cos_theta * cos_theta);
+    std::string eye = fmt::format("{},0,{}", 5 * s, 5 * cos_theta);
+    auto scene = LoadXml(Scene06(media, body, eye, 4, 0.5f));
+    Image img = RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 3});
+    EXPECT_EQ(CountNonFinite(img), 0u);
+    const float sigma[3] = {0.5f, 1, 2};
+    for (int c = 0; c < 3; ++c) {
+      test::Stats st = PixelStats(img, c);
+      double expect = std::exp(-sigma[c] / cos_theta);
+      EXPECT_NEAR(st.mean, expect, 4 * st.stderr_mean + 1e-4) << "channel " << c << " cos " << cos_theta;
+    }
+  }
+}
+
+// A medium of albedo 1 in a null-bounded unit sphere inside an inward
+// emissive sphere of radiance 0.5 with a black BSDF: every pixel is 0.5
+// (MEDIA.md §5.2), whatever the phase function and the density.
+// `gray`: no pixel far above the rest. With RGB extinction the balance
+// strategy's per-flight weights (up to 3α per channel) compound over the
+// scattering events of a path, so single pixels may lie far out; only the
+// mean is checked there.
+void ExpectFurnace(const std::string& medium, const char* what, bool gray = true) {
+  SCOPED_TRACE(what);
+  std::string body = R"(
+  <shape type="sphere"><float name="radius" value="1"/><ref name="interior" id="fog"/></shape>
+  <shape type="sphere"><float name="radius" value="2"/><boolean name="flipNormals" value="true"/>
+    <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf>
+    <emitter type="area"><rgb name="radiance" value="0.5"/></emitter></shape>)";
+  auto scene = LoadXml(Scene06(medium, body, "0,0.3,1.8", 12, 45));
+  Image img = RenderPt(*scene, {.spp = 256, .max_depth = -1, .rr_depth = 8, .seed = 5});
+  EXPECT_EQ(CountNonFinite(img), 0u);
+  for (int c = 0; c < 3; ++c) {
+    test::Stats st = PixelStats(img, c);
+    EXPECT_NEAR(st.mean, 0.5, 4 * st.stderr_mean + 1e-4) << "channel " << c;
+    if (gray) EXPECT_LT(st.max, 0.5 + 10 * st.stddev + 1e-3);
+  }
+}
+
+TEST(VolumePathTracer, FurnacesOfEveryPhaseAndAGridStayAtTheEmittedRadiance) {
+  ExpectFurnace(R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="2"/>
+    <float name="albedo" value="1"/></medium>)", "isotropic");
+  ExpectFurnace(R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="2"/>
+    <float name="albedo" value="1"/><phase type="hg"><float name="g" value="0.7"/></phase></medium>)",
+                "hg 0.7");
+  ExpectFurnace(R"(<medium type="homogeneous" id="fog"><rgb name="sigmaT" value="0.6, 2, 4"/>
+    <float name="albedo" value="1"/><phase type="hg"><float name="g" value="-0.7"/></phase></medium>)",
+                "hg -0.7, RGB extinction", false);
+  // A grid of hashed densities 0..3 over the sphere's box.
+  VoxelGrid g;
+  g.res[0] = g.res[1] = g.res[2] = 12;
+  g.bounds.lo = Vec3(-1, -1, -1);
+  g.bounds.hi = Vec3(1, 1, 1);
+  g.data.resize(12 * 12 * 12);
+  for (size_t i = 0; i < g.data.size(); ++i) g.data[i] = float(Mix64(i) % 1000) * 0.003f;
+  std::string path = (test::TempDir("media_furnace") / "density.vol").string();
+  std::ofstream(path, std::ios::binary) << EncodeVolFile(g);
+  ExpectFurnace(fmt::format(R"(<medium type="heterogeneous" id="fog">
+    <volume name="density" type="gridvolume"><string name="filename" value="{}"/></volume>
+    <volume name="albedo" type="constvolume"><float name="value" value="1"/></volume>
+    <float name="scale" value="1.5"/></medium>)", path), "grid");
+}
+
+// MEDIA.md §5.3: camera at 0 looking along +x inside a null-bounded sphere
+// of radius t_max of HG medium, a point light of intensity 1 at p, single
+// scattering only: L = ∫₀^{t_max} σ_s f_HG(ψ(t), −x̂) e^{−σ_t (t + |p − t x̂|)} / |p − t x̂|² dt.
+struct SingleScatter {
+  float sigma_t, sigma_s, g;
+  Vec3 p;
+  float t_max;
+  double golden;
+};
+
+TEST(VolumePathTracer, SingleScatteringFromAPointLightMatchesTheGoldenIntegrals) {
+  const SingleScatter cases[] = {
+      {1, 0.5f, 0, {2, 1, 0}, 5, 4.466127577e-3},   {1, 0.5f, 0.5f, {2, 1, 0}, 5, 6.068981206e-3},
+      {1, 0.5f, -0.3f, {2, 1, 0}, 5, 3.078315273e-3}, {0.1f, 0.1f, 0, {2, 0.5f, 0}, 1000, 3.325077030e-2},
+      {2, 1, 0.8f, {1, 0.2f, 0.1f}, 3, 1.323643369e-1},
+  };
+  for (const SingleScatter& c : cases) {
+    std::string media = fmt::format(R"(<medium type="homogeneous" id="fog">
+      <float name="sigmaT" value="{}"/><float name="albedo" value="{}"/>
+      <phase type="hg"><float name="g" value="{}"/></phase></medium>)",
+                                    c.sigma_t, c.sigma_s / c.sigma_t, c.g);
+    std::string body = fmt::format(R"(
+    <shape type="sphere"><float name="radius" value="{}"/><ref name="interior" id="fog"/></shape>
+    <emitter type="point"><point name="position" x="{}" y="{}" z="{}"/>
+      <rgb name="intensity" value="1"/><ref id="fog"/></emitter>)",
+                                   c.t_max, c.p.x, c.p.y, c.p.z);
+    auto scene = LoadXml(Scene06(media, body, "-1,0,0", 1, 10, R"(<ref id="fog"/>)"));
+    VolumePathTracer pt(*scene, {.spp = 1, .max_depth = 2, .rr_depth = 100, .seed = 9});
+    RenderCounters counters;
+    const int n = 1000000;
+    double sum = 0, sum2 = 0;
+    for (int i = 0; i < n; ++i) {
+      Sampler s(9, kCameraDomain, 0, uint64_t(i));
+      float L = pt.Li(Ray{Vec3(0, 0, 0), Vec3(1, 0, 0)}, scene->camera_medium(), s, &counters).r;
+      sum += L;
+      sum2 += double(L) * L;
+    }
+    double mean = sum / n, err = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
+    EXPECT_NEAR(mean, c.golden, 4 * err + 1e-4 * c.golden)
+        << fmt::format("σ_t {} σ_s {} g {} p {} t_max {}", c.sigma_t, c.sigma_s, c.g, c.p, c.t_max);
+  }
+}
+
+TEST(VolumePathTracer, MethodsThatDoNotTrackMediaRefuseTheScene) {
+  std::string media = R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="1"/></medium>)";
+  std::string body = R"(
+  <shape type="sphere"><ref name="interior" id="fog"/></shape>
+  <emitter type="constant"><rgb name="radiance" value="1"/></emitter>)";
+  for (const char* method : {"bdpt", "vpl", "bdlc", "bdlc-kk"}) {
+    RenderSettings settings;
+    settings.method = method;
+    try {
+      PrepareFrame(LoadXml(Scene06(media, body, "0,0,4", 4, 30)), settings);
+      ADD_FAILURE() << method << " accepted a scene with a medium";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("participating media"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(method), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bdlc

@@ -18,6 +18,7 @@ add_library(bdlc_renderer
   materials/dielectric.cc
   materials/twosided.cc
   media/henyey_greenstein.cc
+  media/fiber_phase.cc
   media/homogeneous_medium.cc
   media/voxel_grid.cc
   media/grid_volume.cc

@@ -34,6 +34,7 @@ bdlc_test(homogeneous_medium_test SOURCES renderer/media/homogeneous_medium_test
 bdlc_test(voxel_grid_test SOURCES renderer/media/voxel_grid_test.cc)
 bdlc_test(grid_volume_test SOURCES renderer/media/grid_volume_test.cc)
 bdlc_test(heterogeneous_medium_test SOURCES renderer/media/heterogeneous_medium_test.cc)
+bdlc_test(fiber_phase_test SOURCES renderer/media/fiber_phase_test.cc)
 bdlc_test(path_tracer_test SOURCES renderer/integrators/path_tracer_test.cc LABELS slow)
 bdlc_test(volume_path_tracer_test SOURCES renderer/integrators/volume_path_tracer_test.cc)
 bdlc_test(scene_loader_test SOURCES renderer/scene/scene_loader_test.cc)

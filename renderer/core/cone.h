@@ -21,7 +21,8 @@ struct Cone {
 
   static Cone FromAngle(const Vec3& axis, float half) {
     half = std::clamp(half, 0.f, kPi);
-    return {axis, std::cos(half), std::sin(half)};
+    // sin(float π) is −8.7e-8: kept ≥ 0, or Half() would read −π.
+    return {axis, std::cos(half), std::max(0.f, std::sin(half))};
   }
   // A cone no wider than a hemisphere, from the sine of its half angle.
   static Cone FromSine(const Vec3& axis, float sin_half) {

@@ -92,13 +92,13 @@ Color VolumePathTracer::Li(Ray ray, int medium, Sampler& sampler, RenderCounters
           L += beta * EstimateDirect(
                           scene_, p,
                           [&](const Vec3&, Vec3* o, int* med) { *o = p, *med = medium; return true; },
-                          [&](const Vec3& wi) { return Color(phase.Eval(wo, wi)); },
-                          [&](const Vec3& wi) { return phase.Pdf(wo, wi); }, sampler, counters);
+                          [&](const Vec3& wi) { return Color(phase.Eval(wo, wi, ms.phase_ctx)); },
+                          [&](const Vec3& wi) { return phase.Pdf(wo, wi, ms.phase_ctx); }, sampler, counters);
         } else {
           sampler.Next1D();
           sampler.Next2D();
         }
-        std::optional<PhaseSample> ps = phase.Sample(wo, sampler.Next2D());
+        std::optional<PhaseSample> ps = phase.Sample(wo, sampler.Next2D(), ms.phase_ctx);
         if (!ps) break;
         beta *= ps->weight;
         specular = false;

@@ -25,7 +25,7 @@ float HenyeyGreenstein::Eval(const Vec3& wo, const Vec3& wi) const {
   return EvalFromPeakDistance(0.5f * LengthSquared(to_peak));
 }
 
-std::optional<PhaseSample> HenyeyGreenstein::Sample(const Vec3& wo, Vec2 u) const {
+std::optional<PhaseSample> HenyeyGreenstein::Sample(const Vec3& wo, Vec2 u, const PhaseContext&) const {
   // Invert the CDF of μ = cos θs, θs measured from the forward direction
   // −wo, keeping 1 − μ and 1 + μ as products (no cancellation at either
   // end): with q = 1 − g + 2gξ and s = (1 − g²)/q,
@@ -50,7 +50,8 @@ std::optional<PhaseSample> HenyeyGreenstein::Sample(const Vec3& wo, Vec2 u) cons
 
 float HenyeyGreenstein::MaxEval() const { return EvalFromPeakDistance(0); }
 
-float HenyeyGreenstein::MaxEvalOverCone(const Vec3& fixed, const Cone& cone) const {
+float HenyeyGreenstein::MaxEvalOverCone(const Vec3& fixed, const Cone& cone,
+                                         const PhaseContext&) const {
   // f decreases with the angle from the peak, so its maximum over the cone
   // is at the cone's nearest direction to the peak (angle θ − h, clipped at 0).
   Vec3 peak = fixed * -std::copysign(1.f, g_);

@@ -15,11 +15,16 @@ class HenyeyGreenstein final : public PhaseFunction {
 
   float g() const { return g_; }
 
-  float Eval(const Vec3& wo, const Vec3& wi) const override;
-  float Pdf(const Vec3& wo, const Vec3& wi) const override { return Eval(wo, wi); }
-  std::optional<PhaseSample> Sample(const Vec3& wo, Vec2 u) const override;
+  float Eval(const Vec3& wo, const Vec3& wi) const;
+  float Eval(const Vec3& wo, const Vec3& wi, const PhaseContext&) const override {
+    return Eval(wo, wi);
+  }
+  float Pdf(const Vec3& wo, const Vec3& wi, const PhaseContext&) const override {
+    return Eval(wo, wi);
+  }
+  std::optional<PhaseSample> Sample(const Vec3& wo, Vec2 u, const PhaseContext&) const override;
   float MaxEval() const override;
-  float MaxEvalOverCone(const Vec3& fixed, const Cone& cone) const override;
+  float MaxEvalOverCone(const Vec3& fixed, const Cone& cone, const PhaseContext&) const override;
 
  private:
   // f as a function of x = 1 − cos θ, θ the angle from the peak direction

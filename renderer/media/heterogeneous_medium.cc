@@ -7,12 +7,15 @@ namespace bdlc {
 HeterogeneousMedium::HeterogeneousMedium(std::shared_ptr<const GridVolume> density,
                                          std::shared_ptr<const Volume> albedo, float scale,
                                          std::unique_ptr<PhaseFunction> phase,
-                                         float majorant_scale)
+                                         float majorant_scale,
+                                         std::shared_ptr<const Volume> orientation)
     : Medium(std::move(phase)),
       density_(std::move(density)),
       albedo_(std::move(albedo)),
       scale_(scale),
-      majorant_(*density_, scale * majorant_scale) {}
+      orientation_(std::move(orientation)),
+      fiber_(dynamic_cast<const FiberPhase*>(&this->phase())),
+      majorant_(*density_, scale * majorant_scale * (fiber_ ? 2 * fiber_->SigmaAcross() * (1 + 1e-4f) : 1)) {}
 
 MediumSample HeterogeneousMedium::SampleDistance(const Vec3& o, const Vec3& d, float length,
                                                  Sampler& sampler) const {
@@ -25,13 +28,14 @@ MediumSample HeterogeneousMedium::SampleDistance(const Vec3& o, const Vec3& d, f
       t -= std::log1p(-sampler.Next1D()) / sigma_bar;
       if (!(t < t1)) return true;  // past the cell: start afresh in the next
       Vec3 p = o + d * t;
-      float sigma_t = SigmaT(p);
+      float sigma_t = SigmaT(p, d);
       if (sampler.Next1D() * sigma_bar < sigma_t) {
         // A real collision: the albedo is the weight (σ_s/σ_t).
         s.scattered = true;
         s.t = t;
         s.weight = albedo_->LookupColor(p);
         s.sigma_s = s.weight * sigma_t;
+        if (fiber_) s.phase_ctx.fiber = orientation_->LookupDirection(p);
         return false;
       }
     }
@@ -47,7 +51,7 @@ Color HeterogeneousMedium::Transmittance(const Vec3& o, const Vec3& d, float len
     for (float t = t0;;) {
       t -= std::log1p(-sampler.Next1D()) / sigma_bar;
       if (!(t < t1)) return true;
-      float null = std::max(0.f, 1 - SigmaT(o + d * t) / sigma_bar);
+      float null = std::max(0.f, 1 - SigmaT(o + d * t, d) / sigma_bar);
       if (tr >= 0.1f) {
         tr *= null;  // ratio tracking
       } else if (sampler.Next1D() >= null) {

@@ -8,10 +8,16 @@
 // and dense segments end early (our choice; pbrt's Russian roulette could
 // exceed 1, which the clamp of ALGORITHM.md §4 cannot have).
 // Scalar σ_t only: an RGB σ_t grid needs spectral tracking (MEDIA.md §2).
+//
+// With a Gaussian fiber phase (Mitsuba 0.6's `microflake`) and an
+// `orientation` volume the extinction depends on direction:
+// σ_t(x, ω) = scale · density(x) · 2σ(|ω·t(x)|), 0 where t(x) is zero, and
+// the majorant is taken at the largest projected area, ω ⟂ t.
 #pragma once
 
 #include <memory>
 
+#include "renderer/media/fiber_phase.h"
 #include "renderer/media/grid_volume.h"
 #include "renderer/media/majorant_grid.h"
 #include "renderer/media/medium.h"
@@ -23,11 +29,21 @@ class HeterogeneousMedium final : public Medium {
  public:
   // `majorant_scale` ≥ 1 multiplies every bound: only more null
   // collisions, never a different expectation (tests use it to show that).
+  // `orientation` is required with a FiberPhase and refused without one.
   HeterogeneousMedium(std::shared_ptr<const GridVolume> density,
                       std::shared_ptr<const Volume> albedo, float scale,
-                      std::unique_ptr<PhaseFunction> phase, float majorant_scale = 1);
+                      std::unique_ptr<PhaseFunction> phase, float majorant_scale = 1,
+                      std::shared_ptr<const Volume> orientation = nullptr);
 
-  float SigmaT(const Vec3& p) const { return scale_ * density_->Lookup(p); }
+  // σ_t at p, for light travelling along ±d (unit).
+  float SigmaT(const Vec3& p, const Vec3& d) const {
+    float sigma = scale_ * density_->Lookup(p);
+    if (!fiber_ || !(sigma > 0)) return sigma;
+    Vec3 t = orientation_->LookupDirection(p);
+    return LengthSquared(t) > 0 ? sigma * 2 * fiber_->Sigma(std::abs(Dot(d, t))) : 0.f;
+  }
+  // Isotropic media only (no direction to take the projected area along).
+  float SigmaT(const Vec3& p) const { return SigmaT(p, Vec3(0, 0, 1)); }
   const MajorantGrid& majorant() const { return majorant_; }
 
   MediumSample SampleDistance(const Vec3& o, const Vec3& d, float length,
@@ -41,6 +57,8 @@ class HeterogeneousMedium final : public Medium {
   std::shared_ptr<const GridVolume> density_;
   std::shared_ptr<const Volume> albedo_;
   float scale_;
+  std::shared_ptr<const Volume> orientation_;
+  const FiberPhase* fiber_ = nullptr;  // the phase, when it is a fiber
   MajorantGrid majorant_;
 };
 

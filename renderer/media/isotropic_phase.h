@@ -9,13 +9,15 @@ namespace bdlc {
 
 class IsotropicPhase final : public PhaseFunction {
  public:
-  float Eval(const Vec3&, const Vec3&) const override { return kInv4Pi; }
-  float Pdf(const Vec3&, const Vec3&) const override { return kInv4Pi; }
-  std::optional<PhaseSample> Sample(const Vec3&, Vec2 u) const override {
+  float Eval(const Vec3&, const Vec3&, const PhaseContext&) const override { return kInv4Pi; }
+  float Pdf(const Vec3&, const Vec3&, const PhaseContext&) const override { return kInv4Pi; }
+  std::optional<PhaseSample> Sample(const Vec3&, Vec2 u, const PhaseContext&) const override {
     return PhaseSample{SquareToUniformSphere(u), kInv4Pi, 1.f};
   }
   float MaxEval() const override { return kInv4Pi; }
-  float MaxEvalOverCone(const Vec3&, const Cone&) const override { return kInv4Pi; }
+  float MaxEvalOverCone(const Vec3&, const Cone&, const PhaseContext&) const override {
+    return kInv4Pi;
+  }
 };
 
 }  // namespace bdlc

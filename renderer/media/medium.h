@@ -31,6 +31,7 @@ struct MediumSample {
   float t = 0;      // distance of the medium vertex; the segment's length when passed
   Color weight;     // multiplies the path throughput
   Color sigma_s;    // scattering coefficient at the vertex (scattered only)
+  PhaseContext phase_ctx;  // the phase function's parameters there
   // Density of t (scattered) or probability of passing the segment, for
   // bidirectional MIS; exact for homogeneous media, 1 where none is known.
   float pdf = 1;

@@ -5,15 +5,18 @@
 //   scattering point: `wo` toward the camera side (where the light goes on
 //   to), `wi` toward the light side. Light arrives travelling along −wi and
 //   leaves along wo, so the scattering angle θs has cos θs = −wi·wo.
-// - Eval(wo, wi) is f_p in 1/sr, normalised over either argument
-//   (∫ f_p dwi = 1), and symmetric: Eval(wo, wi) = Eval(wi, wo). It has no
-//   cosine and no σ_s; the medium supplies σ_s.
+// - Eval(wo, wi) is f_p in 1/sr, normalised over wi (∫ f_p dwi = 1). It has
+//   no cosine and no σ_s; the medium supplies σ_s(wo). σ_s(wo)·f_p(wo, wi)
+//   is symmetric in (wo, wi) for every model; f_p itself is for isotropic
+//   and HG, not for microflakes, whose σ depends on direction.
 // - Sample(wo, u) draws wi with density Pdf(wo, wi) and returns the weight
 //   Eval / Pdf (1 for phase functions sampled exactly). nullopt when no
 //   direction carries energy.
-// - MaxEval() bounds Eval over both arguments; MaxEvalOverCone bounds it
-//   over every direction of the cone with the other direction fixed. Both
-//   are upper bounds, never estimates: lightcuts' bounds rely on it.
+// - MaxEval() bounds Eval over both arguments and every context;
+//   MaxEvalOverCone(fixed, cone) bounds Eval(fixed, w) over every w of the
+//   cone. Both are upper bounds, never estimates: lightcuts rely on it.
+// - The context carries what the function depends on at its point (a
+//   microflake medium's fiber axis), looked up by the medium.
 #pragma once
 
 #include <optional>
@@ -22,6 +25,10 @@
 #include "renderer/core/vec.h"
 
 namespace bdlc {
+
+struct PhaseContext {
+  Vec3 fiber;  // unit fiber axis (microflake media); zero where there is none
+};
 
 struct PhaseSample {
   Vec3 wi;
@@ -33,13 +40,12 @@ class PhaseFunction {
  public:
   virtual ~PhaseFunction() = default;
 
-  virtual float Eval(const Vec3& wo, const Vec3& wi) const = 0;
-  virtual float Pdf(const Vec3& wo, const Vec3& wi) const = 0;
-  virtual std::optional<PhaseSample> Sample(const Vec3& wo, Vec2 u) const = 0;
+  virtual float Eval(const Vec3& wo, const Vec3& wi, const PhaseContext& ctx) const = 0;
+  virtual float Pdf(const Vec3& wo, const Vec3& wi, const PhaseContext& ctx) const = 0;
+  virtual std::optional<PhaseSample> Sample(const Vec3& wo, Vec2 u, const PhaseContext& ctx) const = 0;
 
   virtual float MaxEval() const = 0;
-  // Upper bound of Eval(fixed, w) (equally Eval(w, fixed)) for every w in `cone`.
-  virtual float MaxEvalOverCone(const Vec3& fixed, const Cone& cone) const = 0;
+  virtual float MaxEvalOverCone(const Vec3& fixed, const Cone& cone, const PhaseContext& ctx) const = 0;
 };
 
 }  // namespace bdlc

@@ -9,6 +9,7 @@
 
 #include "renderer/core/error.h"
 #include "renderer/media/const_volume.h"
+#include "renderer/media/fiber_phase.h"
 #include "renderer/media/grid_volume.h"
 #include "renderer/media/henyey_greenstein.h"
 #include "renderer/media/heterogeneous_medium.h"
@@ -83,8 +84,16 @@ std::unique_ptr<PhaseFunction> MediumFactory::BuildPhase(const SceneObject& medi
     float g = ph.GetFloat("g", 0.8f);
     if (!(std::abs(g) < 1)) ph.Fail(*ph.Find("g"), fmt::format("g = {} must lie in (-1, 1)", g));
     out = std::make_unique<HenyeyGreenstein>(g);
-  } else if (ph.type == "microflake" || ph.type == "sggx") {
-    ph.Fail("the '" + ph.type + "' phase function is not rendered yet (issue 21: isotropic and hg are)");
+  } else if (ph.type == "microflake") {
+    const Property* sd = ph.Find("stddev");
+    if (!sd) ph.Fail("a microflake phase function needs its stddev");
+    float g = ph.GetFloat("stddev", 0);
+    if (!(g >= FiberPhase::kMinStddev && g <= 4))
+      ph.Fail(*sd, fmt::format("stddev = {} must lie in [{}, 4] (bdlc tabulates the fiber's projected area down to {})",
+                               g, FiberPhase::kMinStddev, FiberPhase::kMinStddev));
+    out = std::make_unique<FiberPhase>(g);
+  } else if (ph.type == "sggx") {
+    ph.Fail("the 'sggx' phase function is not rendered yet (issue 21: isotropic, hg and microflake are)");
   } else {
     ph.Fail("unsupported phase function '" + ph.type + "' (isotropic, hg)");
   }
@@ -143,7 +152,10 @@ std::unique_ptr<Medium> MediumFactory::BuildHomogeneous(const SceneObject& o) {
   if (!NonNegativeFinite(sigma_t)) o.Fail("the extinction must be finite and >= 0");
   if (!NonNegativeFinite(albedo) || albedo.Max() > 1 + 1e-6f)
     o.Fail("albedo must lie in [0, 1] in every channel");
-  return std::make_unique<HomogeneousMedium>(sigma_t, albedo, BuildPhase(o));
+  std::unique_ptr<PhaseFunction> phase = BuildPhase(o);
+  if (dynamic_cast<const FiberPhase*>(phase.get()))
+    o.Fail("a microflake phase function needs fiber orientations: use a heterogeneous medium with an orientation volume");
+  return std::make_unique<HomogeneousMedium>(sigma_t, albedo, std::move(phase));
 }
 
 std::shared_ptr<const GridVolume> MediumFactory::BuildGrid(const SceneObject& v) {
@@ -250,9 +262,17 @@ std::unique_ptr<Medium> MediumFactory::BuildHeterogeneous(const SceneObject& o) 
       o.Fail(*o.Find("method"), "unknown method '" + method + "' (woodcock, simpson)");
     IgnoreSamplingKnobs(o, {"method", "step_size"});
   }
-  if (o.Has("orientation"))
-    o.Fail(*o.Find("orientation"), "an orientation volume belongs to a microflake phase, which is not rendered yet");
-  return std::make_unique<HeterogeneousMedium>(grid, albedo, scale, BuildPhase(o));
+  std::unique_ptr<PhaseFunction> phase = BuildPhase(o);
+  bool fiber = dynamic_cast<const FiberPhase*>(phase.get()) != nullptr;
+  std::shared_ptr<const Volume> orientation;
+  if (fiber) {
+    orientation = BuildVolume(o, "orientation", true);
+    if (auto g = std::dynamic_pointer_cast<const GridVolume>(orientation); g && g->channels() != 3)
+      o.Fail(*o.Find("orientation"), fmt::format("the orientation volume has {} channels, not 3", g->channels()));
+  } else if (o.Has("orientation")) {
+    o.Fail(*o.Find("orientation"), "an orientation volume belongs with a microflake phase function");
+  }
+  return std::make_unique<HeterogeneousMedium>(grid, albedo, scale, std::move(phase), 1.f, orientation);
 }
 
 }  // namespace bdlc

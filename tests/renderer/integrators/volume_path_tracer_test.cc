@@ -109,6 +109,30 @@ TEST(VolumePathTracer, FurnacesOfEveryPhaseAndAGridStayAtTheEmittedRadiance) {
     <volume name="density" type="gridvolume"><string name="filename" value="{}"/></volume>
     <volume name="albedo" type="constvolume"><float name="value" value="1"/></volume>
     <float name="scale" value="1.5"/></medium>)", path), "grid");
+  // Gaussian fibers (γ = 0.1) along a constant axis, and swirling about z.
+  ExpectFurnace(fmt::format(R"(<medium type="heterogeneous" id="fog">
+    <volume name="density" type="gridvolume"><string name="filename" value="{}"/></volume>
+    <volume name="albedo" type="constvolume"><float name="value" value="1"/></volume>
+    <volume name="orientation" type="constvolume"><vector name="value" x="0.3" y="1" z="0.2"/></volume>
+    <phase type="microflake"><float name="stddev" value="0.1"/></phase></medium>)", path), "fiber");
+  VoxelGrid swirl = g;
+  swirl.channels = 3;
+  swirl.data.resize(3 * g.data.size());
+  for (int z = 0; z < 12; ++z)
+    for (int y = 0; y < 12; ++y)
+      for (int x = 0; x < 12; ++x) {
+        Vec3 p(-1 + (x + 0.5f) / 6, -1 + (y + 0.5f) / 6, 0);
+        Vec3 t = Normalize(Vec3(-p.y, p.x, 0.3f));
+        for (int c = 0; c < 3; ++c) swirl.At(x, y, z, c) = t[c];
+      }
+  std::string swirl_path = (test::TempDir("media_furnace") / "swirl.vol").string();
+  std::ofstream(swirl_path, std::ios::binary) << EncodeVolFile(swirl);
+  ExpectFurnace(fmt::format(R"(<medium type="heterogeneous" id="fog">
+    <volume name="density" type="gridvolume"><string name="filename" value="{}"/></volume>
+    <volume name="albedo" type="constvolume"><float name="value" value="1"/></volume>
+    <volume name="orientation" type="gridvolume"><string name="filename" value="{}"/></volume>
+    <phase type="microflake"><float name="stddev" value="0.1"/></phase></medium>)", path, swirl_path),
+                "swirling fibers");
 }
 
 // MEDIA.md §5.3: camera at 0 looking along +x inside a null-bounded sphere

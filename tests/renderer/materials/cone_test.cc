@@ -142,3 +142,19 @@ TEST(Cone, FromSineIsAtMostAHemisphere) {
 
 }  // namespace
 }  // namespace bdlc
+
+namespace bdlc {
+namespace {
+
+TEST(Cone, AHalfAngleOfPiOrMoreIsTheSphereWithItsAngle) {
+  // sin(float π) < 0 must not turn the half angle into −π.
+  for (float half : {kPi, 3.5f, 10.f}) {
+    Cone c = Cone::FromAngle(Vec3(0, 0, 1), half);
+    EXPECT_TRUE(c.IsSphere());
+    EXPECT_GE(c.sin_half, 0);
+    EXPECT_FLOAT_EQ(c.Half(), kPi);
+  }
+}
+
+}  // namespace
+}  // namespace bdlc

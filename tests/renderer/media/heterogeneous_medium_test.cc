@@ -13,6 +13,7 @@
 
 #include "renderer/core/rng.h"
 #include "renderer/media/const_volume.h"
+#include "renderer/media/fiber_phase.h"
 #include "renderer/media/heterogeneous_medium.h"
 #include "renderer/media/isotropic_phase.h"
 #include "renderer/sampling/warp.h"
@@ -175,6 +176,32 @@ TEST(HeterogeneousMedium, TheMajorantBoundsEveryPointOfEveryCell) {
     EXPECT_EQ(violations, 0) << "volume " << v;
     EXPECT_EQ(gaps, 0) << "the walk's cells must follow one another";
     EXPECT_GT(cells, 300) << "volume " << v;
+  }
+}
+
+TEST(HeterogeneousMedium, FibersTransmitMoreAlongThemselves) {
+  // MEDIA.md §5.5: fibers along x, density 1, γ = 0.1, a path of 0.8:
+  // T_x = e^{−2σ(t)·0.8}, T_y = T_z = e^{−2σ(⟂)·0.8}, 2σ(t) = 0.159577,
+  // 2σ(⟂) = 1.266824.
+  HeterogeneousMedium m(Place(Constant(8, 1), GridConvention::kCellCentred),
+                        std::make_shared<ConstVolume>(Color(0.9f)), 1, std::make_unique<FiberPhase>(0.1f), 1,
+                        std::make_shared<ConstVolume>(Color(1), Vec3(1, 0, 0)));
+  EXPECT_NEAR(m.SigmaT(Vec3(0.5f, 0.5f, 0.5f), Vec3(1, 0, 0)), 0.159577, 1e-5);
+  EXPECT_NEAR(m.SigmaT(Vec3(0.5f, 0.5f, 0.5f), Vec3(0, 0, -1)), 1.266824, 1e-5);
+  Sampler s(8, 8, 8, 8);
+  const Vec3 o(0.1f, 0.1f, 0.1f);
+  for (const auto& [d, sigma] : {std::pair{Vec3(1, 0, 0), 0.159577}, {Vec3(0, 1, 0), 1.266824}, {Vec3(0, 0, 1), 1.266824}}) {
+    double tr = std::exp(-sigma * 0.8);
+    const int n = 40000;
+    double ratio = 0, passed = 0;
+    for (int i = 0; i < n; ++i) {
+      ratio += m.Transmittance(o, d, 0.8f, s).r;
+      MediumSample f = m.SampleDistance(o, d, 0.8f, s);
+      passed += !f.scattered;
+      if (f.scattered) ASSERT_NEAR(std::abs(f.phase_ctx.fiber.x), 1, 1e-5) << "the vertex carries its fiber";
+    }
+    EXPECT_NEAR(ratio / n, tr, Tol(tr, n)) << "ratio tracking along " << fmt::format("{}", d);
+    EXPECT_NEAR(passed / n, tr, Tol(tr, n)) << "delta tracking along " << fmt::format("{}", d);
   }
 }
 

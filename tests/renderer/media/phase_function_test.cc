@@ -48,6 +48,7 @@ double HgReference(double g, const Vec3& wo, const Vec3& wi) {
 }
 
 const Vec3 kWo = Normalize(Vec3(0.3f, -0.5f, 0.81f));
+const PhaseContext ctx{};
 
 class PhaseTest : public ::testing::TestWithParam<PhaseCase> {};
 
@@ -57,8 +58,8 @@ TEST_P(PhaseTest, MatchesTheClosedForm) {
   for (int i = 0; i < 1000; ++i) {
     Vec3 wo = SquareToUniformSphere(s.Next2D()), wi = SquareToUniformSphere(s.Next2D());
     double expect = HgReference(GetParam().g, wo, wi);
-    EXPECT_NEAR(phase->Eval(wo, wi), expect, 2e-5 * expect) << fmt::format("{} {}", wo, wi);
-    EXPECT_EQ(phase->Eval(wo, wi), phase->Pdf(wo, wi));
+    EXPECT_NEAR(phase->Eval(wo, wi, ctx), expect, 2e-5 * expect) << fmt::format("{} {}", wo, wi);
+    EXPECT_EQ(phase->Eval(wo, wi, ctx), phase->Pdf(wo, wi, ctx));
   }
 }
 
@@ -72,7 +73,7 @@ TEST_P(PhaseTest, IntegratesToOneAndIsSymmetric) {
     for (int j = 0; j < n_phi; ++j) {
       double phi = (j + 0.5) * 2 * M_PI / n_phi;
       Vec3 wi(float(st * std::cos(phi)), float(st * std::sin(phi)), float(mu));
-      sum += phase->Eval(kWo, wi);
+      sum += phase->Eval(kWo, wi, ctx);
     }
   }
   double integral = sum * (2.0 / n_mu) * (2 * M_PI / n_phi);
@@ -80,7 +81,7 @@ TEST_P(PhaseTest, IntegratesToOneAndIsSymmetric) {
   Sampler s(6, 1, 2, 3);
   for (int i = 0; i < 1000; ++i) {
     Vec3 a = SquareToUniformSphere(s.Next2D()), b = SquareToUniformSphere(s.Next2D());
-    EXPECT_FLOAT_EQ(phase->Eval(a, b), phase->Eval(b, a));
+    EXPECT_FLOAT_EQ(phase->Eval(a, b, ctx), phase->Eval(b, a, ctx));
   }
 }
 
@@ -98,18 +99,18 @@ TEST_P(PhaseTest, SamplingMatchesPdfAndEval) {
   auto result = test::ChiSquareTest(
       config,
       [&](int, Vec3* w) {
-        std::optional<PhaseSample> ps = phase->Sample(kWo, sampler.Next2D());
+        std::optional<PhaseSample> ps = phase->Sample(kWo, sampler.Next2D(), ctx);
         if (!ps) return false;
-        float pdf = phase->Pdf(kWo, ps->wi);
+        float pdf = phase->Pdf(kWo, ps->wi, ctx);
         if (std::abs(pdf - ps->pdf) > 1e-4f * pdf) ++mismatches;
-        if (std::abs(phase->Eval(kWo, ps->wi) / ps->pdf - ps->weight) > 1e-4f) ++mismatches;
+        if (std::abs(phase->Eval(kWo, ps->wi, ctx) / ps->pdf - ps->weight) > 1e-4f) ++mismatches;
         if (std::abs(Length(ps->wi) - 1) > 1e-5f) ++mismatches;
         sum_cos += -Dot(kWo, ps->wi);  // cos θs
         ++n;
         *w = ps->wi;
         return true;
       },
-      [&](const Vec3& wi) { return double(phase->Pdf(kWo, wi)); });
+      [&](const Vec3& wi) { return double(phase->Pdf(kWo, wi, ctx)); });
   EXPECT_EQ(mismatches, 0);
   EXPECT_GT(result.p_value, 1e-3) << result.Describe();
   EXPECT_NEAR(result.pdf_integral, 1.0, 2e-3) << result.Describe();
@@ -135,7 +136,7 @@ TEST_P(PhaseTest, NoValueExceedsItsBounds) {
           Vec3(std::sin(off) * std::cos(phi), std::sin(off) * std::sin(phi), std::cos(off))));
     }
     float half = kHalves[config % 8];
-    float bound = phase->MaxEvalOverCone(fixed, Cone::FromAngle(axis, half));
+    float bound = phase->MaxEvalOverCone(fixed, Cone::FromAngle(axis, half), ctx);
     ASSERT_TRUE(std::isfinite(bound));
     EXPECT_LE(bound, phase->MaxEval());
     Frame f = Frame::FromNormal(axis);
@@ -143,7 +144,7 @@ TEST_P(PhaseTest, NoValueExceedsItsBounds) {
       Vec3 local = i < 1700 ? SquareToUniformCone(s.Next2D(), std::cos(half))
                             : SquareToUniformCone(Vec2(1.f, s.Next1D()), std::cos(half));
       Vec3 w = Normalize(f.ToWorld(local));
-      float v = std::max(phase->Eval(fixed, w), phase->Eval(w, fixed));
+      float v = std::max(phase->Eval(fixed, w, ctx), phase->Eval(w, fixed, ctx));
       if (v > bound && ++violations < 5)
         ADD_FAILURE() << fmt::format("fixed {} axis {} half {}: Eval({}) = {} > bound {}", fixed,
                                      axis, half, w, v, bound);
@@ -151,7 +152,7 @@ TEST_P(PhaseTest, NoValueExceedsItsBounds) {
     }
     // Tight for a tiny cone about its axis: the bound is the value near it.
     if (half <= 1e-4f) {
-      float at_axis = phase->Eval(fixed, axis);
+      float at_axis = phase->Eval(fixed, axis, ctx);
       EXPECT_LE(bound, at_axis * 1.01f + 1e-6f) << fmt::format("fixed {} axis {}", fixed, axis);
     }
   }
@@ -175,7 +176,7 @@ TEST(HenyeyGreenstein, GoldenValuesAndForwardMass) {
   Sampler s(9, 1, 2, 3);
   int forward = 0;
   for (int i = 0; i < 100000; ++i)
-    forward += Dot(sharp.Sample(kWo, s.Next2D())->wi, -kWo) > 0;
+    forward += Dot(sharp.Sample(kWo, s.Next2D(), {})->wi, -kWo) > 0;
   EXPECT_GE(forward, 90000);
 }
 

@@ -178,6 +178,22 @@ TEST(VolumePathTracer, SingleScatteringFromAPointLightMatchesTheGoldenIntegrals)
   }
 }
 
+TEST(VolumePathTracer, TheShippedMediaScenesRenderFinite) {
+  int scenes = 0;
+  for (const char* name : {"fog-box-g0", "fog-box-g05", "fog-box-g09", "fog-box-rgb", "smoke"}) {
+    SceneLoadOptions options;
+    options.defines = {{"res", "12"}, {"spp", "8"}};
+    auto scene = LoadScene(std::string(BDLC_SOURCE_DIR) + "/scenes/media/" + name + ".xml", options);
+    scene->Finalize();
+    ASSERT_TRUE(scene->has_media()) << name;
+    Image img = RenderPt(*scene, {.spp = 16, .max_depth = -1, .rr_depth = 5, .seed = 1});
+    EXPECT_EQ(CountNonFinite(img), 0u) << name;
+    EXPECT_GT(PixelStats(img).mean, 0) << name << " is black";
+    ++scenes;
+  }
+  EXPECT_EQ(scenes, 5);
+}
+
 TEST(VolumePathTracer, MethodsThatDoNotTrackMediaRefuseTheScene) {
   std::string media = R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="1"/></medium>)";
   std::string body = R"(

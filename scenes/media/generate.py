@@ -1,0 +1,210 @@
+#!/usr/bin/env python3
+"""Writes the participating-media scene set of MEDIA.md §6 beside itself:
+the fog box lit by a spot through slats (HG g = 0, 0.5, 0.9, and RGB
+extinction), and the smoke plume from a procedural .vol. Every file is
+committed, so rendering needs no Python; edit this and rerun instead.
+  generate.py          the scenes and the CI-sized grid (32 x 64 x 32)
+  generate.py --full   also the full-sized grid (96 x 192 x 96, smoke-full.vol)
+Units are metres: the box is 0.555 m, like the Cornell box."""
+import math
+import os
+import struct
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+S = 0.555  # box size
+H = S / 2
+WHITE, RED, GREEN = "0.75", "0.63, 0.065, 0.05", "0.14, 0.45, 0.091"
+
+
+def matrix(u, v, c):
+    """A rectangle's to_world: [-1,1]^2 onto c + a u + b v, normal u x v."""
+    n = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+    ln = math.sqrt(sum(x * x for x in n))
+    n = tuple(x / ln for x in n)
+    rows = [(u[i], v[i], n[i], c[i]) for i in range(3)] + [(0, 0, 0, 1)]
+    return " ".join("{:g}".format(x) for r in rows for x in r)
+
+
+def rect(u, v, c, bsdf, extra=""):
+    return f"""    <shape type="rectangle">
+        <transform name="toWorld"><matrix value="{matrix(u, v, c)}"/></transform>
+        <bsdf type="diffuse"><rgb name="reflectance" value="{bsdf}"/></bsdf>{extra}
+    </shape>
+"""
+
+
+def cube(half, degrees, centre, bsdf=WHITE):
+    return f"""    <shape type="cube">
+        <transform name="toWorld"><scale x="{half[0]:g}" y="{half[1]:g}" z="{half[2]:g}"/>
+            <rotate y="1" angle="{degrees:g}"/><translate x="{centre[0]:g}" y="{centre[1]:g}" z="{centre[2]:g}"/></transform>
+        <bsdf type="diffuse"><rgb name="reflectance" value="{bsdf}"/></bsdf>
+    </shape>
+"""
+
+
+def room(blocks=True):
+    walls = (rect((H, 0, 0), (0, 0, -H), (H, 0, H), WHITE)        # floor, +y
+             + rect((H, 0, 0), (0, 0, H), (H, S, H), WHITE)       # ceiling, -y
+             + rect((0, H, 0), (H, 0, 0), (H, H, S), WHITE)       # back, -z
+             + rect((0, H, 0), (0, 0, H), (0, H, H), GREEN)       # x = 0, +x
+             + rect((0, 0, H), (0, H, 0), (S, H, H), RED))        # x = S, -x
+    if blocks:
+        walls += cube((0.0825, 0.0825, 0.0825), -17, (0.185, 0.0825, 0.169))
+        walls += cube((0.0825, 0.165, 0.0825), 17, (0.368, 0.165, 0.351))
+    return walls
+
+
+def sensor(medium=""):
+    return f"""    <sensor type="perspective">
+        <float name="fov" value="39.3077"/>
+        <string name="fovAxis" value="smaller"/>
+        <transform name="toWorld"><lookat origin="{H:g}, 0.273, -0.8" target="{H:g}, 0.273, 0" up="0, 1, 0"/></transform>
+        <sampler type="independent"><integer name="sampleCount" value="$spp"/></sampler>
+        <film type="hdrfilm"><integer name="width" value="$res"/><integer name="height" value="$res"/></film>{medium}
+    </sensor>
+"""
+
+
+HEADER = """<?xml version="1.0"?>
+<!-- {what}
+     Written by generate.py; see README.md. -->
+<scene version="0.6.0">
+    <default name="spp" value="64"/>
+    <default name="res" value="128"/>
+    <integrator type="volpath"><integer name="maxDepth" value="-1"/></integrator>
+"""
+
+SPOT_FROM, SPOT_TO = (0.45, 0.50, 0.42), (0.16, 0.0, 0.22)
+
+
+def slats():
+    """Three thin bars across the beam, 35 % of the way from the spot."""
+    q = [SPOT_FROM[i] + 0.35 * (SPOT_TO[i] - SPOT_FROM[i]) for i in range(3)]
+    out = ""
+    for k in (-1, 0, 1):
+        out += cube((0.07, 0.003, 0.006), 30, (q[0], q[1], q[2] + 0.022 * k), "0.2")
+    return out
+
+
+def fog_box(name, what, sigma_t, g):
+    medium = f"""    <medium type="homogeneous" id="fog">
+        <rgb name="sigmaT" value="{sigma_t}"/>
+        <float name="albedo" value="0.8"/>
+        <phase type="hg"><float name="g" value="{g}"/></phase>
+    </medium>
+"""
+    spot = f"""    <emitter type="spot">
+        <transform name="toWorld"><lookat origin="{', '.join('%g' % x for x in SPOT_FROM)}" target="{', '.join('%g' % x for x in SPOT_TO)}" up="0, 1, 0"/></transform>
+        <float name="cutoffAngle" value="20"/>
+        <float name="beamWidth" value="15"/>
+        <rgb name="intensity" value="4"/>
+        <ref id="fog"/>
+    </emitter>
+"""
+    xml = (HEADER.format(what=what) + medium + sensor('\n        <ref id="fog"/>') + room() + slats()
+           + spot + "</scene>\n")
+    with open(os.path.join(HERE, name), "w") as f:
+        f.write(xml)
+
+
+# The smoke plume's density (MEDIA.md §6): value noise on an integer
+# lattice hashed from (i, j, k, seed), 4 octaves of fbm.
+def hash01(i, j, k, seed):
+    h = (i * 73856093) ^ (j * 19349663) ^ (k * 83492791) ^ (seed * 2654435761)
+    h &= 0xFFFFFFFF
+    h ^= h >> 16
+    h = (h * 0x7FEB352D) & 0xFFFFFFFF
+    h ^= h >> 15
+    h = (h * 0x846CA68B) & 0xFFFFFFFF
+    h ^= h >> 16
+    return h / 4294967295.0
+
+
+def value_noise(x, y, z, seed):
+    i, j, k = math.floor(x), math.floor(y), math.floor(z)
+    fx, fy, fz = x - i, y - j, z - k
+    sx, sy, sz = (f * f * (3 - 2 * f) for f in (fx, fy, fz))
+    v = 0.0
+    for c in range(8):
+        a, b, d = c & 1, (c >> 1) & 1, (c >> 2) & 1
+        w = (sx if a else 1 - sx) * (sy if b else 1 - sy) * (sz if d else 1 - sz)
+        v += w * hash01(i + a, j + b, k + d, seed)
+    return v
+
+
+def fbm(x, y, z, seed=7):
+    total, amp, norm, f = 0.0, 1.0, 0.0, 1.0
+    for _ in range(4):
+        total += amp * value_noise(x * f, y * f, z * f, seed)
+        norm += amp
+        amp *= 0.5
+        f *= 2
+    return total / norm
+
+
+PLUME = (0.2, 0.4, 0.2)  # bounding box size
+PLUME_AT = (0.29, 0.0, 0.3)  # centre of its base on the floor
+
+
+def plume_density(x, y, z):
+    """Local coordinates: x, z about the axis, y in [0, PLUME_H]."""
+    h = PLUME[1]
+    r = math.hypot(x - 0.02 * math.sin(6 * y / h), z)
+    radius = 0.02 + 0.12 * y / h
+    t = y / h
+    ramp = min(1.0, t / 0.05) * min(1.0, (1 - t) / 0.2)
+    d = math.exp(-(r / radius) ** 2) * max(0.0, ramp) * (0.5 + fbm(12 * x, 12 * y, 12 * z))
+    return min(1.0, max(0.0, d))
+
+
+def write_plume(name, res):
+    lo = (PLUME_AT[0] - PLUME[0] / 2, 0.0, PLUME_AT[2] - PLUME[2] / 2)
+    hi = (lo[0] + PLUME[0], PLUME[1], lo[2] + PLUME[2])
+    data = []
+    # Mitsuba 0.6 is vertex-centred: node i at lo + i (hi - lo)/(res - 1).
+    for k in range(res[2]):
+        z = -PLUME[2] / 2 + k * PLUME[2] / (res[2] - 1)
+        for j in range(res[1]):
+            y = j * PLUME[1] / (res[1] - 1)
+            for i in range(res[0]):
+                x = -PLUME[0] / 2 + i * PLUME[0] / (res[0] - 1)
+                data.append(plume_density(x, y, z))
+    header = b"VOL" + bytes([3]) + struct.pack("<i3ii6f", 1, *res, 1, *lo, *hi)
+    with open(os.path.join(HERE, name), "wb") as f:
+        f.write(header + struct.pack("<%df" % len(data), *data))
+    return lo, hi
+
+
+def smoke(name, vol, what):
+    half = [PLUME[0] / 2, PLUME[1] / 2, PLUME[2] / 2]
+    centre = (PLUME_AT[0], PLUME[1] / 2, PLUME_AT[2])
+    medium = f"""    <medium type="heterogeneous" id="smoke">
+        <volume name="density" type="gridvolume"><string name="filename" value="{vol}"/></volume>
+        <volume name="albedo" type="constvolume"><float name="value" value="0.9"/></volume>
+        <float name="scale" value="40"/>
+    </medium>
+"""
+    bound = f"""    <shape type="cube">
+        <transform name="toWorld"><scale x="{half[0]:g}" y="{half[1]:g}" z="{half[2]:g}"/><translate x="{centre[0]:g}" y="{centre[1]:g}" z="{centre[2]:g}"/></transform>
+        <ref name="interior" id="smoke"/>
+    </shape>
+"""
+    light = rect((0.065, 0, 0), (0, 0, 0.0525), (H, S - 0.001, H), "0",
+                 '\n        <emitter type="area"><rgb name="radiance" value="30"/></emitter>')
+    xml = HEADER.format(what=what) + medium + sensor() + room(blocks=False) + bound + light + "</scene>\n"
+    with open(os.path.join(HERE, name), "w") as f:
+        f.write(xml)
+
+
+if __name__ == "__main__":
+    for name, g in (("fog-box-g0.xml", 0), ("fog-box-g05.xml", 0.5), ("fog-box-g09.xml", 0.9)):
+        fog_box(name, f"The fog box: a spot through three slats into fog (sigma_t 1/m, albedo 0.8, HG g = {g}).",
+                "1", g)
+    fog_box("fog-box-rgb.xml", "The fog box with RGB extinction (0.6, 1.0, 1.6)/m, HG g = 0.5.",
+            "0.6, 1.0, 1.6", 0.5)
+    write_plume("smoke.vol", (32, 64, 32))
+    smoke("smoke.xml", "smoke.vol", "The smoke plume (32 x 64 x 32 grid, scale 40/m, albedo 0.9) in the box under its light.")
+    if "--full" in sys.argv:
+        write_plume("smoke-full.vol", (96, 192, 96))
+        smoke("smoke-full.xml", "smoke-full.vol", "The smoke plume at full size (96 x 192 x 96).")

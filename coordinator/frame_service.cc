@@ -198,7 +198,8 @@ grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResu
   result.counters = RenderCounters{c.camera_samples(), c.rays(),        c.shadow_rays(),
                                    c.nonfinite_samples(), c.cuts(),   c.cut_total(),
                                    c.cut_max(),       c.cuts_at_max(), c.pairs(),
-                                   c.sensor_points(), c.pruned_subpaths()};
+                                   c.sensor_points(), c.pruned_subpaths(),
+                                   c.medium_inconsistencies()};
   result.seconds = req->seconds();
   try {
     assembly_->Add(result);  // journalled before it is acknowledged

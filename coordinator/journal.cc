@@ -24,8 +24,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr char kMagic[8] = {'B', 'D', 'L', 'C', 'J', 'R', 'N', 'L'};
-constexpr uint32_t kVersion = 2;  // 2: per-pixel cut sizes
-constexpr size_t kCounters = 11;
+constexpr uint32_t kVersion = 3;  // 2: per-pixel cut sizes; 3: medium inconsistencies
+constexpr size_t kCounters = 12;
 constexpr size_t kFixedPayload = 4 + 4 * 4 + kCounters * 8 + 8 + 4;
 
 uint32_t Crc(const char* p, size_t n) {
@@ -96,7 +96,8 @@ std::string Record(const TileResult& r) {
   w.Put(int32_t(r.tile.x0)), w.Put(int32_t(r.tile.y0)), w.Put(int32_t(r.tile.x1)), w.Put(int32_t(r.tile.y1));
   const RenderCounters& c = r.counters;
   for (uint64_t v : {c.camera_samples, c.rays, c.shadow_rays, c.nonfinite_samples, c.cuts,
-                     c.cut_total, c.cut_max, c.cuts_at_max, c.pairs, c.sensor_points, c.pruned_subpaths})
+                     c.cut_total, c.cut_max, c.cuts_at_max, c.pairs, c.sensor_points, c.pruned_subpaths,
+                     c.medium_inconsistencies})
     w.Put(v);
   w.Put(r.seconds);
   for (const Color& p : r.pixels) w.Put(p);
@@ -126,7 +127,8 @@ std::string DecodeRecord(const std::string& bytes, size_t at, size_t n,
   r->tile = t;
   RenderCounters& c = r->counters;
   for (uint64_t* v : {&c.camera_samples, &c.rays, &c.shadow_rays, &c.nonfinite_samples, &c.cuts,
-                      &c.cut_total, &c.cut_max, &c.cuts_at_max, &c.pairs, &c.sensor_points, &c.pruned_subpaths})
+                      &c.cut_total, &c.cut_max, &c.cuts_at_max, &c.pairs, &c.sensor_points, &c.pruned_subpaths,
+                      &c.medium_inconsistencies})
     *v = in.Get<uint64_t>();
   r->seconds = in.Get<double>();
   r->pixels.resize(size_t(t.width()) * t.height());

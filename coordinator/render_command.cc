@@ -326,6 +326,7 @@ int RunRender(const RenderCommandOptions& o) {
         {"eye_paths_per_pixel", frame ? settings.eye_paths : pt.spp},
         {"vps_per_pixel", double(cut.sensor_points) / pixels},
         {"pruned_subpaths_per_pixel", double(cut.pruned_subpaths) / pixels},
+        {"medium_inconsistencies", stats.counters.medium_inconsistencies},
         {"cut_size",
          {{"mean", cuts > 0 ? double(cut.cut_total) / cuts : 0.0},
           {"max", cut.cut_max},

@@ -182,6 +182,7 @@ class Worker {
       c->set_pairs(k.pairs);
       c->set_sensor_points(k.sensor_points);
       c->set_pruned_subpaths(k.pruned_subpaths);
+      c->set_medium_inconsistencies(k.medium_inconsistencies);
       msg.set_seconds(result.seconds);
       bdlc::wire::SubmitReply ack;
       grpc::ClientContext ctx;

@@ -23,6 +23,10 @@ struct RenderCounters {
   uint64_t pairs = 0;
   uint64_t sensor_points = 0;
   uint64_t pruned_subpaths = 0;
+  // Rays that met a medium transition from a side whose medium was not
+  // theirs (a scene's interior/exterior that disagree): they carry no
+  // light on, as in Mitsuba 0.6. Shipped scenes have none.
+  uint64_t medium_inconsistencies = 0;
 
   RenderCounters& operator+=(const RenderCounters& o) {
     camera_samples += o.camera_samples;
@@ -36,6 +40,7 @@ struct RenderCounters {
     pairs += o.pairs;
     sensor_points += o.sensor_points;
     pruned_subpaths += o.pruned_subpaths;
+    medium_inconsistencies += o.medium_inconsistencies;
     return *this;
   }
   bool operator==(const RenderCounters&) const = default;

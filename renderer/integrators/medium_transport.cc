@@ -21,7 +21,11 @@ Color TransmittanceAlong(const Scene& scene, const Vec3& origin, const Vec3& tar
     float piece = hit ? hit->t : remaining;
     if (const Medium* m = scene.medium(medium)) tr *= m->Transmittance(o, d, piece, sampler);
     if (!hit) return tr;
-    if (hit->bsdf || !MediumConsistent(scene, *hit, d, medium)) return Color(0);
+    if (hit->bsdf) return Color(0);
+    if (!MediumConsistent(scene, *hit, d, medium)) {
+      ++counters->medium_inconsistencies;
+      return Color(0);
+    }
     if (tr.IsBlack()) return tr;
     medium = MediumAfter(scene, *hit, d, medium);
     o = hit->SpawnOrigin(d);

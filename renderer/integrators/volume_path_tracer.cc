@@ -120,7 +120,10 @@ Color VolumePathTracer::Li(Ray ray, int medium, Sampler& sampler, RenderCounters
       }
       break;
     }
-    if (!MediumConsistent(scene_, *hit, ray.d, medium)) break;
+    if (!MediumConsistent(scene_, *hit, ray.d, medium)) {
+      ++counters->medium_inconsistencies;
+      break;
+    }
     if (!hit->bsdf) {
       // An index-matched boundary: not a vertex; on in the same direction.
       medium = MediumAfter(scene_, *hit, ray.d, medium);

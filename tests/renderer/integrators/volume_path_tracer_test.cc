@@ -14,6 +14,7 @@
 #include "renderer/image/metrics.h"
 #include "renderer/integrators/volume_path_tracer.h"
 #include "renderer/media/voxel_grid.h"
+#include "renderer/render/render_image.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/test_scenes.h"
 
@@ -186,12 +187,36 @@ TEST(VolumePathTracer, TheShippedMediaScenesRenderFinite) {
     auto scene = LoadScene(std::string(BDLC_SOURCE_DIR) + "/scenes/media/" + name + ".xml", options);
     scene->Finalize();
     ASSERT_TRUE(scene->has_media()) << name;
-    Image img = RenderPt(*scene, {.spp = 16, .max_depth = -1, .rr_depth = 5, .seed = 1});
+    VolumePathTracer pt(*scene, {.spp = 16, .max_depth = -1, .rr_depth = 5, .seed = 1});
+    ImageRenderStats stats;
+    Image img = RenderImage(pt, 12, 12, 16, 0, &stats);
     EXPECT_EQ(CountNonFinite(img), 0u) << name;
     EXPECT_GT(PixelStats(img).mean, 0) << name << " is black";
+    EXPECT_EQ(stats.counters.medium_inconsistencies, 0u) << name;
     ++scenes;
   }
   EXPECT_EQ(scenes, 5);
+}
+
+TEST(VolumePathTracer, RaysMeetingABoundaryFromTheWrongMediumAreCountedAndStop) {
+  // The camera sits inside a sphere whose interior is fog but declares no
+  // medium itself: its rays reach the sphere from inside while in vacuum.
+  std::string media = R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="0.5"/></medium>)";
+  std::string body = R"(
+  <shape type="sphere"><float name="radius" value="3"/><ref name="interior" id="fog"/></shape>
+  <emitter type="constant"><rgb name="radiance" value="1"/></emitter>)";
+  auto wrong = LoadXml(Scene06(media, body, "0,0,1", 4, 30));
+  VolumePathTracer pt(*wrong, {.spp = 4, .max_depth = -1, .rr_depth = 5, .seed = 1});
+  ImageRenderStats stats;
+  Image img = RenderImage(pt, 4, 4, 16, 1, &stats);
+  EXPECT_EQ(stats.counters.medium_inconsistencies, 16u * 4) << "every camera ray";
+  EXPECT_EQ(PixelStats(img).max, 0) << "an inconsistent ray carries no light";
+  // Declared, it is consistent: e^{−0.5·(distance to the sphere)} of the sky.
+  auto right = LoadXml(Scene06(media, body, "0,0,1", 4, 30, R"(<ref id="fog"/>)"));
+  VolumePathTracer pt2(*right, {.spp = 4, .max_depth = -1, .rr_depth = 5, .seed = 1});
+  ImageRenderStats ok;
+  RenderImage(pt2, 4, 4, 16, 1, &ok);
+  EXPECT_EQ(ok.counters.medium_inconsistencies, 0u);
 }
 
 TEST(VolumePathTracer, MethodsThatDoNotTrackMediaRefuseTheScene) {

@@ -85,7 +85,11 @@ INSTANTIATE_TEST_SUITE_P(
         // decisions are the same in every process.
         Case{"pt_textured", "scenes/textured/room.xml", "--method pt --spp 4 --res 32x24 --set tile_size=8"},
         Case{"bdlc_textured", "scenes/textured/room.xml",
-             "--method bdlc --vpls 5000 --eye-paths 4 --res 32x24 --set tile_size=8"}),
+             "--method bdlc --vpls 5000 --eye-paths 4 --res 32x24 --set tile_size=8"},
+        // Media: the smoke's .vol travels in the bundle; free flights and
+        // tracking draw from each pixel's own numbers.
+        Case{"pt_fog", "scenes/media/fog-box-g05.xml", "--method pt --spp 4 --res 32x24 --set tile_size=8"},
+        Case{"pt_smoke", "scenes/media/smoke.xml", "--method pt --spp 4 --res 32x24 --set tile_size=8"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -19,6 +19,7 @@ add_library(bdlc_renderer
   materials/twosided.cc
   media/henyey_greenstein.cc
   media/fiber_phase.cc
+  media/sggx_phase.cc
   media/homogeneous_medium.cc
   media/voxel_grid.cc
   media/grid_volume.cc

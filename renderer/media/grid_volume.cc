@@ -108,6 +108,14 @@ Color GridVolume::LookupColor(const Vec3& p) const {
   return v;
 }
 
+void GridVolume::LookupChannels(const Vec3& p, float* out) const {
+  const int n = grid_->channels;
+  for (int c = 0; c < n; ++c) out[c] = 0;
+  ForEachNode(p, [&](float w, int x, int y, int z) {
+    for (int c = 0; c < n; ++c) out[c] += w * grid_->At(x, y, z, c);
+  });
+}
+
 Vec3 GridVolume::LookupDirection(const Vec3& p) const {
   // T = Σ w d dᵀ; its dominant eigenvector by power iteration on T², as
   // Mitsuba 0.6 does, but started from T's longest column instead of

@@ -42,6 +42,8 @@ class GridVolume final : public Volume {
   // Channel c at world point p.
   float Lookup(const Vec3& p, int c) const;
   Color LookupColor(const Vec3& p) const override;
+  // Every channel at p into out[0 .. channels).
+  void LookupChannels(const Vec3& p, float* out) const;
   // A 3-channel grid of directions at p, interpolated as structure tensors
   // (sign-free: d and −d are one fiber), in world space.
   Vec3 LookupDirection(const Vec3& p) const override;

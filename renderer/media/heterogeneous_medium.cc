@@ -8,14 +8,26 @@ HeterogeneousMedium::HeterogeneousMedium(std::shared_ptr<const GridVolume> densi
                                          std::shared_ptr<const Volume> albedo, float scale,
                                          std::unique_ptr<PhaseFunction> phase,
                                          float majorant_scale,
-                                         std::shared_ptr<const Volume> orientation)
+                                         std::shared_ptr<const Volume> orientation,
+                                         std::shared_ptr<const GridVolume> sggx)
     : Medium(std::move(phase)),
       density_(std::move(density)),
       albedo_(std::move(albedo)),
       scale_(scale),
       orientation_(std::move(orientation)),
       fiber_(dynamic_cast<const FiberPhase*>(&this->phase())),
-      majorant_(*density_, scale * majorant_scale * (fiber_ ? 2 * fiber_->SigmaAcross() * (1 + 1e-4f) : 1)) {}
+      sggx_(std::move(sggx)),
+      majorant_(*density_, scale * majorant_scale * AreaBound()) {}
+
+float HeterogeneousMedium::AreaBound() const {
+  // The largest projected area the extinction is multiplied by (1: none).
+  if (fiber_) return 2 * fiber_->SigmaAcross() * (1 + 1e-4f);
+  if (!sggx_) return 1;
+  float worst = 0;
+  const VoxelGrid& g = sggx_->grid();
+  for (size_t v = 0; v < g.voxels(); ++v) worst = std::max(worst, SggxPhase::MaxEigenvalueBound(&g.data[6 * v]));
+  return std::sqrt(worst) * (1 + 1e-4f);
+}
 
 MediumSample HeterogeneousMedium::SampleDistance(const Vec3& o, const Vec3& d, float length,
                                                  Sampler& sampler) const {
@@ -36,6 +48,7 @@ MediumSample HeterogeneousMedium::SampleDistance(const Vec3& o, const Vec3& d, f
         s.weight = albedo_->LookupColor(p);
         s.sigma_s = s.weight * sigma_t;
         if (fiber_) s.phase_ctx.fiber = orientation_->LookupDirection(p);
+        if (sggx_) sggx_->LookupChannels(p, s.phase_ctx.sggx);
         return false;
       }
     }

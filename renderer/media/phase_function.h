@@ -16,7 +16,7 @@
 //   MaxEvalOverCone(fixed, cone) bounds Eval(fixed, w) over every w of the
 //   cone. Both are upper bounds, never estimates: lightcuts rely on it.
 // - The context carries what the function depends on at its point (a
-//   microflake medium's fiber axis), looked up by the medium.
+//   microflake medium's fiber axis or SGGX matrix), looked up by the medium.
 #pragma once
 
 #include <optional>
@@ -27,7 +27,9 @@
 namespace bdlc {
 
 struct PhaseContext {
-  Vec3 fiber;  // unit fiber axis (microflake media); zero where there is none
+  Vec3 fiber;  // unit fiber axis (Gaussian fiber media); zero where there is none
+  // The SGGX matrix S (xx, yy, zz, xy, xz, yz) at the point (SGGX media).
+  float sggx[6] = {1, 1, 1, 0, 0, 0};
 };
 
 struct PhaseSample {

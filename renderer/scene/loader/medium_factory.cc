@@ -15,6 +15,7 @@
 #include "renderer/media/heterogeneous_medium.h"
 #include "renderer/media/homogeneous_medium.h"
 #include "renderer/media/isotropic_phase.h"
+#include "renderer/media/sggx_phase.h"
 #include "renderer/scene/loader/medium_presets.h"
 
 namespace bdlc {
@@ -67,7 +68,8 @@ std::unique_ptr<Medium> MediumFactory::Build(const SceneObject& o) {
   return m;
 }
 
-std::unique_ptr<PhaseFunction> MediumFactory::BuildPhase(const SceneObject& medium) {
+std::unique_ptr<PhaseFunction> MediumFactory::BuildPhase(const SceneObject& medium,
+                                                         std::shared_ptr<const GridVolume>* sggx) {
   std::vector<std::shared_ptr<SceneObject>> phases = medium.TakeChildren("phase");
   for (const Property& p : medium.props)
     if (p.kind == Property::Kind::kObject && p.object->tag == "phase") {
@@ -93,7 +95,18 @@ std::unique_ptr<PhaseFunction> MediumFactory::BuildPhase(const SceneObject& medi
                                g, FiberPhase::kMinStddev, FiberPhase::kMinStddev));
     out = std::make_unique<FiberPhase>(g);
   } else if (ph.type == "sggx") {
-    ph.Fail("the 'sggx' phase function is not rendered yet (issue 21: isotropic, hg and microflake are)");
+    if (!sggx) ph.Fail("an sggx phase function needs its matrices per point: use a heterogeneous medium");
+    auto s = std::dynamic_pointer_cast<const GridVolume>(BuildVolume(ph, "S", true));
+    if (!s || s->channels() != 6)
+      ph.Fail(*ph.Find("S"), "S must be a gridvolume of 6 channels (S_xx, S_yy, S_zz, S_xy, S_xz, S_yz)");
+    const VoxelGrid& g = s->grid();
+    for (size_t v = 0; v < g.voxels(); ++v) {
+      const float* m = &g.data[6 * v];
+      if (m[0] < 0 || m[1] < 0 || m[2] < 0)
+        ph.Fail(*ph.Find("S"), fmt::format("S has a negative diagonal at voxel {}: it must be positive semi-definite", v));
+    }
+    *sggx = s;
+    out = std::make_unique<SggxPhase>();
   } else {
     ph.Fail("unsupported phase function '" + ph.type + "' (isotropic, hg)");
   }
@@ -262,7 +275,8 @@ std::unique_ptr<Medium> MediumFactory::BuildHeterogeneous(const SceneObject& o) 
       o.Fail(*o.Find("method"), "unknown method '" + method + "' (woodcock, simpson)");
     IgnoreSamplingKnobs(o, {"method", "step_size"});
   }
-  std::unique_ptr<PhaseFunction> phase = BuildPhase(o);
+  std::shared_ptr<const GridVolume> sggx;
+  std::unique_ptr<PhaseFunction> phase = BuildPhase(o, &sggx);
   bool fiber = dynamic_cast<const FiberPhase*>(phase.get()) != nullptr;
   std::shared_ptr<const Volume> orientation;
   if (fiber) {
@@ -272,7 +286,7 @@ std::unique_ptr<Medium> MediumFactory::BuildHeterogeneous(const SceneObject& o) 
   } else if (o.Has("orientation")) {
     o.Fail(*o.Find("orientation"), "an orientation volume belongs with a microflake phase function");
   }
-  return std::make_unique<HeterogeneousMedium>(grid, albedo, scale, std::move(phase), 1.f, orientation);
+  return std::make_unique<HeterogeneousMedium>(grid, albedo, scale, std::move(phase), 1.f, orientation, sggx);
 }
 
 }  // namespace bdlc

@@ -33,7 +33,9 @@ class MediumFactory {
   std::unique_ptr<Medium> Build(const SceneObject& o);
   std::unique_ptr<Medium> BuildHomogeneous(const SceneObject& o);
   std::unique_ptr<Medium> BuildHeterogeneous(const SceneObject& o);
-  std::unique_ptr<PhaseFunction> BuildPhase(const SceneObject& medium);
+  // `sggx`, when given, receives an SGGX phase's grid of matrices S.
+  std::unique_ptr<PhaseFunction> BuildPhase(const SceneObject& medium,
+                                            std::shared_ptr<const GridVolume>* sggx = nullptr);
   std::shared_ptr<const Volume> BuildVolume(const SceneObject& medium, const std::string& name,
                                             bool required);
   std::shared_ptr<const GridVolume> BuildGrid(const SceneObject& v);

@@ -13,6 +13,7 @@
 #include "renderer/frame/render_frame.h"
 #include "renderer/image/metrics.h"
 #include "renderer/integrators/volume_path_tracer.h"
+#include "renderer/media/sggx_phase.h"
 #include "renderer/media/voxel_grid.h"
 #include "renderer/render/render_image.h"
 #include "tests/support/temp_dir.h"
@@ -134,6 +135,35 @@ TEST(VolumePathTracer, FurnacesOfEveryPhaseAndAGridStayAtTheEmittedRadiance) {
     <volume name="orientation" type="gridvolume"><string name="filename" value="{}"/></volume>
     <phase type="microflake"><float name="stddev" value="0.1"/></phase></medium>)", path, swirl_path),
                 "swirling fibers");
+  // Mitsuba 3: an SGGX fiber medium (r = 0.2 about the swirl) on the grid.
+  VoxelGrid S = g;
+  S.channels = 6;
+  S.data.resize(6 * g.data.size());
+  for (size_t v = 0; v < g.voxels(); ++v)
+    SggxPhase::Fiber(Vec3(swirl.data[3 * v], swirl.data[3 * v + 1], swirl.data[3 * v + 2]), 0.2f, &S.data[6 * v]);
+  std::string s_path = (test::TempDir("media_furnace") / "S.vol").string();
+  std::ofstream(s_path, std::ios::binary) << EncodeVolFile(S);
+  SCOPED_TRACE("sggx");
+  auto scene = LoadXml(fmt::format(R"(<scene version="3.0.0">
+  <medium type="heterogeneous" id="fog">
+    <volume name="sigma_t" type="gridvolume"><string name="filename" value="{}"/><boolean name="use_grid_bbox" value="true"/></volume>
+    <float name="albedo" value="1"/>
+    <phase type="sggx"><volume name="S" type="gridvolume"><string name="filename" value="{}"/>
+      <boolean name="use_grid_bbox" value="true"/></volume></phase></medium>
+  <sensor type="perspective"><float name="fov" value="45"/>
+    <transform name="to_world"><lookat origin="0,0.3,1.8" target="0,0,0" up="0,1,0"/></transform>
+    <film type="hdrfilm"><integer name="width" value="12"/><integer name="height" value="12"/></film></sensor>
+  <shape type="sphere"><bsdf type="null"/><ref name="interior" id="fog"/></shape>
+  <shape type="sphere"><float name="radius" value="2"/><boolean name="flip_normals" value="true"/>
+    <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf>
+    <emitter type="area"><rgb name="radiance" value="0.5"/></emitter></shape>
+</scene>)", path, s_path));
+  Image img = RenderPt(*scene, {.spp = 256, .max_depth = -1, .rr_depth = 8, .seed = 5});
+  EXPECT_EQ(CountNonFinite(img), 0u);
+  for (int c = 0; c < 3; ++c) {
+    test::Stats st = PixelStats(img, c);
+    EXPECT_NEAR(st.mean, 0.5, 4 * st.stderr_mean + 1e-4) << "channel " << c;
+  }
 }
 
 // MEDIA.md §5.3: camera at 0 looking along +x inside a null-bounded sphere

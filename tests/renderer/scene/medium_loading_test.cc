@@ -159,7 +159,7 @@ TEST(MediumLoading, WhatIsRefusedIsNamedWithItsLine) {
       {R"(<medium type="homogeneous" id="m"><phase type="microflake"><float name="stddev" value="0.1"/></phase></medium>)", "needs fiber orientations"},
       {R"(<medium type="homogeneous" id="m"><phase type="microflake"/></medium>)", "needs its stddev"},
       {R"(<medium type="homogeneous" id="m"><phase type="microflake"><float name="stddev" value="0.001"/></phase></medium>)", "must lie in [0.005, 4]"},
-      {R"(<medium type="homogeneous" id="m"><phase type="sggx"/></medium>)", "not rendered yet"},
+      {R"(<medium type="homogeneous" id="m"><phase type="sggx"/></medium>)", "use a heterogeneous medium"},
       {R"(<medium type="homogeneous" id="m"><phase type="rayleigh"/></medium>)", "unsupported phase function 'rayleigh'"},
       {R"(<medium type="homogeneous" id="m"><phase type="isotropic"/><phase type="isotropic"/></medium>)", "more than one phase"},
       {R"(<medium type="fancy" id="m"/>)", "unsupported medium type 'fancy'"},

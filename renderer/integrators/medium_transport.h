@@ -25,12 +25,26 @@ inline bool MediumConsistent(const Scene& scene, const SurfaceHit& hit, const Ve
   return !s.IsMediumTransition() || s.MediumToward(-d, hit.ng) == current;
 }
 
-// Transmittance from `origin` (already offset off its surface) toward
-// `target`, starting in `medium`: 0 when a surface with a BSDF is in the
-// way, else the product of the media's estimates over the pieces between
-// null boundaries. `to_infinity`: the light is at infinity in the
-// direction of `target`, so the last piece does not end there.
-Color TransmittanceAlong(const Scene& scene, const Vec3& origin, const Vec3& target, int medium,
+// A ray leaving the surface of `hit` along the unit `d` through media. It
+// starts on the surface itself, its tmin past the hit's error bound: a ray
+// spawned from the offset origin instead would skip the medium between
+// surface and offset, which on large meshes is millimetres thick (a
+// measurable loss in dense media, pinned by the slab test). At grazing
+// angles, where tmin would reach far along the ray, the offset origin.
+inline Ray MediumRay(const SurfaceHit& hit, const Vec3& d) {
+  Vec3 o = hit.SpawnOrigin(d);
+  float cos = std::abs(Dot(d, hit.ng));
+  if (!(cos > 1e-3f)) return Ray{o, d};
+  return Ray{hit.p, d, std::abs(Dot(o - hit.p, hit.ng)) / cos * 1.0001f, kInfinity};
+}
+
+// Transmittance along `ray` (unit direction, from its origin; tmin only
+// skips intersections) toward `target`, starting in `medium`: 0 when a
+// surface with a BSDF is in the way, else the product of the media's
+// estimates over the pieces between null boundaries. `to_infinity`: the
+// light is at infinity in the direction of `target`, so the last piece
+// does not end there.
+Color TransmittanceAlong(const Scene& scene, Ray ray, const Vec3& target, int medium,
                          bool to_infinity, Sampler& sampler, RenderCounters* counters);
 
 }  // namespace bdlc

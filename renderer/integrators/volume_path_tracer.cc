@@ -10,8 +10,8 @@ namespace bdlc {
 namespace {
 
 // Next-event estimation from p: one light chosen by power, through the
-// media between. For a direction wi toward the light, `start(wi, &o, &m)`
-// gives the shadow ray's origin and medium (false: no light from there),
+// media between. For a direction wi toward the light, `start(wi, &ray, &m)`
+// gives the shadow ray and its medium (false: no light from there),
 // `f(wi)` the vertex's scattering (phase, or BSDF·cos) and `pdf(wi)` the
 // density with which it samples wi itself, for MIS.
 template <class Start, class F, class Pdf>
@@ -24,12 +24,12 @@ Color EstimateDirect(const Scene& scene, const Vec3& p, Start&& start, F&& f, Pd
   if (!light) return {};
   LightSample ls = light->SampleLi(p, u_point);
   if (!(ls.pdf > 0) || ls.radiance.IsBlack()) return {};
-  Vec3 origin;
+  Ray shadow;
   int medium;
-  if (!start(ls.wi, &origin, &medium)) return {};
+  if (!start(ls.wi, &shadow, &medium)) return {};
   Color fv = f(ls.wi);
   if (fv.IsBlack()) return {};
-  Color tr = TransmittanceAlong(scene, origin, ls.p, medium, light->AtInfinity(), sampler, counters);
+  Color tr = TransmittanceAlong(scene, shadow, ls.p, medium, light->AtInfinity(), sampler, counters);
   if (tr.IsBlack()) return {};
   float w = ls.delta ? 1.f : PowerHeuristic(pmf * ls.pdf, pdf(ls.wi));
   return fv * tr * ls.radiance * (w / (pmf * ls.pdf));
@@ -91,7 +91,11 @@ Color VolumePathTracer::Li(Ray ray, int medium, Sampler& sampler, RenderCounters
         if (s_.max_depth < 0 || depth + 1 <= s_.max_depth) {
           L += beta * EstimateDirect(
                           scene_, p,
-                          [&](const Vec3&, Vec3* o, int* med) { *o = p, *med = medium; return true; },
+                          [&](const Vec3& wi, Ray* r, int* med) {
+                            *r = Ray{p, wi};
+                            *med = medium;
+                            return true;
+                          },
                           [&](const Vec3& wi) { return Color(phase.Eval(wo, wi, ms.phase_ctx)); },
                           [&](const Vec3& wi) { return phase.Pdf(wo, wi, ms.phase_ctx); }, sampler, counters);
         } else {
@@ -127,7 +131,7 @@ Color VolumePathTracer::Li(Ray ray, int medium, Sampler& sampler, RenderCounters
     if (!hit->bsdf) {
       // An index-matched boundary: not a vertex; on in the same direction.
       medium = MediumAfter(scene_, *hit, ray.d, medium);
-      ray = Ray{hit->SpawnOrigin(ray.d), ray.d};
+      ray = MediumRay(*hit, ray.d);
       ++crossings;
       continue;
     }
@@ -150,9 +154,9 @@ Color VolumePathTracer::Li(Ray ray, int medium, Sampler& sampler, RenderCounters
     if (bsdf->HasNonDelta() && (s_.max_depth < 0 || depth + 1 <= s_.max_depth)) {
       L += beta * EstimateDirect(
                       scene_, h.p,
-                      [&](const Vec3& wi, Vec3* o, int* med) {
+                      [&](const Vec3& wi, Ray* r, int* med) {
                         if (Dot(wi, h.ng) * frame.ToLocal(wi).z <= 0) return false;
-                        *o = h.SpawnOrigin(wi);
+                        *r = MediumRay(h, wi);
                         *med = MediumAfter(scene_, h, wi, medium);
                         return true;
                       },
@@ -181,7 +185,7 @@ Color VolumePathTracer::Li(Ray ray, int medium, Sampler& sampler, RenderCounters
     if (!roulette()) break;
     ++depth;
     medium = MediumAfter(scene_, *hit, wi_world, medium);
-    ray = hit->SpawnRay(wi_world);
+    ray = MediumRay(*hit, wi_world);
   }
   return L;
 }

@@ -209,6 +209,50 @@ TEST(VolumePathTracer, SingleScatteringFromAPointLightMatchesTheGoldenIntegrals)
   }
 }
 
+TEST(VolumePathTracer, SingleScatteringThroughASlabUnderTheSunMatchesTheClosedForms) {
+  // MEDIA.md §5.3: a slab of optical depth τ = 1 (albedo 0.8, HG g = 0.5)
+  // under a directional light of irradiance 1 at normal incidence; seen at
+  // μ = |cos| from the normal, order 1: transmitted
+  // α f (e^{−τ} − e^{−τ/μ})/(1 − μ), reflected α f (1 − e^{−τ(1 + 1/μ)})/(1 + μ),
+  // f the phase function at the beam–exit angle.
+  const float alpha = 0.8f, g = 0.5f;
+  std::string media = R"(<medium type="homogeneous" id="slab"><float name="sigmaT" value="1"/>
+    <float name="albedo" value="0.8"/><phase type="hg"><float name="g" value="0.5"/></phase></medium>)";
+  std::string body = R"(
+  <shape type="cube"><transform name="toWorld"><scale x="1000" y="1000" z="0.5"/><translate z="0.5"/></transform>
+    <ref name="interior" id="slab"/></shape>
+  <emitter type="directional"><vector name="direction" x="0" y="0" z="-1"/><rgb name="irradiance" value="1"/></emitter>)";
+  auto scene = LoadXml(Scene06(media, body, "0,0,5", 1, 10));
+  VolumePathTracer pt(*scene, {.spp = 1, .max_depth = 2, .rr_depth = 100, .seed = 4});
+  auto hg = [&](double cos_s) { return (1 - g * g) / (4 * M_PI * std::pow(1 + g * g - 2 * g * cos_s, 1.5)); };
+  for (double mu : {0.5, 0.8}) {
+    double sin_t = std::sqrt(1 - mu * mu);
+    struct View {
+      const char* name;
+      Vec3 o, d;
+      double expect;
+    } views[] = {
+        {"transmitted", Vec3(0, 0, -1), Vec3(float(sin_t), 0, float(mu)),
+         alpha * hg(mu) * (std::exp(-1.0) - std::exp(-1 / mu)) / (1 - mu)},
+        {"reflected", Vec3(0, 0, 2), Vec3(float(sin_t), 0, float(-mu)),
+         alpha * hg(-mu) * (1 - std::exp(-(1 + 1 / mu))) / (1 + mu)},
+    };
+    for (const View& v : views) {
+      RenderCounters counters;
+      const int n = 400000;
+      double sum = 0, sum2 = 0;
+      for (int i = 0; i < n; ++i) {
+        Sampler s(4, kCameraDomain, uint64_t(mu * 10), uint64_t(i));
+        double L = pt.Li(Ray{v.o, v.d}, -1, s, &counters).g;
+        sum += L;
+        sum2 += L * L;
+      }
+      double mean = sum / n, err = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
+      EXPECT_NEAR(mean, v.expect, 4 * err + 1e-5 * v.expect) << v.name << " at μ " << mu;
+    }
+  }
+}
+
 TEST(VolumePathTracer, TheShippedMediaScenesRenderFinite) {
   int scenes = 0;
   for (const char* name : {"fog-box-g0", "fog-box-g05", "fog-box-g09", "fog-box-rgb", "smoke"}) {

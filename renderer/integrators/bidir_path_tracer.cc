@@ -7,17 +7,22 @@
 
 #include "renderer/integrators/bdpt_weights.h"
 #include "renderer/integrators/camera_sample.h"
+#include "renderer/integrators/medium_transport.h"
 #include "renderer/materials/bsdf.h"
 
 namespace bdlc {
 namespace {
 
 struct PathVertex {
-  enum class Kind : uint8_t { kCamera, kSurface, kLight, kEscaped };
+  enum class Kind : uint8_t { kCamera, kSurface, kMedium, kLight, kEscaped };
   Kind kind = Kind::kSurface;
   // kSurface: the hit. kLight: p, p_error and ng (the emitter's normal) of
-  // the path's origin. kCamera: p, the ray's origin.
+  // the path's origin. kCamera and kMedium: p.
   SurfaceHit hit;
+  // The medium the subpath's ray arrived in (kMedium: the vertex's own),
+  // and a medium vertex's phase parameters.
+  int medium = -1;
+  PhaseContext phase_ctx;
   const Light* light = nullptr;  // kLight: its light; kSurface: the emitter hit, if any
   // Where a vertex at infinity lies, seen from the scene: an escaped eye
   // ray's direction, or the direction toward a light at infinity.
@@ -30,6 +35,10 @@ struct PathVertex {
   bool delta = false;  // the subpath scattered here through a delta lobe
 
   const Vec3& p() const { return hit.p; }
+  // A vertex a connection or light sample may scatter at.
+  bool Scatters() const {
+    return kind == Kind::kMedium || (kind == Kind::kSurface && hit.bsdf->HasNonDelta());
+  }
   bool AtInfinity() const {
     return kind == Kind::kEscaped || (kind == Kind::kLight && light->AtInfinity());
   }
@@ -58,9 +67,15 @@ double ToArea(double pdf, const Vec3& from, const PathVertex& next) {
   return pdf * cos / d2;
 }
 
-// Density of `v`, a surface vertex, sampling `next` by its BSDF when
-// reached from `toward_prev`.
-double PdfScatter(const PathVertex& v, const Vec3& toward_prev, const PathVertex& next) {
+// Density of `v`, a surface or medium vertex, sampling `next` by its BSDF
+// or phase function when reached from `toward_prev`. Distance sampling and
+// transmittance are in no density (MEDIA.md §2: pbrt's rule): the weights
+// still sum to one, so bdpt stays unbiased.
+double PdfScatter(const Scene& scene, const PathVertex& v, const Vec3& toward_prev,
+                  const PathVertex& next) {
+  if (v.kind == PathVertex::Kind::kMedium)
+    return ToArea(scene.medium(v.medium)->phase().Pdf(toward_prev, DirectionTo(v, next), v.phase_ctx),
+                  v.p(), next);
   const Frame& f = v.hit.frame;
   BsdfContext ctx{v.hit.uv, Transport::kRadiance, v.hit.uv_width};
   float pdf = v.hit.bsdf->Pdf(f.ToLocal(toward_prev), f.ToLocal(DirectionTo(v, next)), ctx);
@@ -108,10 +123,10 @@ double StrategyWeight(const Scene& scene, const std::vector<PathVertex>& eye, in
   }
   const PathVertex& q = y[s - 1];
   m[s - 1].connectable = true;
-  m[s].pdf_light = s == 1 ? PdfFromLight(q.light, q, z) : PdfScatter(q, q.wo, z);
-  m[s - 1].pdf_eye = PdfScatter(z, z.wo, q);
-  if (t >= 3) m[s + 1].pdf_light = PdfScatter(z, DirectionTo(z, q), eye[t - 2]);
-  if (s >= 2) m[s - 2].pdf_eye = PdfScatter(q, DirectionTo(q, z), y[s - 2]);
+  m[s].pdf_light = s == 1 ? PdfFromLight(q.light, q, z) : PdfScatter(scene, q, q.wo, z);
+  m[s - 1].pdf_eye = PdfScatter(scene, z, z.wo, q);
+  if (t >= 3) m[s + 1].pdf_light = PdfScatter(scene, z, DirectionTo(z, q), eye[t - 2]);
+  if (s >= 2) m[s - 2].pdf_eye = PdfScatter(scene, q, DirectionTo(q, z), y[s - 2]);
   return BalanceWeight(m, s, !y[0].light->IsDelta());
 }
 
@@ -140,7 +155,7 @@ class SampleTracer {
     for (int t = 2; t <= int(p_.eye.size()); ++t) {
       L += EmitterReached(t);
       const PathVertex& z = p_.eye[t - 1];
-      if (z.kind != PathVertex::Kind::kSurface || !z.hit.bsdf->HasNonDelta()) continue;
+      if (!z.Scatters()) continue;
       if (s_.max_depth < 0 || t <= s_.max_depth) L += LightSampled(t);
       for (int s = 2; s <= int(p_.light.size()); ++s) {
         if (s_.max_depth >= 0 && s + t - 1 > s_.max_depth) break;
@@ -154,6 +169,35 @@ class SampleTracer {
   // Whether a subpath may scatter at its vertex `depth` (segments so far).
   bool MayContinue(int depth) const { return s_.max_depth < 0 || depth < s_.max_depth; }
 
+  // A free flight through the medium `medium` up to `t_surface`: false
+  // when the throughput is gone; a medium vertex in *v when it scattered.
+  // `d` is the ray's direction, unit.
+  bool Flight(const Ray& ray, const Vec3& d, float t_surface, int medium, Color* beta, PathVertex* v,
+              bool* scattered) {
+    *scattered = false;
+    const Medium* m = scene_.medium(medium);
+    if (!m) return true;
+    MediumSample ms = m->SampleDistance(ray.o, d, t_surface, sampler_);
+    *beta *= ms.weight;
+    if (beta->IsBlack()) return false;
+    if (ms.scattered) {
+      *scattered = true;
+      v->kind = PathVertex::Kind::kMedium;
+      v->hit = SurfaceHit{};
+      v->hit.p = ray.o + d * ms.t;
+      v->medium = medium;
+      v->phase_ctx = ms.phase_ctx;
+      v->light = nullptr;
+    }
+    return true;
+  }
+
+  // The next ray from a surface vertex: through media it starts on the
+  // surface (medium_transport.h), otherwise from the offset origin.
+  Ray Leave(const SurfaceHit& hit, const Vec3& d) const {
+    return scene_.has_media() ? MediumRay(hit, d) : hit.SpawnRay(d);
+  }
+
   void TraceEyeSubpath(Ray ray) {
     std::vector<PathVertex>& eye = p_.eye;
     eye.clear();
@@ -161,58 +205,96 @@ class SampleTracer {
     cam.kind = PathVertex::Kind::kCamera;
     cam.hit.p = ray.o;
     cam.beta = Color(1.f);
+    cam.medium = scene_.camera_medium();
     eye.push_back(cam);
     Color beta(1.f);
     double pdf_dir = 0;  // solid angle; 1 after a delta bounce
     bool after_delta = false;
     float eta_scale = 1;
-    for (int depth = 1;; ++depth) {
+    int medium = scene_.camera_medium();
+    for (int depth = 1, crossings = 0; crossings < 4096;) {
       ++counters_->rays;
       std::optional<SurfaceHit> hit = scene_.Intersect(ray);
-      Vec3 d = Normalize(ray.d);
+      const Vec3 d = Normalize(ray.d);
       PathVertex v;
+      bool in_medium = false;
+      if (!Flight(ray, d, hit ? hit->t : kInfinity, medium, &beta, &v, &in_medium)) break;
       v.wo = -d;
       v.beta = beta;
-      if (!hit) {
-        if (scene_.infinite_lights().empty()) break;
-        v.kind = PathVertex::Kind::kEscaped;
-        v.w = d;
-        v.pdf_fwd = pdf_dir;
-        eye.push_back(v);
-        break;
+      if (!in_medium) {
+        if (!hit) {
+          if (scene_.infinite_lights().empty()) break;
+          v.kind = PathVertex::Kind::kEscaped;
+          v.w = d;
+          v.pdf_fwd = pdf_dir;
+          eye.push_back(v);
+          break;
+        }
+        if (!MediumConsistent(scene_, *hit, d, medium)) {
+          ++counters_->medium_inconsistencies;
+          break;
+        }
+        if (!hit->bsdf) {
+          // An index-matched boundary: not a vertex.
+          medium = MediumAfter(scene_, *hit, d, medium);
+          ray = MediumRay(*hit, d);
+          ++crossings;
+          continue;
+        }
+        v.hit = *hit;
+        v.light = hit->light;
+        v.medium = medium;
       }
-      v.hit = *hit;
-      v.light = hit->light;
       v.pdf_fwd = after_delta || depth == 1 ? pdf_dir : ToArea(pdf_dir, eye.back().p(), v);
       eye.push_back(v);
       if (!MayContinue(depth)) break;
       PathVertex& cur = eye.back();
-      cur.hit.FaceFrameTo(cur.wo);
-      const Frame& frame = cur.hit.frame;
-      Vec3 wo = frame.ToLocal(cur.wo);
-      if (!SameSide(cur.hit, cur.wo, wo)) break;
-      BsdfContext ctx{cur.hit.uv, Transport::kRadiance, cur.hit.uv_width};
-      float u_lobe = sampler_.Next1D();
-      Vec2 u_dir = sampler_.Next2D();
-      std::optional<BsdfSample> bs = cur.hit.bsdf->Sample(wo, u_lobe, u_dir, ctx);
-      if (!bs) break;
-      Vec3 wi_world = frame.ToWorld(bs->wi);
-      if (!SameSide(cur.hit, wi_world, bs->wi)) break;
-      cur.delta = bs->delta;
       PathVertex& prev = eye[eye.size() - 2];
-      if (prev.kind != PathVertex::Kind::kCamera)
-        prev.pdf_rev = bs->delta ? 1 : ToArea(cur.hit.bsdf->Pdf(bs->wi, wo, ctx), cur.p(), prev);
-      pdf_dir = bs->delta ? 1 : bs->pdf;
-      after_delta = bs->delta;
-      beta *= bs->weight;
-      eta_scale *= bs->eta * bs->eta;
+      Vec3 wi_world;
+      if (in_medium) {
+        const PhaseFunction& phase = scene_.medium(medium)->phase();
+        std::optional<PhaseSample> ps = phase.Sample(cur.wo, sampler_.Next2D(), cur.phase_ctx);
+        if (!ps) break;
+        wi_world = ps->wi;
+        cur.delta = false;
+        if (prev.kind != PathVertex::Kind::kCamera)
+          prev.pdf_rev = ToArea(phase.Pdf(wi_world, cur.wo, cur.phase_ctx), cur.p(), prev);
+        pdf_dir = ps->pdf;
+        after_delta = false;
+        beta *= ps->weight;
+      } else {
+        cur.hit.FaceFrameTo(cur.wo);
+        const Frame& frame = cur.hit.frame;
+        Vec3 wo = frame.ToLocal(cur.wo);
+        if (!SameSide(cur.hit, cur.wo, wo)) break;
+        BsdfContext ctx{cur.hit.uv, Transport::kRadiance, cur.hit.uv_width};
+        float u_lobe = sampler_.Next1D();
+        Vec2 u_dir = sampler_.Next2D();
+        std::optional<BsdfSample> bs = cur.hit.bsdf->Sample(wo, u_lobe, u_dir, ctx);
+        if (!bs) break;
+        wi_world = frame.ToWorld(bs->wi);
+        if (!SameSide(cur.hit, wi_world, bs->wi)) break;
+        cur.delta = bs->delta;
+        if (prev.kind != PathVertex::Kind::kCamera)
+          prev.pdf_rev = bs->delta ? 1 : ToArea(cur.hit.bsdf->Pdf(bs->wi, wo, ctx), cur.p(), prev);
+        pdf_dir = bs->delta ? 1 : bs->pdf;
+        after_delta = bs->delta;
+        beta *= bs->weight;
+        eta_scale *= bs->eta * bs->eta;
+      }
       if (beta.IsBlack()) break;
       if (depth >= s_.rr_depth) {
         float q = std::min(beta.Max() * eta_scale, 0.95f);
         if (sampler_.Next1D() >= q) break;
         beta *= 1 / q;
       }
-      ray = cur.hit.SpawnRay(wi_world);
+      if (in_medium) {
+        ray = Ray{cur.p(), wi_world};
+      } else {
+        medium = MediumAfter(scene_, cur.hit, wi_world, medium);
+        ray = Leave(cur.hit, wi_world);
+      }
+      ++depth;
     }
   }
 
@@ -241,14 +323,33 @@ class SampleTracer {
     Color start = e.weight / pmf, beta = start;
     Vec3 origin = emitter->kind() == Light::Kind::kArea ? OffsetRayOrigin(e.p, e.p_error, e.n, e.d) : e.p;
     Ray ray{origin, e.d};
-    for (int depth = 1; s_.max_depth < 0 || depth <= s_.max_depth - 2; ++depth) {
+    // The medium the light sits in: a point, spot or directional light's
+    // own, an area light's shape's on the side it emits to.
+    int medium = scene_.LightMedium(emitter);
+    for (int depth = 1, crossings = 0; (s_.max_depth < 0 || depth <= s_.max_depth - 2) && crossings < 4096;) {
       ++counters_->rays;
       std::optional<SurfaceHit> hit = scene_.Intersect(ray);
-      if (!hit) break;
+      const Vec3 d = Normalize(ray.d);
       PathVertex v;
-      v.hit = *hit;
-      v.light = hit->light;
-      v.wo = -Normalize(ray.d);
+      bool in_medium = false;
+      if (!Flight(ray, d, hit ? hit->t : kInfinity, medium, &beta, &v, &in_medium)) break;
+      if (!in_medium) {
+        if (!hit) break;
+        if (!MediumConsistent(scene_, *hit, d, medium)) {
+          ++counters_->medium_inconsistencies;
+          break;
+        }
+        if (!hit->bsdf) {
+          medium = MediumAfter(scene_, *hit, d, medium);
+          ray = MediumRay(*hit, d);
+          ++crossings;
+          continue;
+        }
+        v.hit = *hit;
+        v.light = hit->light;
+        v.medium = medium;
+      }
+      v.wo = -d;
       v.beta = beta;
       const PathVertex& before = light.back();
       v.pdf_fwd = depth == 1 ? PdfFromLight(emitter, before, v)
@@ -257,25 +358,37 @@ class SampleTracer {
       light.push_back(v);
       if (s_.max_depth >= 0 && depth == s_.max_depth - 2) break;
       PathVertex& cur = light.back();
-      cur.hit.FaceFrameTo(cur.wo);
-      const Frame& frame = cur.hit.frame;
-      Vec3 wo = frame.ToLocal(cur.wo);
-      if (!SameSide(cur.hit, cur.wo, wo)) break;
-      BsdfContext ctx{cur.hit.uv, Transport::kImportance, cur.hit.uv_width};
-      float u_lobe = sampler_.Next1D();
-      Vec2 u = sampler_.Next2D();
-      std::optional<BsdfSample> bs = cur.hit.bsdf->Sample(wo, u_lobe, u, ctx);
-      if (!bs) break;
-      Vec3 wi_world = frame.ToWorld(bs->wi);
-      float cos_i_g = Dot(wi_world, cur.hit.ng);
-      if (cos_i_g * bs->wi.z <= 0) break;
-      cur.delta = bs->delta;
       PathVertex& prev = light[light.size() - 2];
-      prev.pdf_rev = bs->delta ? 1 : ToArea(cur.hit.bsdf->Pdf(bs->wi, wo, ctx), cur.p(), prev);
-      pdf_dir_ = bs->pdf;
-      // Adjoint BSDF with shading normals (Veach 1997, eq. 5.19).
-      float correction = std::abs(wo.z * cos_i_g) / std::abs(Dot(cur.wo, cur.hit.ng) * bs->wi.z);
-      beta *= bs->weight * correction;
+      Vec3 wi_world;
+      if (in_medium) {
+        const PhaseFunction& phase = scene_.medium(medium)->phase();
+        std::optional<PhaseSample> ps = phase.Sample(cur.wo, sampler_.Next2D(), cur.phase_ctx);
+        if (!ps) break;
+        wi_world = ps->wi;
+        cur.delta = false;
+        prev.pdf_rev = ToArea(phase.Pdf(wi_world, cur.wo, cur.phase_ctx), cur.p(), prev);
+        pdf_dir_ = ps->pdf;
+        beta *= ps->weight;
+      } else {
+        cur.hit.FaceFrameTo(cur.wo);
+        const Frame& frame = cur.hit.frame;
+        Vec3 wo = frame.ToLocal(cur.wo);
+        if (!SameSide(cur.hit, cur.wo, wo)) break;
+        BsdfContext ctx{cur.hit.uv, Transport::kImportance, cur.hit.uv_width};
+        float u_lobe = sampler_.Next1D();
+        Vec2 u = sampler_.Next2D();
+        std::optional<BsdfSample> bs = cur.hit.bsdf->Sample(wo, u_lobe, u, ctx);
+        if (!bs) break;
+        wi_world = frame.ToWorld(bs->wi);
+        float cos_i_g = Dot(wi_world, cur.hit.ng);
+        if (cos_i_g * bs->wi.z <= 0) break;
+        cur.delta = bs->delta;
+        prev.pdf_rev = bs->delta ? 1 : ToArea(cur.hit.bsdf->Pdf(bs->wi, wo, ctx), cur.p(), prev);
+        pdf_dir_ = bs->pdf;
+        // Adjoint BSDF with shading normals (Veach 1997, eq. 5.19).
+        float correction = std::abs(wo.z * cos_i_g) / std::abs(Dot(cur.wo, cur.hit.ng) * bs->wi.z);
+        beta *= bs->weight * correction;
+      }
       if (beta.IsBlack() || !beta.IsFinite()) break;
       if (depth >= s_.rr_depth) {
         // By the throughput since the light, as the eye subpath's.
@@ -283,7 +396,13 @@ class SampleTracer {
         if (sampler_.Next1D() >= q) break;
         beta *= 1 / q;
       }
-      ray = cur.hit.SpawnRay(wi_world);
+      if (in_medium) {
+        ray = Ray{cur.p(), wi_world};
+      } else {
+        medium = MediumAfter(scene_, cur.hit, wi_world, medium);
+        ray = Leave(cur.hit, wi_world);
+      }
+      ++depth;
     }
   }
 
@@ -305,6 +424,32 @@ class SampleTracer {
     return L;
   }
 
+  // f at a scattering vertex toward `w` (world), with the cosine at
+  // surfaces; false where the direction is not usable there. Textures are
+  // filtered over the vertex's footprint for light samples and read at
+  // their finest for joins, as before media.
+  bool ScatterToward(const PathVertex& v, const Vec3& w, Transport mode, bool footprint, Color* f) const {
+    if (v.kind == PathVertex::Kind::kMedium) {
+      *f = Color(scene_.medium(v.medium)->phase().Eval(v.wo, w, v.phase_ctx));
+      return true;
+    }
+    const Frame& frame = v.hit.frame;
+    Vec3 wl = frame.ToLocal(w);
+    if (!SameSide(v.hit, w, wl)) return false;
+    *f = v.hit.bsdf->Eval(frame.ToLocal(v.wo), wl, {v.hit.uv, mode, footprint ? v.hit.uv_width : 0.f});
+    return true;
+  }
+
+  // The shadow ray from v toward w and the medium it starts in.
+  Ray ShadowFrom(const PathVertex& v, const Vec3& w, int* medium) const {
+    if (v.kind == PathVertex::Kind::kMedium) {
+      *medium = v.medium;
+      return Ray{v.p(), w};
+    }
+    *medium = MediumAfter(scene_, v.hit, w, v.medium);
+    return MediumRay(v.hit, w);
+  }
+
   // s = 1: a light sampled from eye[t − 1] (next-event estimation).
   Color LightSampled(int t) {
     const PathVertex& z = p_.eye[t - 1];
@@ -315,14 +460,18 @@ class SampleTracer {
     if (!light || !(pmf > 0)) return {};
     LightSample ls = light->SampleLi(z.p(), u_point);
     if (!(ls.pdf > 0) || ls.radiance.IsBlack()) return {};
-    const Frame& frame = z.hit.frame;
-    Vec3 wi = frame.ToLocal(ls.wi);
-    if (!SameSide(z.hit, ls.wi, wi)) return {};
-    BsdfContext ctx{z.hit.uv, Transport::kRadiance, z.hit.uv_width};
-    Color f = z.hit.bsdf->Eval(frame.ToLocal(z.wo), wi, ctx);
-    if (f.IsBlack()) return {};
-    ++counters_->shadow_rays;
-    if (scene_.Occluded(z.hit.SpawnRayTo(ls.p))) return {};
+    Color f;
+    if (!ScatterToward(z, ls.wi, Transport::kRadiance, true, &f) || f.IsBlack()) return {};
+    Color tr(1);
+    if (scene_.has_media()) {
+      int medium;
+      Ray shadow = ShadowFrom(z, ls.wi, &medium);
+      tr = TransmittanceAlong(scene_, shadow, ls.p, medium, light->AtInfinity(), sampler_, counters_);
+      if (tr.IsBlack()) return {};
+    } else {
+      ++counters_->shadow_rays;
+      if (scene_.Occluded(z.hit.SpawnRayTo(ls.p))) return {};
+    }
     PathVertex y0;
     y0.kind = PathVertex::Kind::kLight;
     y0.light = light;
@@ -331,24 +480,22 @@ class SampleTracer {
     y0.w = ls.wi;
     y0.pdf_fwd = LightOriginPdf(scene_, light, y0);
     float w = float(StrategyWeight(scene_, p_.eye, t, &y0, 1, nullptr, &p_.mis));
-    return z.beta * f * ls.radiance * (w / (pmf * ls.pdf));
+    return z.beta * f * tr * ls.radiance * (w / (pmf * ls.pdf));
   }
 
   // s ≥ 2: the segment from eye[t − 1] to light[s − 1].
   Color SubpathsJoined(int t, int s) {
     const PathVertex& z = p_.eye[t - 1];
     const PathVertex& y = p_.light[s - 1];
-    if (!y.hit.bsdf->HasNonDelta()) return {};
+    if (!y.Scatters()) return {};
     Vec3 d = y.p() - z.p();
     float d2 = LengthSquared(d);
     if (!(d2 > 0)) return {};
     Vec3 dir = d / std::sqrt(d2);
-    const Frame& fz = z.hit.frame;
-    const Frame& fy = y.hit.frame;
-    Vec3 wz = fz.ToLocal(dir), wy = fy.ToLocal(-dir), wo_y = fy.ToLocal(y.wo);
-    if (!SameSide(z.hit, dir, wz) || !SameSide(y.hit, -dir, wy)) return {};
-    Color f_z = z.hit.bsdf->Eval(fz.ToLocal(z.wo), wz, {z.hit.uv, Transport::kRadiance});
-    Color f_y = y.hit.bsdf->Eval(wo_y, wy, {y.hit.uv, Transport::kImportance});
+    Color f_z, f_y;
+    if (!ScatterToward(z, dir, Transport::kRadiance, false, &f_z) ||
+        !ScatterToward(y, -dir, Transport::kImportance, false, &f_y))
+      return {};
     Color f = z.beta * f_z * f_y * y.beta;
     if (f.IsBlack()) return {};
     // The weight first, then 1/d² in double: as d → 0 the weight falls as
@@ -356,12 +503,25 @@ class SampleTracer {
     // product stays finite where 1/d² alone would overflow a float.
     double w = StrategyWeight(scene_, p_.eye, t, p_.light.data(), s, nullptr, &p_.mis);
     if (!(w > 0)) return {};
-    ++counters_->shadow_rays;
-    Vec3 target = OffsetRayOrigin(y.p(), y.hit.p_error, y.hit.ng, -dir);
-    if (scene_.Occluded(z.hit.SpawnRayTo(target))) return {};
-    double correction =
-        std::abs(double(wo_y.z) * Dot(-dir, y.hit.ng)) / std::abs(double(Dot(y.wo, y.hit.ng)) * wy.z);
-    return f * float(w * correction / d2);
+    bool y_surface = y.kind == PathVertex::Kind::kSurface;
+    Vec3 target = y_surface ? OffsetRayOrigin(y.p(), y.hit.p_error, y.hit.ng, -dir) : y.p();
+    Color tr(1);
+    if (scene_.has_media()) {
+      int medium;
+      Ray shadow = ShadowFrom(z, dir, &medium);
+      tr = TransmittanceAlong(scene_, shadow, target, medium, false, sampler_, counters_);
+      if (tr.IsBlack()) return {};
+    } else {
+      ++counters_->shadow_rays;
+      if (scene_.Occluded(z.hit.SpawnRayTo(target))) return {};
+    }
+    // Adjoint BSDF with shading normals at a surface y (Veach 1997, eq. 5.19).
+    double correction = 1;
+    if (y_surface) {
+      Vec3 wy = y.hit.frame.ToLocal(-dir), wo_y = y.hit.frame.ToLocal(y.wo);
+      correction = std::abs(double(wo_y.z) * Dot(-dir, y.hit.ng)) / std::abs(double(Dot(y.wo, y.hit.ng)) * wy.z);
+    }
+    return f * tr * float(w * correction / d2);
   }
 
   const Scene& scene_;

@@ -34,8 +34,12 @@ int Scene::AddMedium(std::shared_ptr<const Medium> medium) {
 }
 
 void Scene::Finalize() {
-  for (const PendingArea& a : pending_area_)
+  for (const PendingArea& a : pending_area_) {
     lights_[shapes_[a.shape].light] = std::make_unique<AreaLight>(&shapes_[a.shape], a.radiance);
+    // An area light emits into its shape's exterior (Mitsuba 0.6).
+    if (shapes_[a.shape].exterior >= 0)
+      light_media_[lights_[shapes_[a.shape].light].get()] = shapes_[a.shape].exterior;
+  }
   pending_area_.clear();
 
   for (const Shape& s : shapes_) bounds_.Extend(s.ComputeBounds());

@@ -12,6 +12,7 @@
 #include "renderer/core/error.h"
 #include "renderer/frame/render_frame.h"
 #include "renderer/image/metrics.h"
+#include "renderer/integrators/bidir_path_tracer.h"
 #include "renderer/integrators/volume_path_tracer.h"
 #include "renderer/media/sggx_phase.h"
 #include "renderer/media/voxel_grid.h"
@@ -54,13 +55,16 @@ TEST(VolumePathTracer, ASlabTransmitsExpPerChannelAtEveryAngle) {
     float s = std::sqrt(1 - cos_theta * cos_theta);
     std::string eye = fmt::format("{},0,{}", 5 * s, 5 * cos_theta);
     auto scene = LoadXml(Scene06(media, body, eye, 4, 0.5f));
-    Image img = RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 3});
-    EXPECT_EQ(CountNonFinite(img), 0u);
-    const float sigma[3] = {0.5f, 1, 2};
-    for (int c = 0; c < 3; ++c) {
-      test::Stats st = PixelStats(img, c);
-      double expect = std::exp(-sigma[c] / cos_theta);
-      EXPECT_NEAR(st.mean, expect, 4 * st.stderr_mean + 1e-4) << "channel " << c << " cos " << cos_theta;
+    BidirPathTracer bdpt(*scene, {.spp = 512, .max_depth = -1, .rr_depth = 5, .seed = 3});
+    for (Image img : {RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 3}),
+                      RenderImage(bdpt, 4, 4, 16, 0, nullptr)}) {
+      EXPECT_EQ(CountNonFinite(img), 0u);
+      const float sigma[3] = {0.5f, 1, 2};
+      for (int c = 0; c < 3; ++c) {
+        test::Stats st = PixelStats(img, c);
+        double expect = std::exp(-sigma[c] / cos_theta);
+        EXPECT_NEAR(st.mean, expect, 4 * st.stderr_mean + 1e-4) << "channel " << c << " cos " << cos_theta;
+      }
     }
   }
 }
@@ -68,6 +72,22 @@ TEST(VolumePathTracer, ASlabTransmitsExpPerChannelAtEveryAngle) {
 // A medium of albedo 1 in a null-bounded unit sphere inside an inward
 // emissive sphere of radiance 0.5 with a black BSDF: every pixel is 0.5
 // (MEDIA.md §5.2), whatever the phase function and the density.
+// pt and bdpt render `scene` at 0.5 everywhere.
+void ExpectFurnaceImage(const Scene& scene, bool gray = true) {
+  VolumePathTracer pt(scene, {.spp = 256, .max_depth = -1, .rr_depth = 8, .seed = 5});
+  BidirPathTracer bdpt(scene, {.spp = 128, .max_depth = -1, .rr_depth = 8, .seed = 5});
+  for (const Integrator* method : {static_cast<const Integrator*>(&pt), static_cast<const Integrator*>(&bdpt)}) {
+    SCOPED_TRACE(method->name());
+    Image img = RenderImage(*method, scene.camera().width(), scene.camera().height(), 16, 0, nullptr);
+    EXPECT_EQ(CountNonFinite(img), 0u);
+    for (int c = 0; c < 3; ++c) {
+      test::Stats st = PixelStats(img, c);
+      EXPECT_NEAR(st.mean, 0.5, 4 * st.stderr_mean + 1e-4) << "channel " << c;
+      if (gray) EXPECT_LT(st.max, 0.5 + 10 * st.stddev + 1e-3);
+    }
+  }
+}
+
 // `gray`: no pixel far above the rest. With RGB extinction the balance
 // strategy's per-flight weights (up to 3α per channel) compound over the
 // scattering events of a path, so single pixels may lie far out; only the
@@ -80,13 +100,7 @@ void ExpectFurnace(const std::string& medium, const char* what, bool gray = true
     <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf>
     <emitter type="area"><rgb name="radiance" value="0.5"/></emitter></shape>)";
   auto scene = LoadXml(Scene06(medium, body, "0,0.3,1.8", 12, 45));
-  Image img = RenderPt(*scene, {.spp = 256, .max_depth = -1, .rr_depth = 8, .seed = 5});
-  EXPECT_EQ(CountNonFinite(img), 0u);
-  for (int c = 0; c < 3; ++c) {
-    test::Stats st = PixelStats(img, c);
-    EXPECT_NEAR(st.mean, 0.5, 4 * st.stderr_mean + 1e-4) << "channel " << c;
-    if (gray) EXPECT_LT(st.max, 0.5 + 10 * st.stddev + 1e-3);
-  }
+  ExpectFurnaceImage(*scene, gray);
 }
 
 TEST(VolumePathTracer, FurnacesOfEveryPhaseAndAGridStayAtTheEmittedRadiance) {
@@ -158,12 +172,7 @@ TEST(VolumePathTracer, FurnacesOfEveryPhaseAndAGridStayAtTheEmittedRadiance) {
     <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf>
     <emitter type="area"><rgb name="radiance" value="0.5"/></emitter></shape>
 </scene>)", path, s_path));
-  Image img = RenderPt(*scene, {.spp = 256, .max_depth = -1, .rr_depth = 8, .seed = 5});
-  EXPECT_EQ(CountNonFinite(img), 0u);
-  for (int c = 0; c < 3; ++c) {
-    test::Stats st = PixelStats(img, c);
-    EXPECT_NEAR(st.mean, 0.5, 4 * st.stderr_mean + 1e-4) << "channel " << c;
-  }
+  ExpectFurnaceImage(*scene);
 }
 
 // MEDIA.md §5.3: camera at 0 looking along +x inside a null-bounded sphere
@@ -253,6 +262,38 @@ TEST(VolumePathTracer, SingleScatteringThroughASlabUnderTheSunMatchesTheClosedFo
   }
 }
 
+TEST(VolumePathTracer, BdptAgreesWithPtOnTheShippedScenes) {
+  // The image's energy by pt and by bdpt, each as the mean of 6 seeds with
+  // its standard error from their spread (their tails are heavy: a spot in
+  // fog, dense smoke).
+  for (const char* name : {"fog-box-g0", "fog-box-rgb", "smoke"}) {
+    SceneLoadOptions options;
+    options.defines = {{"res", "16"}};
+    auto scene = LoadScene(std::string(BDLC_SOURCE_DIR) + "/scenes/media/" + name + ".xml", options);
+    scene->Finalize();
+    ASSERT_EQ(scene->camera().width(), 16);
+    auto energy = [&](auto make) {
+      const int seeds = 6;
+      double sum = 0, sum2 = 0;
+      for (int seed = 0; seed < seeds; ++seed) {
+        auto method = make(uint64_t(seed + 1));
+        double m = PixelStats(RenderImage(*method, 16, 16, 16, 0, nullptr)).mean;
+        sum += m, sum2 += m * m;
+      }
+      double mean = sum / seeds;
+      return std::pair{mean, std::sqrt(std::max(0.0, sum2 / seeds - mean * mean) / (seeds - 1))};
+    };
+    auto [pt, pt_err] = energy([&](uint64_t seed) {
+      return std::make_unique<VolumePathTracer>(*scene, PathTracerSettings{.spp = 256, .max_depth = -1, .rr_depth = 5, .seed = seed});
+    });
+    auto [bd, bd_err] = energy([&](uint64_t seed) {
+      return std::make_unique<BidirPathTracer>(*scene, BdptSettings{.spp = 64, .max_depth = -1, .rr_depth = 5, .seed = 100 + seed});
+    });
+    EXPECT_NEAR(pt, bd, 4 * std::hypot(pt_err, bd_err) + 0.003 * pt)
+        << fmt::format("{}: pt {} ± {}, bdpt {} ± {}", name, pt, pt_err, bd, bd_err);
+  }
+}
+
 TEST(VolumePathTracer, TheShippedMediaScenesRenderFinite) {
   int scenes = 0;
   for (const char* name : {"fog-box-g0", "fog-box-g05", "fog-box-g09", "fog-box-rgb", "smoke"}) {
@@ -263,6 +304,7 @@ TEST(VolumePathTracer, TheShippedMediaScenesRenderFinite) {
     ASSERT_TRUE(scene->has_media()) << name;
     VolumePathTracer pt(*scene, {.spp = 16, .max_depth = -1, .rr_depth = 5, .seed = 1});
     ImageRenderStats stats;
+    ASSERT_EQ(scene->camera().width(), 12);
     Image img = RenderImage(pt, 12, 12, 16, 0, &stats);
     EXPECT_EQ(CountNonFinite(img), 0u) << name;
     EXPECT_GT(PixelStats(img).mean, 0) << name << " is black";
@@ -298,7 +340,7 @@ TEST(VolumePathTracer, MethodsThatDoNotTrackMediaRefuseTheScene) {
   std::string body = R"(
   <shape type="sphere"><ref name="interior" id="fog"/></shape>
   <emitter type="constant"><rgb name="radiance" value="1"/></emitter>)";
-  for (const char* method : {"bdpt", "vpl", "bdlc", "bdlc-kk"}) {
+  for (const char* method : {"vpl", "bdlc", "bdlc-kk"}) {
     RenderSettings settings;
     settings.method = method;
     try {

@@ -55,14 +55,21 @@ bool WaitForJournalled(const std::string& dir, size_t n, pid_t pid) {
   return test::WaitUntil([&] { return test::Exited(pid) || Journalled(dir) >= n; }) && !test::Exited(pid);
 }
 
-class KilledRender : public ::testing::TestWithParam<int> {};  // the number of workers
+struct Killed {
+  const char* name;
+  int workers;
+  std::string args;  // the render's, always 16 tiles of 16²
+  int spp;
+};
+class KilledRender : public ::testing::TestWithParam<Killed> {};
 
 TEST_P(KilledRender, ResumesRenderingOnlyTheMissingTilesToTheSameImage) {
-  int workers = GetParam();
-  fs::path d = test::TempDir("resume_" + std::to_string(workers));
+  int workers = GetParam().workers;
+  const std::string args = GetParam().args;
+  fs::path d = test::TempDir(std::string("resume_") + GetParam().name);
   std::string journal = (d / "journal").string();
   std::string mode = workers ? " --workers " + std::to_string(workers) : std::string();
-  std::string run = std::string(BDLC_BINARY) + " render " + kArgs + mode +
+  std::string run = std::string(BDLC_BINARY) + " render " + args + mode +
                     " --threads 1 --log-level error --journal " + journal + " -o " + (d / "out.exr").string();
   pid_t bdlc = test::Spawn(run);
   ASSERT_GT(bdlc, 0);
@@ -78,7 +85,7 @@ TEST_P(KilledRender, ResumesRenderingOnlyTheMissingTilesToTheSameImage) {
   for (pid_t w : worker_pids)
     EXPECT_TRUE(test::WaitUntil([&] { return test::Exited(w); })) << "worker " << w << " outlived its coordinator";
 
-  test::CommandResult resumed = test::Bdlc(std::string("render ") + kArgs + mode +
+  test::CommandResult resumed = test::Bdlc(std::string("render ") + args + mode +
                                            " --log-level error --journal " + journal + " --resume -o " +
                                            (d / "out.exr").string() + " --stats " + (d / "stats.json").string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
@@ -86,10 +93,10 @@ TEST_P(KilledRender, ResumesRenderingOnlyTheMissingTilesToTheSameImage) {
   int from_journal = j["tiles"]["from_journal"], rendered = j["tiles"]["rendered"];
   EXPECT_EQ(size_t(from_journal), at_kill) << "every tile journalled before the kill, and only those: " << j.dump();
   EXPECT_EQ(size_t(from_journal + rendered), kTiles);
-  EXPECT_EQ(j["camera_samples"].get<uint64_t>(), uint64_t(rendered) * 16 * 16 * 1024)
+  EXPECT_EQ(j["camera_samples"].get<uint64_t>(), uint64_t(rendered) * 16 * 16 * GetParam().spp)
       << "only the missing tiles were rendered";
 
-  test::CommandResult ref = test::Bdlc(std::string("render ") + kArgs + " --log-level error -o " +
+  test::CommandResult ref = test::Bdlc(std::string("render ") + args + " --log-level error -o " +
                                        (d / "ref.exr").string());
   ASSERT_EQ(ref.exit_code, 0) << ref.output;
   ExpectSamePixels(d / "out.exr", d / "ref.exr");
@@ -142,9 +149,14 @@ TEST(KilledCoordinator, ARemoteWorkerRejoinsTheRestartedCoordinatorAndTheFrameCo
   fs::remove_all(d);
 }
 
-INSTANTIATE_TEST_SUITE_P(Sigkill, KilledRender, ::testing::Values(0, 2), [](const auto& info) {
-  return info.param ? "CoordinatorAndWorkers" : std::string("InProcess");
-});
+INSTANTIATE_TEST_SUITE_P(
+    Sigkill, KilledRender,
+    ::testing::Values(Killed{"InProcess", 0, kArgs, 1024}, Killed{"CoordinatorAndWorkers", 2, kArgs, 1024},
+                      // A medium: the fog box's free flights resume from each pixel's own numbers.
+                      Killed{"FogBoxWithWorkers", 2,
+                             std::string(BDLC_SOURCE_DIR) + "/scenes/media/fog-box-g05.xml --method pt --spp 1024 "
+                             "--res 64x64 --set tile_size=16 --seed 4", 1024}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 // Small and quick: 4 tiles.
 std::string Small(int spp = 16) {
@@ -153,7 +165,7 @@ std::string Small(int spp = 16) {
 }
 // A 16² tile's journal record: framing, index, rectangle, counters, seconds,
 // pixels, no cut sizes.
-constexpr uintmax_t kSmallRecord = 8 + 4 + 16 + 88 + 8 + 16 * 16 * 12 + 4;
+constexpr uintmax_t kSmallRecord = 8 + 4 + 16 + 96 + 8 + 16 * 16 * 12 + 4;
 
 TEST(Resume, ATornJournalKeepsItsGoodTilesAndRendersTheRest) {
   fs::path d = test::TempDir("resume_torn");

@@ -89,7 +89,8 @@ INSTANTIATE_TEST_SUITE_P(
         // Media: the smoke's .vol travels in the bundle; free flights and
         // tracking draw from each pixel's own numbers.
         Case{"pt_fog", "scenes/media/fog-box-g05.xml", "--method pt --spp 4 --res 32x24 --set tile_size=8"},
-        Case{"pt_smoke", "scenes/media/smoke.xml", "--method pt --spp 4 --res 32x24 --set tile_size=8"}),
+        Case{"pt_smoke", "scenes/media/smoke.xml", "--method pt --spp 4 --res 32x24 --set tile_size=8"},
+        Case{"bdpt_fog", "scenes/media/fog-box-rgb.xml", "--method bdpt --spp 4 --res 32x24 --set tile_size=8"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

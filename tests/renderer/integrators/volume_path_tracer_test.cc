@@ -294,6 +294,68 @@ TEST(VolumePathTracer, BdptAgreesWithPtOnTheShippedScenes) {
   }
 }
 
+// The hard cases of issue 21 for the unbiased methods: finite, and where a
+// closed form exists, on it.
+TEST(VolumePathTracer, HardCasesStayFiniteAndOnTheirClosedForms) {
+  auto both = [](const Scene& scene, int spp) {
+    VolumePathTracer pt(scene, {.spp = spp, .max_depth = -1, .rr_depth = 8, .seed = 21});
+    BidirPathTracer bdpt(scene, {.spp = spp / 2, .max_depth = -1, .rr_depth = 8, .seed = 22});
+    int w = scene.camera().width(), h = scene.camera().height();
+    return std::pair{RenderImage(pt, w, h, 16, 0, nullptr), RenderImage(bdpt, w, h, 16, 0, nullptr)};
+  };
+  const std::string body = R"(
+  <shape type="cube"><transform name="toWorld"><scale x="50" y="50" z="0.5"/></transform>
+    <ref name="interior" id="slab"/></shape>
+  <shape type="rectangle"><transform name="toWorld"><scale value="200"/><translate z="-3"/></transform>
+    <emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>)";
+  // Optical depths 10⁴ (nothing through) and 10⁻⁶ (everything through),
+  // albedo 0.9: the transmitted part is e^{−τ}, the scattered one ≤ what
+  // an albedo-1 slab would add.
+  for (const auto& [tau, lo, hi] : {std::tuple{1e4, 0.0, 0.05}, {1e-6, 1 - 1e-5, 1 + 1e-5}}) {
+    auto scene = LoadXml(Scene06(fmt::format(R"(<medium type="homogeneous" id="slab">
+      <float name="sigmaT" value="{}"/><float name="albedo" value="0.9"/></medium>)", tau),
+                                 body, "0,0,5", 4, 0.5f));
+    auto [a, b] = both(*scene, 64);
+    for (const Image* img : {&a, &b}) {
+      EXPECT_EQ(CountNonFinite(*img), 0u) << "τ " << tau;
+      test::Stats st = PixelStats(*img);
+      EXPECT_GE(st.mean, lo) << "τ " << tau;
+      EXPECT_LE(st.mean, hi) << "τ " << tau;
+    }
+  }
+  // HG g = ±0.99 and fibers of γ = 0.01 in the furnace: still 0.5.
+  ExpectFurnace(R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="2"/>
+    <float name="albedo" value="1"/><phase type="hg"><float name="g" value="0.99"/></phase></medium>)", "hg 0.99");
+  ExpectFurnace(R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="2"/>
+    <float name="albedo" value="1"/><phase type="hg"><float name="g" value="-0.99"/></phase></medium>)", "hg -0.99");
+  VoxelGrid g;
+  g.res[0] = g.res[1] = g.res[2] = 4;
+  g.bounds.lo = Vec3(-1, -1, -1);
+  g.bounds.hi = Vec3(1, 1, 1);
+  g.data.assign(64, 1.f);
+  std::string path = (test::TempDir("media_hard") / "ones.vol").string();
+  std::ofstream(path, std::ios::binary) << EncodeVolFile(g);
+  ExpectFurnace(fmt::format(R"(<medium type="heterogeneous" id="fog">
+    <volume name="density" type="gridvolume"><string name="filename" value="{}"/></volume>
+    <volume name="albedo" type="constvolume"><float name="value" value="1"/></volume>
+    <volume name="orientation" type="constvolume"><vector name="value" x="0" y="1" z="0"/></volume>
+    <phase type="microflake"><float name="stddev" value="0.01"/></phase></medium>)", path), "fiber γ 0.01");
+  // A point light 10⁻⁴ from where the fog is densest around the camera's
+  // view, and the camera itself inside a grid medium: finite.
+  auto near = LoadXml(Scene06(fmt::format(R"(<medium type="heterogeneous" id="fog">
+    <volume name="density" type="gridvolume"><string name="filename" value="{}"/></volume>
+    <volume name="albedo" type="constvolume"><float name="value" value="0.9"/></volume>
+    <float name="scale" value="3"/></medium>)", path),
+                              R"(<shape type="cube"><ref name="interior" id="fog"/></shape>
+    <emitter type="point"><point name="position" x="0" y="0" z="0.0001"/><rgb name="intensity" value="1"/>
+      <ref id="fog"/></emitter>)",
+                              "0,0.2,0.5", 8, 60, R"(<ref id="fog"/>)"));
+  auto [a, b] = both(*near, 16);
+  EXPECT_EQ(CountNonFinite(a), 0u);
+  EXPECT_EQ(CountNonFinite(b), 0u);
+  EXPECT_GT(PixelStats(a).mean, 0);
+}
+
 TEST(VolumePathTracer, TheShippedMediaScenesRenderFinite) {
   int scenes = 0;
   for (const char* name : {"fog-box-g0", "fog-box-g05", "fog-box-g09", "fog-box-rgb", "smoke"}) {

@@ -198,6 +198,80 @@ class SampleTracer {
     return scene_.has_media() ? MediumRay(hit, d) : hit.SpawnRay(d);
   }
 
+  // Where the ray goes next, crossing index-matched boundaries on the way:
+  // a medium or surface vertex, filled into *v (with the throughput's
+  // flight weight in *beta and the unit direction in *d), or the escape.
+  // kEnd: no throughput left, or a boundary met from the wrong side.
+  enum class Next { kVertex, kEscaped, kEnd };
+  Next Advance(Ray* ray, Vec3* d, int* medium, Color* beta, PathVertex* v) {
+    for (int crossings = 0; crossings < 4096; ++crossings) {
+      ++counters_->rays;
+      std::optional<SurfaceHit> hit = scene_.Intersect(*ray);
+      *d = Normalize(ray->d);
+      bool in_medium = false;
+      if (!Flight(*ray, *d, hit ? hit->t : kInfinity, *medium, beta, v, &in_medium)) return Next::kEnd;
+      if (in_medium) return Next::kVertex;
+      if (!hit) return Next::kEscaped;
+      if (!MediumConsistent(scene_, *hit, *d, *medium)) {
+        ++counters_->medium_inconsistencies;
+        return Next::kEnd;
+      }
+      if (hit->bsdf) {
+        v->hit = *hit;
+        v->light = hit->light;
+        v->medium = *medium;
+        return Next::kVertex;
+      }
+      *medium = MediumAfter(scene_, *hit, *d, *medium);
+      *ray = MediumRay(*hit, *d);
+    }
+    return Next::kEnd;
+  }
+
+  // A direction sampled at `cur` by its phase function or BSDF, for a
+  // subpath transporting `mode`: its weight (with the adjoint shading-normal
+  // factor for importance, Veach 1997, eq. 5.19), its solid-angle density,
+  // and that of sampling the way back. nullopt ends the subpath.
+  struct Scattered {
+    Vec3 wi;
+    Color weight;
+    float pdf, pdf_back;
+    bool delta = false;
+    float eta = 1;
+  };
+  std::optional<Scattered> ScatterAt(PathVertex& cur, Transport mode) {
+    if (cur.kind == PathVertex::Kind::kMedium) {
+      const PhaseFunction& phase = scene_.medium(cur.medium)->phase();
+      std::optional<PhaseSample> ps = phase.Sample(cur.wo, sampler_.Next2D(), cur.phase_ctx);
+      if (!ps) return std::nullopt;
+      return Scattered{ps->wi, Color(ps->weight), ps->pdf, phase.Pdf(ps->wi, cur.wo, cur.phase_ctx)};
+    }
+    cur.hit.FaceFrameTo(cur.wo);
+    const Frame& frame = cur.hit.frame;
+    Vec3 wo = frame.ToLocal(cur.wo);
+    if (!SameSide(cur.hit, cur.wo, wo)) return std::nullopt;
+    BsdfContext ctx{cur.hit.uv, mode, cur.hit.uv_width};
+    float u_lobe = sampler_.Next1D();
+    Vec2 u = sampler_.Next2D();
+    std::optional<BsdfSample> bs = cur.hit.bsdf->Sample(wo, u_lobe, u, ctx);
+    if (!bs) return std::nullopt;
+    Vec3 wi_world = frame.ToWorld(bs->wi);
+    float cos_i_g = Dot(wi_world, cur.hit.ng);
+    if (cos_i_g * bs->wi.z <= 0) return std::nullopt;
+    Color weight = bs->weight;
+    if (mode == Transport::kImportance)
+      weight = weight * (std::abs(wo.z * cos_i_g) / std::abs(Dot(cur.wo, cur.hit.ng) * bs->wi.z));
+    return Scattered{wi_world, weight, bs->pdf, bs->delta ? 1.f : cur.hit.bsdf->Pdf(bs->wi, wo, ctx),
+                     bs->delta, bs->eta};
+  }
+
+  // The ray leaving `cur` along `wi`, and the medium it is in.
+  Ray RayFrom(const PathVertex& cur, const Vec3& wi, int* medium) const {
+    if (cur.kind == PathVertex::Kind::kMedium) return Ray{cur.p(), wi};
+    *medium = MediumAfter(scene_, cur.hit, wi, *medium);
+    return Leave(cur.hit, wi);
+  }
+
   void TraceEyeSubpath(Ray ray) {
     std::vector<PathVertex>& eye = p_.eye;
     eye.clear();
@@ -212,89 +286,42 @@ class SampleTracer {
     bool after_delta = false;
     float eta_scale = 1;
     int medium = scene_.camera_medium();
-    for (int depth = 1, crossings = 0; crossings < 4096;) {
-      ++counters_->rays;
-      std::optional<SurfaceHit> hit = scene_.Intersect(ray);
-      const Vec3 d = Normalize(ray.d);
+    for (int depth = 1;; ++depth) {
       PathVertex v;
-      bool in_medium = false;
-      if (!Flight(ray, d, hit ? hit->t : kInfinity, medium, &beta, &v, &in_medium)) break;
+      Vec3 d;
+      Next next = Advance(&ray, &d, &medium, &beta, &v);
+      if (next == Next::kEnd) break;
       v.wo = -d;
       v.beta = beta;
-      if (!in_medium) {
-        if (!hit) {
-          if (scene_.infinite_lights().empty()) break;
-          v.kind = PathVertex::Kind::kEscaped;
-          v.w = d;
-          v.pdf_fwd = pdf_dir;
-          eye.push_back(v);
-          break;
-        }
-        if (!MediumConsistent(scene_, *hit, d, medium)) {
-          ++counters_->medium_inconsistencies;
-          break;
-        }
-        if (!hit->bsdf) {
-          // An index-matched boundary: not a vertex.
-          medium = MediumAfter(scene_, *hit, d, medium);
-          ray = MediumRay(*hit, d);
-          ++crossings;
-          continue;
-        }
-        v.hit = *hit;
-        v.light = hit->light;
-        v.medium = medium;
+      if (next == Next::kEscaped) {
+        if (scene_.infinite_lights().empty()) break;
+        v.kind = PathVertex::Kind::kEscaped;
+        v.w = d;
+        v.pdf_fwd = pdf_dir;
+        eye.push_back(v);
+        break;
       }
       v.pdf_fwd = after_delta || depth == 1 ? pdf_dir : ToArea(pdf_dir, eye.back().p(), v);
       eye.push_back(v);
       if (!MayContinue(depth)) break;
       PathVertex& cur = eye.back();
       PathVertex& prev = eye[eye.size() - 2];
-      Vec3 wi_world;
-      if (in_medium) {
-        const PhaseFunction& phase = scene_.medium(medium)->phase();
-        std::optional<PhaseSample> ps = phase.Sample(cur.wo, sampler_.Next2D(), cur.phase_ctx);
-        if (!ps) break;
-        wi_world = ps->wi;
-        cur.delta = false;
-        if (prev.kind != PathVertex::Kind::kCamera)
-          prev.pdf_rev = ToArea(phase.Pdf(wi_world, cur.wo, cur.phase_ctx), cur.p(), prev);
-        pdf_dir = ps->pdf;
-        after_delta = false;
-        beta *= ps->weight;
-      } else {
-        cur.hit.FaceFrameTo(cur.wo);
-        const Frame& frame = cur.hit.frame;
-        Vec3 wo = frame.ToLocal(cur.wo);
-        if (!SameSide(cur.hit, cur.wo, wo)) break;
-        BsdfContext ctx{cur.hit.uv, Transport::kRadiance, cur.hit.uv_width};
-        float u_lobe = sampler_.Next1D();
-        Vec2 u_dir = sampler_.Next2D();
-        std::optional<BsdfSample> bs = cur.hit.bsdf->Sample(wo, u_lobe, u_dir, ctx);
-        if (!bs) break;
-        wi_world = frame.ToWorld(bs->wi);
-        if (!SameSide(cur.hit, wi_world, bs->wi)) break;
-        cur.delta = bs->delta;
-        if (prev.kind != PathVertex::Kind::kCamera)
-          prev.pdf_rev = bs->delta ? 1 : ToArea(cur.hit.bsdf->Pdf(bs->wi, wo, ctx), cur.p(), prev);
-        pdf_dir = bs->delta ? 1 : bs->pdf;
-        after_delta = bs->delta;
-        beta *= bs->weight;
-        eta_scale *= bs->eta * bs->eta;
-      }
+      std::optional<Scattered> sc = ScatterAt(cur, Transport::kRadiance);
+      if (!sc) break;
+      cur.delta = sc->delta;
+      if (prev.kind != PathVertex::Kind::kCamera)
+        prev.pdf_rev = sc->delta ? 1 : ToArea(sc->pdf_back, cur.p(), prev);
+      pdf_dir = sc->delta ? 1 : sc->pdf;
+      after_delta = sc->delta;
+      beta *= sc->weight;
+      eta_scale *= sc->eta * sc->eta;
       if (beta.IsBlack()) break;
       if (depth >= s_.rr_depth) {
         float q = std::min(beta.Max() * eta_scale, 0.95f);
         if (sampler_.Next1D() >= q) break;
         beta *= 1 / q;
       }
-      if (in_medium) {
-        ray = Ray{cur.p(), wi_world};
-      } else {
-        medium = MediumAfter(scene_, cur.hit, wi_world, medium);
-        ray = Leave(cur.hit, wi_world);
-      }
-      ++depth;
+      ray = RayFrom(cur, sc->wi, &medium);
     }
   }
 
@@ -323,32 +350,11 @@ class SampleTracer {
     Color start = e.weight / pmf, beta = start;
     Vec3 origin = emitter->kind() == Light::Kind::kArea ? OffsetRayOrigin(e.p, e.p_error, e.n, e.d) : e.p;
     Ray ray{origin, e.d};
-    // The medium the light sits in: a point, spot or directional light's
-    // own, an area light's shape's on the side it emits to.
-    int medium = scene_.LightMedium(emitter);
-    for (int depth = 1, crossings = 0; (s_.max_depth < 0 || depth <= s_.max_depth - 2) && crossings < 4096;) {
-      ++counters_->rays;
-      std::optional<SurfaceHit> hit = scene_.Intersect(ray);
-      const Vec3 d = Normalize(ray.d);
+    int medium = scene_.LightMedium(emitter);  // a point, spot or directional light's, an area light's exterior
+    for (int depth = 1; s_.max_depth < 0 || depth <= s_.max_depth - 2; ++depth) {
       PathVertex v;
-      bool in_medium = false;
-      if (!Flight(ray, d, hit ? hit->t : kInfinity, medium, &beta, &v, &in_medium)) break;
-      if (!in_medium) {
-        if (!hit) break;
-        if (!MediumConsistent(scene_, *hit, d, medium)) {
-          ++counters_->medium_inconsistencies;
-          break;
-        }
-        if (!hit->bsdf) {
-          medium = MediumAfter(scene_, *hit, d, medium);
-          ray = MediumRay(*hit, d);
-          ++crossings;
-          continue;
-        }
-        v.hit = *hit;
-        v.light = hit->light;
-        v.medium = medium;
-      }
+      Vec3 d;
+      if (Advance(&ray, &d, &medium, &beta, &v) != Next::kVertex) break;
       v.wo = -d;
       v.beta = beta;
       const PathVertex& before = light.back();
@@ -359,36 +365,12 @@ class SampleTracer {
       if (s_.max_depth >= 0 && depth == s_.max_depth - 2) break;
       PathVertex& cur = light.back();
       PathVertex& prev = light[light.size() - 2];
-      Vec3 wi_world;
-      if (in_medium) {
-        const PhaseFunction& phase = scene_.medium(medium)->phase();
-        std::optional<PhaseSample> ps = phase.Sample(cur.wo, sampler_.Next2D(), cur.phase_ctx);
-        if (!ps) break;
-        wi_world = ps->wi;
-        cur.delta = false;
-        prev.pdf_rev = ToArea(phase.Pdf(wi_world, cur.wo, cur.phase_ctx), cur.p(), prev);
-        pdf_dir_ = ps->pdf;
-        beta *= ps->weight;
-      } else {
-        cur.hit.FaceFrameTo(cur.wo);
-        const Frame& frame = cur.hit.frame;
-        Vec3 wo = frame.ToLocal(cur.wo);
-        if (!SameSide(cur.hit, cur.wo, wo)) break;
-        BsdfContext ctx{cur.hit.uv, Transport::kImportance, cur.hit.uv_width};
-        float u_lobe = sampler_.Next1D();
-        Vec2 u = sampler_.Next2D();
-        std::optional<BsdfSample> bs = cur.hit.bsdf->Sample(wo, u_lobe, u, ctx);
-        if (!bs) break;
-        wi_world = frame.ToWorld(bs->wi);
-        float cos_i_g = Dot(wi_world, cur.hit.ng);
-        if (cos_i_g * bs->wi.z <= 0) break;
-        cur.delta = bs->delta;
-        prev.pdf_rev = bs->delta ? 1 : ToArea(cur.hit.bsdf->Pdf(bs->wi, wo, ctx), cur.p(), prev);
-        pdf_dir_ = bs->pdf;
-        // Adjoint BSDF with shading normals (Veach 1997, eq. 5.19).
-        float correction = std::abs(wo.z * cos_i_g) / std::abs(Dot(cur.wo, cur.hit.ng) * bs->wi.z);
-        beta *= bs->weight * correction;
-      }
+      std::optional<Scattered> sc = ScatterAt(cur, Transport::kImportance);
+      if (!sc) break;
+      cur.delta = sc->delta;
+      prev.pdf_rev = sc->delta ? 1 : ToArea(sc->pdf_back, cur.p(), prev);
+      pdf_dir_ = sc->pdf;
+      beta *= sc->weight;
       if (beta.IsBlack() || !beta.IsFinite()) break;
       if (depth >= s_.rr_depth) {
         // By the throughput since the light, as the eye subpath's.
@@ -396,13 +378,7 @@ class SampleTracer {
         if (sampler_.Next1D() >= q) break;
         beta *= 1 / q;
       }
-      if (in_medium) {
-        ray = Ray{cur.p(), wi_world};
-      } else {
-        medium = MediumAfter(scene_, cur.hit, wi_world, medium);
-        ray = Leave(cur.hit, wi_world);
-      }
-      ++depth;
+      ray = RayFrom(cur, sc->wi, &medium);
     }
   }
 

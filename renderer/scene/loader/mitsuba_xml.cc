@@ -172,20 +172,30 @@ class Parser {
   }
 
   // Replaces <ref> placeholders by the objects they name, everywhere.
+  // An object may not refer to one that contains it: the scene would be
+  // circular (and its shared pointers never freed).
   void ResolveRefs(SceneObject* obj, std::set<SceneObject*>* seen) {
+    std::set<SceneObject*> enclosing;
+    ResolveRefs(obj, seen, &enclosing);
+  }
+  void ResolveRefs(SceneObject* obj, std::set<SceneObject*>* seen, std::set<SceneObject*>* enclosing) {
     if (!seen->insert(obj).second) return;
+    enclosing->insert(obj);
     auto resolve = [&](std::shared_ptr<SceneObject>& slot) {
       if (slot->tag == kRefTag) {
         auto it = ids_.find(slot->id);
         if (it == ids_.end())
           throw InputError(slot->loc.str(), "<ref>: reference to undefined id '" + slot->id + "'");
+        if (enclosing->count(it->second.get()))
+          throw InputError(slot->loc.str(), "<ref>: '" + slot->id + "' refers to an object that contains it");
         slot = it->second;
       }
-      ResolveRefs(slot.get(), seen);
+      ResolveRefs(slot.get(), seen, enclosing);
     };
     for (auto& c : obj->children) resolve(c);
     for (Property& p : obj->props)
       if (p.object) resolve(p.object);
+    enclosing->erase(obj);
   }
 
   void ParseText(Document& d) {

@@ -39,6 +39,7 @@ add_library(bdlc_renderer
   scene/spectrum.cc
   scene/sun_model.cc
   scene/scene.cc
+  scene/medium_transport.cc
   scene/loader/file_locator.cc
   scene/loader/scene_object.cc
   scene/loader/mitsuba_xml.cc
@@ -61,7 +62,6 @@ add_library(bdlc_renderer
   integrators/bdpt_weights.cc
   integrators/bidir_path_tracer.cc
   integrators/path_tracer.cc
-  integrators/medium_transport.cc
   integrators/volume_path_tracer.cc
   integrators/vpl_exhaustive.cc
   integrators/vpl_lightcuts.cc

@@ -29,6 +29,7 @@ enum SamplerDomain : uint64_t {
   kLightPathDomain = 2,
   kPrepassDomain = 3,
   kVplAcceptanceDomain = 4,  // sensor points, and each VPL's acceptance
+  kPairTransmittanceDomain = 5,  // ratio tracking along one VPS–VPL connection
 };
 
 class Sampler {

@@ -23,9 +23,6 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
   const SceneHints& hints = scene->hints();
   f.seed = settings.seed.value_or(hints.seed.value_or(0));
   f.max_depth = settings.max_depth.value_or(hints.max_depth);
-  if (scene->has_media() && settings.method != "pt" && settings.method != "bdpt")
-    ThrowInputError("settings", "method '{}' does not render participating media or index-matched "
-                    "boundaries yet (issue 21); --method pt and bdpt do", settings.method);
   if (!RenderSettings::UsesVpls(settings.method)) {
     f.pt.spp = settings.spp.value_or(hints.spp > 0 ? hints.spp : 64);
     f.pt.max_depth = f.max_depth;

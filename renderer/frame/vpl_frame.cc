@@ -9,6 +9,7 @@
 #include "renderer/core/rng.h"
 #include "renderer/image/adaptation.h"
 #include "renderer/integrators/path_tracer.h"
+#include "renderer/integrators/volume_path_tracer.h"
 #include "renderer/vpl/vpl_pass.h"
 #include "renderer/vpl/vpl_terms.h"
 
@@ -23,8 +24,11 @@ float EstimateAdaptationLuminance(const Scene& scene, uint64_t seed, int max_dep
   // 64×64 pixels spread over the image at 16 spp: fine enough that a lit
   // patch covers more than one 3×3 median window, and cheap (~0.1 s).
   constexpr int kGrid = 64;
-  PathTracer pt(scene, {.spp = 16, .max_depth = max_depth, .rr_depth = 3,
-                        .seed = HashCombine(seed, kPrepassDomain), .direct_emission = false});
+  PathTracerSettings ps{.spp = 16, .max_depth = max_depth, .rr_depth = 3,
+                        .seed = HashCombine(seed, kPrepassDomain), .direct_emission = false};
+  PathTracer surfaces(scene, ps);
+  VolumePathTracer media(scene, ps);
+  const Integrator& pt = scene.has_media() ? static_cast<const Integrator&>(media) : surfaces;
   int w = scene.camera().width(), h = scene.camera().height();
   std::vector<float> lum(kGrid * kGrid);
   tbb::parallel_for(0, kGrid * kGrid, [&](int i) {

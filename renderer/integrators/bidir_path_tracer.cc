@@ -7,7 +7,7 @@
 
 #include "renderer/integrators/bdpt_weights.h"
 #include "renderer/integrators/camera_sample.h"
-#include "renderer/integrators/medium_transport.h"
+#include "renderer/scene/medium_transport.h"
 #include "renderer/materials/bsdf.h"
 
 namespace bdlc {
@@ -169,29 +169,6 @@ class SampleTracer {
   // Whether a subpath may scatter at its vertex `depth` (segments so far).
   bool MayContinue(int depth) const { return s_.max_depth < 0 || depth < s_.max_depth; }
 
-  // A free flight through the medium `medium` up to `t_surface`: false
-  // when the throughput is gone; a medium vertex in *v when it scattered.
-  // `d` is the ray's direction, unit.
-  bool Flight(const Ray& ray, const Vec3& d, float t_surface, int medium, Color* beta, PathVertex* v,
-              bool* scattered) {
-    *scattered = false;
-    const Medium* m = scene_.medium(medium);
-    if (!m) return true;
-    MediumSample ms = m->SampleDistance(ray.o, d, t_surface, sampler_);
-    *beta *= ms.weight;
-    if (beta->IsBlack()) return false;
-    if (ms.scattered) {
-      *scattered = true;
-      v->kind = PathVertex::Kind::kMedium;
-      v->hit = SurfaceHit{};
-      v->hit.p = ray.o + d * ms.t;
-      v->medium = medium;
-      v->phase_ctx = ms.phase_ctx;
-      v->light = nullptr;
-    }
-    return true;
-  }
-
   // The next ray from a surface vertex: through media it starts on the
   // surface (medium_transport.h), otherwise from the offset origin.
   Ray Leave(const SurfaceHit& hit, const Vec3& d) const {
@@ -204,28 +181,24 @@ class SampleTracer {
   // kEnd: no throughput left, or a boundary met from the wrong side.
   enum class Next { kVertex, kEscaped, kEnd };
   Next Advance(Ray* ray, Vec3* d, int* medium, Color* beta, PathVertex* v) {
-    for (int crossings = 0; crossings < 4096; ++crossings) {
-      ++counters_->rays;
-      std::optional<SurfaceHit> hit = scene_.Intersect(*ray);
-      *d = Normalize(ray->d);
-      bool in_medium = false;
-      if (!Flight(*ray, *d, hit ? hit->t : kInfinity, *medium, beta, v, &in_medium)) return Next::kEnd;
-      if (in_medium) return Next::kVertex;
-      if (!hit) return Next::kEscaped;
-      if (!MediumConsistent(scene_, *hit, *d, *medium)) {
-        ++counters_->medium_inconsistencies;
+    MediumStep step = AdvanceThroughMedia(scene_, ray, medium, beta, sampler_, counters_);
+    *d = step.d;
+    switch (step.kind) {
+      case MediumStep::Kind::kMedium:
+        v->kind = PathVertex::Kind::kMedium;
+        v->phase_ctx = step.flight.phase_ctx;
+        break;
+      case MediumStep::Kind::kSurface:
+        break;
+      case MediumStep::Kind::kEscaped:
+        return Next::kEscaped;
+      case MediumStep::Kind::kEnd:
         return Next::kEnd;
-      }
-      if (hit->bsdf) {
-        v->hit = *hit;
-        v->light = hit->light;
-        v->medium = *medium;
-        return Next::kVertex;
-      }
-      *medium = MediumAfter(scene_, *hit, *d, *medium);
-      *ray = MediumRay(*hit, *d);
     }
-    return Next::kEnd;
+    v->hit = step.hit;
+    v->light = step.hit.light;
+    v->medium = *medium;
+    return Next::kVertex;
   }
 
   // A direction sampled at `cur` by its phase function or BSDF, for a

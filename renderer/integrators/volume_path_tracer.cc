@@ -4,7 +4,7 @@
 
 #include "renderer/core/math.h"
 #include "renderer/integrators/camera_sample.h"
-#include "renderer/integrators/medium_transport.h"
+#include "renderer/scene/medium_transport.h"
 
 namespace bdlc {
 namespace {

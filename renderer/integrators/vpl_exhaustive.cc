@@ -21,9 +21,9 @@ Color VplExhaustive::ShadeVps(const Vps& vps, RenderCounters* counters) const {
     if (!t.valid) continue;
     Color c = t.M * t.D * t.T * vpl.I * float(PairWeight(scene_, vps, vpl, t, s_.weights));
     if (c.IsBlack()) continue;
-    ++counters->shadow_rays;
-    if (scene_.Occluded(t.shadow)) continue;
-    sum += c;
+    Color tr = PairTransmittance(scene_, vps, vpl, t, counters);
+    if (tr.IsBlack()) continue;
+    sum += c * tr;
   }
   pairs_.fetch_add(pairs, std::memory_order_relaxed);
   return sum * vps.S;

@@ -56,6 +56,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
     L += c;
   }
   counters->shadow_rays += st.shadow_rays;
+  counters->medium_inconsistencies += st.medium_inconsistencies;
   counters->pairs += st.pairs;
   counters->sensor_points += made;
   return L;

@@ -14,6 +14,7 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) {
   lobe_.resize(vps.size());
   for (size_t i = 0; i < vps.size(); ++i) {
     const Vps& v = vps[i];
+    if (v.InMedium()) continue;  // bounded by its phase function, as a lobeless member
     std::optional<LobeBound> b =
         v.hit.bsdf->BoundingLobe(v.wo, BsdfContext{v.hit.uv, Transport::kRadiance, v.hit.uv_width});
     if (!b) continue;
@@ -51,6 +52,7 @@ GatherTree::GatherTree(const std::vector<Vps>& vps, uint64_t seed) {
 }
 
 float MaxMaterialOverCone(const Vps& v, const Cone& world) {
+  if (v.InMedium()) return float(v.weights.FoldMaterialBound(v.phase_fn->MaxEvalOverCone(v.wo_world, world, v.phase)));
   float m = v.hit.bsdf->MaxEvalOverCone(v.wo, world.WithAxis(v.hit.frame.ToLocal(world.axis)),
                                         BsdfContext{v.hit.uv, Transport::kRadiance, v.hit.uv_width}) /
             v.alpha_m;

@@ -284,6 +284,17 @@ void LightTree::SetLeafBounds(LightNode* node, const Vpl& v, uint8_t glossy) con
       }
       break;
     }
+    case VplKind::kMedium:
+      if (glossy) {
+        // An anisotropic phase function: light leaves every way, min(D, C_D)
+        // ≤ C_D (a cube map covers clusters of many, which drop d_hemi).
+        node->cone = Cone::Sphere();
+        node->oriented = 1;
+        node->d_hemi = c_d_;
+      } else {
+        node->d_omni = std::min(1.0001f / (4 * kPi), c_d_);  // isotropic: D = 1/(4π)
+      }
+      break;
     case VplKind::kIsotropic:
     case VplKind::kSpot:  // falloff ≤ 1
     case VplKind::kInfinite:

@@ -5,6 +5,7 @@
 
 #include "renderer/lightcuts/cluster_bound.h"
 #include "renderer/lightcuts/cut_heap.h"
+#include "renderer/lightcuts/gather_tree.h"
 #include "renderer/materials/bsdf.h"
 
 namespace bdlc {
@@ -29,9 +30,16 @@ Color PairValue(const Scene& scene, const Vps& vps, const Vpl& vpl, const Weight
   Color mtd = t.M * t.D * t.T;
   float w = float(PairWeight(scene, vps, vpl, t, weights));
   if (!(w > 0)) return {};
-  ++stats->shadow_rays;
-  if (scene.Occluded(t.shadow)) return {};
-  return mtd * w;
+  if (!scene.has_media()) {
+    ++stats->shadow_rays;
+    if (scene.Occluded(t.shadow)) return {};
+    return mtd * w;
+  }
+  RenderCounters c;
+  Color tr = PairTransmittance(scene, vps, vpl, t, &c);
+  stats->shadow_rays += c.shadow_rays;
+  stats->medium_inconsistencies += c.medium_inconsistencies;
+  return mtd * tr * w;
 }
 
 float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
@@ -41,13 +49,11 @@ float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
   const SurfaceHit& x = vps.hit;
   float c_clamp = float(s.weights.c_clamp);
   Cone c = DirectionConeToCluster(x.p, n);
+  // τ̂ = 1 through media (MEDIA.md §4).
   float t_hat = n.infinite ? 1.f : 1.f / MinDistance2(x.p, n);
   Cone toward = c.Reversed();
   float d_hat = MaxDirectionality(n, nullptr, toward);
-  float m_hat = x.bsdf->MaxEvalOverCone(vps.wo, c.WithAxis(x.frame.ToLocal(c.axis)),
-                                        BsdfContext{x.uv, Transport::kRadiance, x.uv_width}) /
-                vps.alpha_m;
-  m_hat = float(vps.weights.FoldMaterialBound(m_hat));
+  float m_hat = MaxMaterialOverCone(vps, c);
   // The cube map only when the clamp does not bind already.
   if (!(m_hat > 0 && d_hat > 0 && m_hat * t_hat * d_hat >= c_clamp)) {
     if (const CubeMapBound* map = tree.MapOf(node)) d_hat += map->MaxOver(toward);

@@ -35,6 +35,7 @@ struct LightcutStats {
   uint64_t cut_size = 0;
   uint64_t pairs = 0;        // representative pairs evaluated
   uint64_t shadow_rays = 0;
+  uint64_t medium_inconsistencies = 0;  // RenderCounters'
 };
 
 Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tree, const Vps& vps,

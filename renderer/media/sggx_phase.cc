@@ -72,7 +72,7 @@ std::optional<PhaseSample> SggxPhase::Sample(const Vec3& wo, Vec2 u, const Phase
   const float* s = ctx.sggx;
   Frame f = Frame::FromNormal(wo);
   const Vec3 ek = f.s, ej = f.t, ei = wo;
-  float skk = Quadratic(s, ek, ek), sjj = Quadratic(s, ej, ej), sii = Quadratic(s, ei, ei);
+  float sjj = Quadratic(s, ej, ej), sii = Quadratic(s, ei, ei);
   float skj = Quadratic(s, ek, ej), ski = Quadratic(s, ek, ei), sji = Quadratic(s, ej, ei);
   float det = float(Determinant(s));
   float tmp = std::sqrt(std::max(0.f, sjj * sii - sji * sji));

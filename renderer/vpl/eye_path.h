@@ -25,6 +25,7 @@
 #include "renderer/core/rng.h"
 #include "renderer/core/render_counters.h"
 #include "renderer/materials/bsdf.h"
+#include "renderer/scene/medium_transport.h"
 #include "renderer/scene/scene.h"
 #include "renderer/vpl/bidir_weights.h"
 #include "renderer/vpl/vpl_terms.h"
@@ -55,66 +56,92 @@ inline double MaxDirectionalityOverLight(const SurfaceHit& hit, const Vec3& wo_w
   return std::abs(double(Dot(wo_world, ng))) * ratio * (1.0001 / 3.14159265358979323846);
 }
 
-// M_j, D_j of eye vertex `x` (seen from local `wo`, α_M `alpha`) along
-// ψ_j = the direction to `to`, computed as a pair (VPS at x, VPL at `to`)
-// computes them — ψ from the two points, as EvaluatePair does — so that the
-// next VPS's state holds the very w_{j−1}, M_j and T_j of that technique.
-inline VpsWeightState StateAlong(const VpsWeightState& state, const SurfaceHit& x, const Vec3& wo,
-                                 const Vec3& wo_world, float alpha, bool delta, const Vec3& psi,
-                                 double t, const WeightSettings& s) {
+// The largest D_j of a medium vertex over every direction light can come
+// from: its phase function's bound.
+inline double MaxDirectionalityOverLight(const Vps& x) {
+  if (x.InMedium()) return double(x.phase_fn->MaxEval()) * 1.0001;
+  return MaxDirectionalityOverLight(x.hit, x.wo_world);
+}
+
+// M_j, D_j of eye vertex `x` along ψ_j = the direction to `to`, computed
+// as a pair (VPS at x, VPL at `to`) computes them — ψ from the two points,
+// as EvaluatePair does — so that the next VPS's state holds the very
+// w_{j−1}, M_j and T_j of that technique. `tau_w` is the segment's τ_w
+// (1 without media), which T_j includes as the pair's T τ_w does.
+inline VpsWeightState StateAlong(const VpsWeightState& state, const Scene& scene, const Vps& x,
+                                 bool delta, const Vec3& psi, double t, const WeightSettings& s) {
   if (delta) return state.Next(kInfinity, kInfinity, t, true, 0, s);
-  double m = WeightScalar(x.bsdf->Eval(wo, x.frame.ToLocal(psi), BsdfContext{x.uv, Transport::kRadiance, x.uv_width}) / alpha);
-  double d = WeightScalar(EyeVertexDirectionality(x, psi, wo_world));
+  double m = WeightScalar(VpsMaterial(scene, x, psi));
+  double d = WeightScalar(VpsDirectionality(scene, x, psi, x.wo_world));
   return state.Next(m, d, t, false, state.PrevWeight(d, s), s);
 }
-inline VpsWeightState StateAfterBounce(const VpsWeightState& state, const SurfaceHit& x,
-                                       const Vec3& wo, const Vec3& wo_world, float alpha,
-                                       bool delta, const Vec3& to, const WeightSettings& s) {
-  Vec3 dir = to - x.p;
+inline VpsWeightState StateAfterBounce(const VpsWeightState& state, const Scene& scene, const Vps& x,
+                                       bool delta, const Vec3& to, float tau_w,
+                                       const WeightSettings& s) {
+  Vec3 dir = to - x.hit.p;
   float d2 = LengthSquared(dir);
-  double t = d2 > 0 ? double(1 / d2) : kInfinity;  // in float, as PairTerms::T
+  double t = d2 > 0 ? double(1 / d2 * tau_w) : kInfinity;  // in float, as PairTerms::T · tau_w
   if (!(d2 > 0)) return state.Next(kInfinity, kInfinity, t, true, 0, s);
-  return StateAlong(state, x, wo, wo_world, alpha, delta, dir / std::sqrt(d2), t, s);
+  return StateAlong(state, scene, x, delta, dir / std::sqrt(d2), t, s);
 }
 
 // Eye vertices before which delta bounces are not rouletted.
 inline constexpr int kDeltaRouletteDepth = 8;
 
 // `shade(const Vps&)` returns the VPS's lit radiance (S included).
-template <typename Shade>
-Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSettings& s,
-                   Sampler& sampler, RenderCounters* counters, const Shade& shade) {
+// kMedia: the scene has media or null boundaries (the path's flights,
+// medium vertices and crossings); without, none of it is compiled in.
+template <bool kMedia, typename Shade>
+Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSettings& s,
+                     Sampler& sampler, RenderCounters* counters, const Shade& shade) {
   Color L;
   bool all_delta = true;  // every eye vertex so far is delta
   VpsWeightState state;   // of the next VPS; the first keeps the default
+  int medium = kMedia ? scene.camera_medium() : -1;
   // Bidirectional: the last bounce, whose state waits for the next vertex.
-  std::optional<SurfaceHit> from;
-  Vec3 from_wo, from_wo_world;
-  float from_alpha = 0;
+  std::optional<Vps> from;
   bool from_delta = false;
+  // τ_w of the segment from `from` to `to` (1 without media).
+  auto tau_w = [&](const Vec3& to, bool to_infinity) {
+    if constexpr (!kMedia) return 1.f;
+    Vec3 d = to_infinity ? to : to - from->hit.p;
+    return WeightTransmittanceBetween(scene, from->hit.p, to, MediumToward(scene, *from, d), to_infinity);
+  };
   for (int depth = 1;; ++depth) {
-    ++counters->rays;
-    std::optional<SurfaceHit> hit = scene.Intersect(ray);
-    if (!hit) {
+    std::optional<SurfaceHit> hit;
+    // A medium vertex (kMedia only): where, and its phase parameters.
+    std::optional<MediumStep> in_medium;
+    Vec3 arrived = ray.d;  // unit
+    if constexpr (kMedia) {
+      MediumStep step = AdvanceThroughMedia(scene, &ray, &medium, &beta, sampler, counters);
+      arrived = step.d;
+      if (step.kind == MediumStep::Kind::kEnd) break;
+      if (step.kind == MediumStep::Kind::kMedium) in_medium = step;
+      else if (step.kind == MediumStep::Kind::kSurface) hit = step.hit;
+    } else {
+      ++counters->rays;
+      hit = scene.Intersect(ray);
+    }
+    if (!hit && !in_medium) {
       if (all_delta) {
-        for (const Light* l : scene.infinite_lights()) L += beta * l->Background(ray.d);
+        for (const Light* l : scene.infinite_lights()) L += beta * l->Background(arrived);
       } else if (from && !scene.infinite_lights().empty()) {
         // The emission technique toward a light at infinity: the segment
         // as a pair with its VPL computes it (ψ its rounded direction, T = 1).
-        VpsWeightState at = StateAlong(state, *from, from_wo, from_wo_world, from_alpha, from_delta,
-                                       PackedUnit(ray.d), 1, s.weights);
+        Vec3 psi = PackedUnit(arrived);
+        VpsWeightState at = StateAlong(state, scene, *from, from_delta, psi, 1 * tau_w(psi, true), s.weights);
         for (const Light* l : scene.infinite_lights()) {
           double d = WeightScalar(Color(1 / l->InfiniteVplAlpha()));
           double w = at.EmissionWeight(d, s.weights);
-          if (w > 0) L += beta * l->Background(ray.d) * float(w);
+          if (w > 0) L += beta * l->Background(arrived) * float(w);
         }
       }
       break;
     }
+    const Vec3 p = in_medium ? in_medium->hit.p : hit->p;
     if (from) {
-      // T_{j,j+1} of the weights: 1/d², visibility 1 (the ray got here).
-      state = StateAfterBounce(state, *from, from_wo, from_wo_world, from_alpha, from_delta, hit->p,
-                               s.weights);
+      // T_{j,j+1} of the weights: τ_w/d², visibility 1 (the ray got here).
+      state = StateAfterBounce(state, scene, *from, from_delta, p, tau_w(p, false), s.weights);
       if (!(state.Budget() > 0) && s.prune) {
         ++counters->pruned_subpaths;  // the μ budget is spent (pruning case 1)
         break;
@@ -122,11 +149,44 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
     }
     // ω_j: after a bounce, from the two points, as the technique before
     // (VPS at the last vertex, VPL here) takes the direction to evaluate D_j.
-    Vec3 wo_world = -ray.d;
+    Vec3 wo_world = -arrived;
     if (from) {
-      Vec3 dir = hit->p - from->p;
+      Vec3 dir = p - from->hit.p;
       float d2 = LengthSquared(dir);
       if (d2 > 0) wo_world = -(dir / std::sqrt(d2));
+    }
+    if constexpr (kMedia) {
+      if (in_medium) {
+        // A VPS wherever the path scatters in a medium: α_M = σ_s is in
+        // beta (the flight's weight), M = f_p (MEDIA.md §4).
+        if (s.max_depth >= 0 && depth >= s.max_depth) break;
+        Vps v{in_medium->hit, Vec3(), beta, 1.f, state, wo_world, medium,
+              &scene.medium(medium)->phase(), in_medium->flight.phase_ctx};
+        if (s.bidirectional && s.prune && state.Prunable(MaxDirectionalityOverLight(v), s.weights)) {
+          ++counters->pruned_subpaths;
+          break;
+        }
+        L += shade(v);
+        if (!s.bidirectional) break;
+        std::optional<PhaseSample> ps = v.phase_fn->Sample(wo_world, sampler.Next2D(), v.phase);
+        if (!ps) break;
+        Color beta_next = beta * ps->weight;
+        if (beta_next.IsBlack() || !beta_next.IsFinite()) break;
+        VpsWeightState after = StateAfterBounce(state, scene, v, false, p + ps->wi, 1.f, s.weights);
+        double ratio = after.Budget() / state.Budget();
+        if (!(ratio > 0)) ratio = s.prune ? 0 : 1;
+        float q = float(std::min(1.0, beta_next.Max() * ratio / beta.Max()));
+        if (q < 1) {
+          if (!(q > 0) || sampler.Next1D() >= q) break;
+          beta_next *= 1 / q;
+        }
+        all_delta = false;
+        from = v;
+        from_delta = false;
+        beta = beta_next;
+        ray = Ray{p, ps->wi};
+        continue;
+      }
     }
     if (hit->light) {
       if (all_delta) {
@@ -158,7 +218,7 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
           ++counters->pruned_subpaths;
           break;
         }
-        L += shade(Vps{*hit, wo, beta * alpha, alpha, state, wo_world});
+        L += shade(Vps{*hit, wo, beta * alpha, alpha, state, wo_world, medium, nullptr, {}});
       }
     }
     if (!s.bidirectional && !(bsdf->lobes() & kDeltaLobes)) break;
@@ -173,12 +233,12 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
       // Pairs leave out light this near the horizon (kMinLightCosine): so
       // does the eye path, whose later weights pruning bounded without it.
       if (!bs->delta && (!(alpha > 0) || std::abs(Dot(wi_world, hit->ng)) < kMinLightCosine)) break;
+      Vps here{*hit, wo, Color(), alpha, state, wo_world, medium, nullptr, {}};
       // Russian roulette with the budget along the sampled direction (the
       // state itself waits for the next vertex: StateAfterBounce).
       double ratio = 1;
       if (!bs->delta) {
-        VpsWeightState after = StateAfterBounce(state, *hit, wo, wo_world, alpha, false,
-                                                hit->p + wi_world, s.weights);
+        VpsWeightState after = StateAfterBounce(state, scene, here, false, hit->p + wi_world, 1.f, s.weights);
         ratio = after.Budget() / state.Budget();
         if (!(ratio > 0)) ratio = s.prune ? 0 : 1;  // unpruned: on, for weights of 0
       }
@@ -194,16 +254,25 @@ Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSetting
         beta_next *= 1 / q;
       }
       all_delta = all_delta && bs->delta;
-      from = *hit;
-      from_wo = wo;
-      from_wo_world = wo_world;
-      from_alpha = alpha;
+      from = here;
       from_delta = bs->delta;
     }
     beta = beta_next;
-    ray = hit->SpawnRay(wi_world);
+    if constexpr (kMedia) {
+      medium = MediumAfter(scene, *hit, wi_world, medium);
+      ray = MediumRay(*hit, wi_world);
+    } else {
+      ray = hit->SpawnRay(wi_world);
+    }
   }
   return L;
+}
+
+template <typename Shade>
+Color TraceEyePath(const Scene& scene, Ray ray, Color beta, const EyePathSettings& s,
+                   Sampler& sampler, RenderCounters* counters, const Shade& shade) {
+  if (scene.has_media()) return TraceEyePathIn<true>(scene, ray, beta, s, sampler, counters, shade);
+  return TraceEyePathIn<false>(scene, ray, beta, s, sampler, counters, shade);
 }
 
 }  // namespace bdlc

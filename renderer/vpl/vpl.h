@@ -4,15 +4,18 @@
 // A VPL is plain data — indices, no pointers — so a set of them can be
 // serialised and broadcast as one blob. Its contribution to a shading point
 // x is   M(ψ) · T · D(−ψ) · I   (ALGORITHM.md eq. 3), with ψ the direction
-// from x to the VPL, T = V/d² (V alone for VPLs at infinity), D the VPL's
+// from x to the VPL, T = V/d² (V alone for VPLs at infinity; through media
+// the transmittance τ in place of V, no cosines: MEDIA.md §4), D the VPL's
 // directionality normalised to integrate to about 1, I its intensity.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <vector>
 
 #include "renderer/core/packed_unit.h"
 #include "renderer/core/vec.h"
+#include "renderer/media/phase_function.h"
 
 namespace bdlc {
 
@@ -23,7 +26,12 @@ enum class VplKind : uint8_t {
   kSpot,       // spot light `index`: D = falloff / α (α = ∫ falloff dω)
   kInfinite,   // directional or environment light: direction `n`, no distance term,
                // D = 1 / α (α: the area its paths enter through; D · I = irradiance)
+  kMedium,     // scattering vertex in medium `index`: D = f_p(wi → ω), which integrates
+               // to 1 (α_D = σ_s is in I, MEDIA.md §4); no normal, no texture
 };
+
+// Whether the VPL is a vertex on a light (the others scatter).
+inline bool OnLight(VplKind k) { return k != VplKind::kSurface && k != VplKind::kMedium; }
 
 struct Vpl {
   Vec3 p;          // position (unused for kInfinite)
@@ -41,6 +49,28 @@ struct Vpl {
   VplKind kind = VplKind::kSurface;
 };
 
+// A kMedium VPL has no frame, texture coordinates or α_D: its phase
+// parameters live in those fields, so a medium costs no byte per VPL. The
+// fiber axis is `n`; an SGGX matrix's six floats are the bits of uv,
+// uv_width, ng, s and alpha_d (a medium has one kind of parameter or none).
+inline void StorePhaseContext(const PhaseContext& c, Vpl* v) {
+  v->n = c.fiber;
+  v->uv = Vec2(c.sggx[0], c.sggx[1]);
+  v->uv_width = c.sggx[2];
+  v->ng = PackedUnit::FromBits(std::bit_cast<uint32_t>(c.sggx[3]));
+  v->s = PackedUnit::FromBits(std::bit_cast<uint32_t>(c.sggx[4]));
+  v->alpha_d = c.sggx[5];
+}
+inline PhaseContext StoredPhaseContext(const Vpl& v) {
+  PhaseContext c;
+  c.fiber = v.n;
+  c.sggx[0] = v.uv.x, c.sggx[1] = v.uv.y, c.sggx[2] = v.uv_width;
+  c.sggx[3] = std::bit_cast<float>(v.ng.bits());
+  c.sggx[4] = std::bit_cast<float>(v.s.bits());
+  c.sggx[5] = v.alpha_d;
+  return c;
+}
+
 struct VplSet {
   std::vector<Vpl> vpls;
   uint64_t paths = 0;     // light paths traced (intensities are divided by it)
@@ -53,6 +83,9 @@ struct VplSet {
   // fraction of candidate VPLs it kept.
   bool importance = false;
   double acceptance = 1;
+  // Light paths ended by a medium boundary met from the wrong side (the
+  // scene's interior/exterior declarations disagree); 0 in a sound scene.
+  uint64_t medium_inconsistencies = 0;
   size_t bytes() const { return vpls.size() * sizeof(Vpl); }
 };
 

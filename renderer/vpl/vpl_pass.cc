@@ -9,8 +9,11 @@
 
 #include "renderer/core/rng.h"
 #include "renderer/vpl/vpl_acceptance.h"
+#include "renderer/vpl/vpl_terms.h"
 #include "renderer/core/render_counters.h"
 #include "renderer/materials/bsdf.h"
+#include "renderer/media/isotropic_phase.h"
+#include "renderer/scene/medium_transport.h"
 
 namespace bdlc {
 namespace {
@@ -28,9 +31,10 @@ VplKind KindOf(EmitterPattern p) {
 }
 
 // One light path; appends its VPLs (intensities not yet divided by the
-// number of paths).
+// number of paths). Through media (Scene::has_media) its free flights make
+// medium VPLs; without them the path meets surfaces only.
 void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
-               std::vector<Vpl>* out) {
+               std::vector<Vpl>* out, RenderCounters* counters) {
   Sampler sampler(s.seed, kLightPathDomain, index, 0);
   float pmf;
   const Light* light = scene.SampleLight(sampler.Next1D(), &pmf);
@@ -52,12 +56,39 @@ void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
 
   // Light vertex j (the emitter is 0) lights camera paths of j + 2 segments.
   int max_vertex = s.max_depth < 0 ? 1 << 20 : s.max_depth - 2;
+  const bool media = scene.has_media();
+  int medium = media ? scene.LightMedium(light) : -1;
   Color beta = e.weight / pmf;
+  // The throughput Russian roulette compares with: the last vertex's, so
+  // that flights' albedo is rouletted too (in vacuum it is beta itself).
+  Color beta_before = beta;
   Vec3 origin = emitter.kind == VplKind::kCosine ? OffsetRayOrigin(e.p, e.p_error, e.n, e.d) : e.p;
   Ray ray{origin, e.d};
   for (int vertex = 1; vertex <= max_vertex; ++vertex) {
-    std::optional<SurfaceHit> hit = scene.Intersect(ray);
-    if (!hit) break;
+    std::optional<SurfaceHit> hit;
+    Color next;
+    if (media) {
+      MediumStep step = AdvanceThroughMedia(scene, &ray, &medium, &beta, sampler, counters);
+      if (step.kind == MediumStep::Kind::kMedium) {
+        const Vec3 wi_world = -step.d;
+        out->push_back(MediumVpl(step.hit.p, wi_world, medium, step.flight.phase_ctx, beta));
+        if (vertex == max_vertex) break;
+        std::optional<PhaseSample> ps =
+            scene.medium(medium)->phase().Sample(wi_world, sampler.Next2D(), step.flight.phase_ctx);
+        if (!ps) break;
+        next = beta * ps->weight;
+        float q = std::min(1.f, next.Max() / beta_before.Max());
+        if (!(q > 0) || !next.IsFinite() || sampler.Next1D() >= q) break;
+        beta = beta_before = next / q;
+        ray = Ray{step.hit.p, ps->wi};
+        continue;
+      }
+      if (step.kind != MediumStep::Kind::kSurface) break;
+      hit = step.hit;
+    } else {
+      hit = scene.Intersect(ray);
+      if (!hit) break;
+    }
     Vec3 wi_world = -Normalize(ray.d);  // toward where the light came from
     hit->FaceFrameTo(wi_world);
     const Frame& frame = hit->frame;
@@ -92,13 +123,18 @@ void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
     if (cos_o_g * bs->wi.z <= 0) break;
     // Adjoint BSDF with shading normals (Veach 1997, eq. 5.19).
     float correction = std::abs(wi.z * cos_o_g) / std::abs(Dot(wi_world, hit->ng) * bs->wi.z);
-    Color next = beta * bs->weight * correction;
+    next = beta * bs->weight * correction;
     // Russian roulette by the change of flux: surviving paths keep about the
     // flux they had, so VPL intensities stay nearly equal.
-    float q = std::min(1.f, next.Max() / beta.Max());
+    float q = std::min(1.f, next.Max() / beta_before.Max());
     if (!(q > 0) || !next.IsFinite() || sampler.Next1D() >= q) break;
-    beta = next / q;
-    ray = hit->SpawnRay(wo_world);
+    beta = beta_before = next / q;
+    if (media) {
+      medium = MediumAfter(scene, *hit, wo_world, medium);
+      ray = MediumRay(*hit, wo_world);
+    } else {
+      ray = hit->SpawnRay(wo_world);
+    }
   }
 }
 
@@ -116,7 +152,7 @@ void MergeDeltaEmitterVpls(const Scene& scene, std::vector<Vpl>* vpls) {
   size_t out = 0;
   for (size_t i = 0; i < vpls->size(); ++i) {
     const Vpl& v = (*vpls)[i];
-    bool delta_emitter = v.kind != VplKind::kSurface && scene.lights()[v.index]->IsDelta();
+    bool delta_emitter = OnLight(v.kind) && scene.lights()[v.index]->IsDelta();
     if (delta_emitter) {
       for (int c = 0; c < 3; ++c) sum[v.index][c] += v.I[c];
       if (merged_at[v.index] >= 0) continue;
@@ -136,6 +172,10 @@ std::vector<uint8_t> GlossyFlags(const Scene& scene, const VplSet& set) {
   std::vector<uint8_t> flags(set.vpls.size(), 0);
   for (size_t i = 0; i < flags.size(); ++i) {
     const Vpl& v = set.vpls[i];
+    if (v.kind == VplKind::kMedium) {
+      flags[i] = !dynamic_cast<const IsotropicPhase*>(&scene.medium(int(v.index))->phase());
+      continue;
+    }
     if (v.kind != VplKind::kSurface) continue;
     uint32_t lobes = scene.shapes()[v.index].bsdf->lobes();
     // Only a pure Lambertian has D ∝ cos.
@@ -150,13 +190,15 @@ VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
   if (scene.lights().empty()) return set;
   std::vector<std::vector<Vpl>> per_path(s.batch);
   std::vector<std::vector<double>> phi(s.batch);
+  std::vector<RenderCounters> per_counters(s.batch);
   std::optional<VplAcceptance> acceptance;
-  if (s.importance != VplImportance::kOff) {
+  // Not through media: its sensor points and visibility test know none.
+  if (s.importance != VplImportance::kOff && !scene.has_media()) {
     acceptance.emplace(scene, s.seed);
     if (acceptance->empty()) acceptance.reset();
   }
   auto is_delta_emitter = [&](const Vpl& v) {
-    return v.kind != VplKind::kSurface && scene.lights()[v.index]->IsDelta();
+    return OnLight(v.kind) && scene.lights()[v.index]->IsDelta();
   };
   if (acceptance) {
     // A pilot of its own light paths (indices apart from the pass's) sets
@@ -169,7 +211,8 @@ VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
     std::vector<std::vector<double>> per(kPilotPaths);
     tbb::parallel_for(0, kPilotPaths, [&](int i) {
       std::vector<Vpl> path;
-      TracePath(scene, s, kPilotIndex + uint64_t(i), &path);
+      RenderCounters ignored;
+      TracePath(scene, s, kPilotIndex + uint64_t(i), &path, &ignored);
       for (size_t k = 0; k < path.size(); ++k) {
         if (is_delta_emitter(path[k])) continue;
         Sampler sampler(s.seed, kVplAcceptanceDomain, kPilotIndex + uint64_t(i), k);
@@ -196,7 +239,7 @@ VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
     tbb::parallel_for(0, s.batch, [&](int i) {
       per_path[i].clear();
       phi[i].clear();
-      TracePath(scene, s, first + uint64_t(i), &per_path[i]);
+      TracePath(scene, s, first + uint64_t(i), &per_path[i], &per_counters[i]);
       if (!acceptance) return;
       // Each VPL's Φ and its acceptance draw from (seed, path, vertex).
       for (size_t k = 0; k < per_path[i].size(); ++k) {
@@ -229,6 +272,10 @@ VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
         else if (!delta_seen[v.index]) kept += (delta_seen[v.index] = 1);
       }
       set.vpls.insert(set.vpls.end(), path.begin(), path.end());
+    }
+    for (RenderCounters& c : per_counters) {
+      set.medium_inconsistencies += c.medium_inconsistencies;
+      c = RenderCounters();
     }
     set.paths += uint64_t(s.batch);
     barren = kept > kept_before ? 0 : barren + 1;

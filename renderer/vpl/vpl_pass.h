@@ -30,9 +30,10 @@ struct VplPassSettings {
 
 VplSet TraceVpls(const Scene& scene, const VplPassSettings& settings);
 
-// Per VPL: 0 when its directionality is a Lambertian cosine, else (a
-// surface VPL on a BSDF with glossy lobes) 1, or 2 when the BSDF also
-// transmits (its light may leave on either side), for the light tree.
+// Per VPL: 0 when its directionality is a Lambertian cosine or isotropic,
+// else (a surface VPL on a BSDF with glossy lobes) 1, or 2 when the BSDF
+// also transmits (its light may leave on either side), or 1 for a medium
+// VPL with an anisotropic phase function, for the light tree.
 std::vector<uint8_t> GlossyFlags(const Scene& scene, const VplSet& set);
 
 }  // namespace bdlc

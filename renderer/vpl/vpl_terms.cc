@@ -1,9 +1,12 @@
 #include "renderer/vpl/vpl_terms.h"
 
+#include <bit>
 #include <cmath>
 
+#include "renderer/core/rng.h"
 #include "renderer/lights/delta_lights.h"
 #include "renderer/materials/bsdf.h"
+#include "renderer/scene/medium_transport.h"
 
 namespace bdlc {
 
@@ -19,6 +22,8 @@ Color VplDirectionality(const Scene& scene, const Vpl& v, const Vec3& w) {
     }
     case VplKind::kInfinite:
       return Color(1 / v.alpha_d);
+    case VplKind::kMedium:
+      return Color(scene.medium(int(v.index))->phase().Eval(v.wi, w, StoredPhaseContext(v)));
     case VplKind::kSurface:
       break;
   }
@@ -47,6 +52,43 @@ Color EyeVertexDirectionality(const SurfaceHit& x, const Vec3& wi, const Vec3& w
                                PackedUnit(wi), w, alpha_d);
 }
 
+Vpl MediumVpl(const Vec3& p, const Vec3& wi, int medium, const PhaseContext& ctx, const Color& I) {
+  Vpl v;
+  v.kind = VplKind::kMedium;
+  v.p = p;
+  v.wi = wi;
+  v.I = I;
+  v.index = uint32_t(medium);
+  StorePhaseContext(ctx, &v);
+  return v;
+}
+
+Color VpsDirectionality(const Scene& scene, const Vps& x, const Vec3& wi, const Vec3& w) {
+  if (!x.InMedium()) return EyeVertexDirectionality(x.hit, wi, w);
+  return VplDirectionality(scene, MediumVpl(x.hit.p, wi, x.medium, x.phase, Color()), w);
+}
+
+Color VpsMaterial(const Scene& scene, const Vps& vps, const Vec3& psi) {
+  if (vps.InMedium()) return Color(vps.phase_fn->Eval(vps.wo_world, psi, vps.phase));
+  const SurfaceHit& x = vps.hit;
+  return x.bsdf->Eval(vps.wo, x.frame.ToLocal(psi), BsdfContext{x.uv, Transport::kRadiance, x.uv_width}) /
+         vps.alpha_m;
+}
+
+Color PairTransmittance(const Scene& scene, const Vps& vps, const Vpl& vpl, const PairTerms& t,
+                        RenderCounters* counters) {
+  if (!scene.has_media()) {
+    ++counters->shadow_rays;
+    return Color(scene.Occluded(t.shadow) ? 0.f : 1.f);
+  }
+  uint64_t key = 0;
+  for (float f : {vps.hit.p.x, vps.hit.p.y, vps.hit.p.z, vpl.p.x, vpl.p.y, vpl.p.z})
+    key = HashCombine(key, std::bit_cast<uint32_t>(f));
+  Sampler sampler(key, kPairTransmittanceDomain, vpl.wi.bits(), uint64_t(vpl.kind));
+  return TransmittanceAlong(scene, t.shadow, t.target, t.medium, vpl.kind == VplKind::kInfinite,
+                            sampler, counters);
+}
+
 double PairWeight(const Scene& scene, const Vps& vps, const Vpl& vpl, const PairTerms& t,
                   const WeightSettings& s) {
   return PairTechniqueWeights(scene, vps, vpl, t, s).w;
@@ -58,16 +100,21 @@ PairWeights PairTechniqueWeights(const Scene& scene, const Vps& vps, const Vpl& 
   // D_j of the VPS toward its predecessor, lit from the VPL: for the
   // earlier technique's weight and for F_j (while Γ_j = ∞, F_j = 1).
   double d = 0;
-  if ((!v.first && !v.prev_delta) || !std::isinf(v.gamma)) {
-    const SurfaceHit& x = vps.hit;
-    d = WeightScalar(EyeVertexDirectionality(x, t.psi, vps.wo_world));
-  }
-  return WeighPair(v, WeightScalar(t.M), d, WeightScalar(t.D), t.T, vpl.kind != VplKind::kSurface,
+  if ((!v.first && !v.prev_delta) || !std::isinf(v.gamma))
+    d = WeightScalar(VpsDirectionality(scene, vps, t.psi, vps.wo_world));
+  return WeighPair(v, WeightScalar(t.M), d, WeightScalar(t.D), t.T * t.tau_w, OnLight(vpl.kind),
                    false, s);
 }
 
-VplDirectionalityBound::VplDirectionalityBound(const Scene& scene, const Vpl& v)
-    : bsdf_(scene.shapes()[v.index].bsdf.get()), tc_{v.uv, v.uv_width} {
+VplDirectionalityBound::VplDirectionalityBound(const Scene& scene, const Vpl& v) {
+  if (v.kind == VplKind::kMedium) {
+    phase_ = &scene.medium(int(v.index))->phase();
+    phase_ctx_ = StoredPhaseContext(v);
+    wi_ = v.wi;
+    return;
+  }
+  bsdf_ = scene.shapes()[v.index].bsdf.get();
+  tc_ = {v.uv, v.uv_width};
   Vec3 n = v.n, s = v.s, wi_world = v.wi;
   ng_ = v.ng;
   frame_ = Frame(s, Cross(n, s), n);
@@ -76,6 +123,7 @@ VplDirectionalityBound::VplDirectionalityBound(const Scene& scene, const Vpl& v)
 }
 
 float VplDirectionalityBound::MaxOverCone(const Cone& world, float c_d) const {
+  if (phase_) return std::min(c_d, phase_->MaxEvalOverCone(wi_, world, phase_ctx_) * 1.0001f);
   // D = f(wi, ω) |cos_s(ω)| · |cos_g(ω)| / |cos_s(ω)| · |wi.z| / (|wi·ng| α): the BSDF
   // bound (cosine included) times the largest |cos_g| / |cos_s| over the cone.
   float g_lo, g_hi, s_lo, s_hi;
@@ -108,22 +156,32 @@ PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl) {
   }
   t.psi = psi;
   // The factors first: the shadow segment only for pairs that carry light.
-  Vec3 psi_local = x.frame.ToLocal(psi);
-  float cos_g = Dot(psi, x.ng);
-  if (cos_g * psi_local.z <= 0 || std::abs(cos_g) < kMinLightCosine) return t;
-  t.M = x.bsdf->Eval(vps.wo, psi_local, BsdfContext{x.uv, Transport::kRadiance, x.uv_width}) / vps.alpha_m;
+  if (vps.InMedium()) {
+    t.M = VpsMaterial(scene, vps, psi);
+  } else {
+    Vec3 psi_local = x.frame.ToLocal(psi);
+    float cos_g = Dot(psi, x.ng);
+    if (cos_g * psi_local.z <= 0 || std::abs(cos_g) < kMinLightCosine) return t;
+    t.M = x.bsdf->Eval(vps.wo, psi_local, BsdfContext{x.uv, Transport::kRadiance, x.uv_width}) / vps.alpha_m;
+  }
   if (t.M.IsBlack()) return t;
   t.D = VplDirectionality(scene, vpl, -psi);
   if (t.D.IsBlack()) return t;
-  if (infinite) {
-    t.shadow = x.SpawnRay(psi);
-  } else {
-    // Push the VPL end off its surface toward x so the segment stops short of it.
+  // Push a surface VPL's end off its surface toward x so the segment stops short of it.
+  Vec3 end = vpl.p;
+  if (!infinite && (vpl.kind == VplKind::kSurface || vpl.kind == VplKind::kCosine)) {
     float e = 64 * 0x1p-24f * std::max(std::abs(vpl.p.x), std::max(std::abs(vpl.p.y), std::abs(vpl.p.z)));
-    Vec3 end = vpl.kind == VplKind::kSurface || vpl.kind == VplKind::kCosine
-                   ? OffsetRayOrigin(vpl.p, Vec3(e), vpl.ng, -psi)
-                   : vpl.p;
-    t.shadow = x.SpawnRayTo(end);
+    end = OffsetRayOrigin(vpl.p, Vec3(e), vpl.ng, -psi);
+  }
+  if (!scene.has_media()) {
+    t.shadow = infinite ? x.SpawnRay(psi) : x.SpawnRayTo(end);
+  } else {
+    // Through media the segment starts on the surface (MediumRay) or at the
+    // medium vertex itself; τ_w from the two points, as the eye path takes it.
+    t.shadow = vps.InMedium() ? Ray{x.p, psi} : MediumRay(x, psi);
+    t.medium = MediumToward(scene, vps, psi);
+    t.target = end;
+    t.tau_w = WeightTransmittanceBetween(scene, x.p, infinite ? psi : vpl.p, t.medium, infinite);
   }
   t.valid = true;
   return t;

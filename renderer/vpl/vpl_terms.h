@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "renderer/core/render_counters.h"
 #include "renderer/scene/scene.h"
 #include "renderer/vpl/bidir_weights.h"
 #include "renderer/vpl/vpl.h"
@@ -14,22 +15,35 @@ namespace bdlc {
 // rendering it is the first non-delta hit of an eye ray; bidirectional
 // lightcuts makes one at every non-delta vertex of a longer eye path.
 struct Vps {
-  SurfaceHit hit;
-  Vec3 wo;       // local direction toward the previous eye vertex
+  SurfaceHit hit;  // in a medium: hit.p only
+  Vec3 wo;       // local direction toward the previous eye vertex (in a medium: unused)
   Color S;       // strength: eye throughput × α_M, divided by the eye paths per pixel
   float alpha_m; // normalisation of M (an albedo)
   VpsWeightState weights;  // what its weights need of the eye path (first VPS: the default)
   // ω_j in world space, unit, as the technique before takes it (the eye
-  // path's StateAfterBounce); needed by later VPSs only.
+  // path's StateAfterBounce); needed by later VPSs and in media.
   Vec3 wo_world;
+  int medium = -1;     // the medium the eye path arrived in (in a medium: its own)
+  // In a medium: its phase function and the function's parameters there.
+  const PhaseFunction* phase_fn = nullptr;
+  PhaseContext phase;
+
+  bool InMedium() const { return phase_fn != nullptr; }
 };
 
 struct PairTerms {
-  Color M;        // f_x(wo, ψ) |cos| / α_M
-  float T = 0;    // 1/d² (1 for VPLs at infinity), visibility not included
+  Color M;        // f_x(wo, ψ) |cos| / α_M; in a medium f_p(wo, ψ)
+  float T = 0;    // 1/d² (1 for VPLs at infinity), visibility and media not included
   Vec3 psi;       // unit direction from the VPS toward the VPL (world)
   Color D;        // the VPL's directionality toward x
-  Ray shadow;     // segment to test for visibility (set for valid pairs only)
+  // Segment to test for visibility (set for valid pairs only). In a scene
+  // with media: the ray toward `target`, starting in `medium`, for
+  // TransmittanceAlong; and τ_w, the weights' transmittance
+  // (WeightTransmittanceBetween), so that they take T τ_w.
+  Ray shadow;
+  Vec3 target;
+  int medium = -1;
+  float tau_w = 1;
   bool valid = false;  // false: the pair contributes nothing (back-facing, ...)
 };
 
@@ -40,10 +54,27 @@ struct PairTerms {
 // (MaxDirectionalityOverLight).
 inline constexpr float kMinLightCosine = 1e-3f;
 
+// The medium a segment from the VPS along ψ starts in.
+inline int MediumToward(const Scene& scene, const Vps& x, const Vec3& psi) {
+  if (x.InMedium()) return x.medium;
+  const Shape& s = scene.shapes()[x.hit.shape];
+  return s.IsMediumTransition() ? s.MediumToward(psi, x.hit.ng) : x.medium;
+}
+
+// The VPS's M_j toward unit ψ (world).
+Color VpsMaterial(const Scene& scene, const Vps& vps, const Vec3& psi);
+
 // Factors of the pair without visibility. Never NaN: coincident points
 // give valid = false, and d² is floored relative to the scene's size only
 // through clamping, by the caller.
 PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl);
+
+// What the valid pair's segment lets through: visibility, 0 or 1; in a
+// scene with media an unbiased estimate of its transmittance in [0, 1]
+// (TransmittanceAlong), its random numbers seeded by the pair's two ends,
+// so that the same pair gives the same value in any process.
+Color PairTransmittance(const Scene& scene, const Vps& vps, const Vpl& vpl, const PairTerms& t,
+                        RenderCounters* counters);
 
 // The one RGB → scalar rule of the weights, for M and for D alike: the
 // largest channel. The cluster bounds bound the largest channel too, so a
@@ -80,6 +111,13 @@ inline float DirectionalityNorm(const Bsdf& bsdf, const Vec3& wi_local, TexCoord
 // to float rounding, not to the 1e-4 rad of PackedUnit, which moves a sharp
 // lobe's D by tenths of a percent.
 Color EyeVertexDirectionality(const SurfaceHit& x, const Vec3& wi, const Vec3& w);
+// The same for any VPS, in a medium too.
+Color VpsDirectionality(const Scene& scene, const Vps& x, const Vec3& wi, const Vec3& w);
+
+// The VPL a light path stores at a medium vertex that light reached from
+// `wi` (unit, world): one function for the VPL pass and for an eye
+// vertex's own D, which both round its directions alike.
+Vpl MediumVpl(const Vec3& p, const Vec3& wi, int medium, const PhaseContext& ctx, const Color& I);
 
 // D of a VPL toward unit direction `w` (from the VPL outward).
 Color VplDirectionality(const Scene& scene, const Vpl& vpl, const Vec3& w);
@@ -98,8 +136,10 @@ class VplDirectionalityBound {
  private:
   Frame frame_;         // shading frame
   Vec3 ng_;             // geometric normal
-  Vec3 wi_;             // shading frame: toward where the light came from
-  const Bsdf* bsdf_;
+  Vec3 wi_;             // shading frame: toward where the light came from (in a medium: world)
+  const Bsdf* bsdf_ = nullptr;
+  const PhaseFunction* phase_ = nullptr;  // a medium VPL's
+  PhaseContext phase_ctx_;
   TexCoord tc_;
   float scale_;         // |wi.z| / (|wi · ng| α_D)
 };

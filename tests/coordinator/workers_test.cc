@@ -90,7 +90,13 @@ INSTANTIATE_TEST_SUITE_P(
         // tracking draw from each pixel's own numbers.
         Case{"pt_fog", "scenes/media/fog-box-g05.xml", "--method pt --spp 4 --res 32x24 --set tile_size=8"},
         Case{"pt_smoke", "scenes/media/smoke.xml", "--method pt --spp 4 --res 32x24 --set tile_size=8"},
-        Case{"bdpt_fog", "scenes/media/fog-box-rgb.xml", "--method bdpt --spp 4 --res 32x24 --set tile_size=8"}),
+        Case{"bdpt_fog", "scenes/media/fog-box-rgb.xml", "--method bdpt --spp 4 --res 32x24 --set tile_size=8"},
+        // Medium VPLs in the shared light data; ratio tracking per pair
+        // seeded by the pair's two ends.
+        Case{"vpl_fog", "scenes/media/fog-box-g09.xml",
+             "--method vpl --vpls 5000 --eye-paths 4 --res 32x24 --set tile_size=8"},
+        Case{"bdlc_smoke", "scenes/media/smoke.xml",
+             "--method bdlc --vpls 5000 --eye-paths 4 --res 32x24 --set tile_size=8"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -126,6 +126,27 @@ std::string SceneXml(const std::string& body, int width, int height, const std::
                      fov, to_world, extra_sensor, width, height, body);
 }
 
+std::string Scene06(const std::string& media, const std::string& body, const std::string& eye,
+                    int res, float fov, const std::string& sensor_extra) {
+  return fmt::format(R"(<scene version="0.6.0">{}
+  <sensor type="perspective">{}
+    <float name="fov" value="{}"/>
+    <transform name="toWorld"><lookat origin="{}" target="0,0,0" up="0,1,0"/></transform>
+    <film type="hdrfilm"><integer name="width" value="{}"/><integer name="height" value="{}"/></film>
+  </sensor>{}
+</scene>)",
+                     media, sensor_extra, fov, eye, res, res, body);
+}
+
+std::string MediumFurnace(const std::string& medium, int res) {
+  std::string body = R"(
+  <shape type="sphere"><float name="radius" value="1"/><ref name="interior" id="fog"/></shape>
+  <shape type="sphere"><float name="radius" value="2"/><boolean name="flipNormals" value="true"/>
+    <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf>
+    <emitter type="area"><rgb name="radiance" value="0.5"/></emitter></shape>)";
+  return Scene06(medium, body, "0,0.3,1.8", res, 45);
+}
+
 std::unique_ptr<Scene> LoadXml(const std::string& xml, const SceneLoadOptions& options) {
   auto scene = LoadSceneFromString(xml, "test.xml", ".", options);
   scene->Finalize();

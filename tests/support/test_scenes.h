@@ -16,6 +16,17 @@ namespace bdlc::test {
 std::string SceneXml(const std::string& body, int width, int height, const std::string& to_world,
                      float fov = 40, const std::string& extra_sensor = "");
 
+// A Mitsuba 0.6 document: `media` first, a sensor at `eye` looking at the
+// origin (carrying `sensor_extra`, e.g. a medium), then `body`.
+std::string Scene06(const std::string& media, const std::string& body, const std::string& eye,
+                    int res, float fov, const std::string& sensor_extra = "");
+
+// A medium `fog` (given by `medium`, of albedo 1) in a null-bounded unit
+// sphere inside an inward emissive sphere of radius 2, radiance 0.5 and a
+// black BSDF, seen from inside at res × res: every pixel is 0.5 (MEDIA.md
+// §5.2), whatever the phase function and the density.
+std::string MediumFurnace(const std::string& medium, int res = 12);
+
 // Loads and finalises an inline scene.
 std::unique_ptr<Scene> LoadXml(const std::string& xml, const SceneLoadOptions& options = {});
 

@@ -19,56 +19,17 @@
 #include "renderer/integrators/vpl_lightcuts.h"
 #include "renderer/render/render_image.h"
 #include "renderer/vpl/eye_path.h"
+#include "tests/support/cut_methods.h"
 #include "tests/support/hard_cases.h"
 #include "tests/support/test_scenes.h"
 
 namespace bdlc {
 namespace {
 
-VplRenderSettings Settings(const VplFrame& f, int eye_paths, bool bidirectional, bool kk = false) {
-  return {.eye_paths = eye_paths,
-          .seed = 1,
-          .max_depth = -1,
-          .weights = {.c_clamp = f.c_clamp, .c_d = 1, .kollig_keller = kk},
-          .bidirectional = bidirectional};
-}
-
-// The three lightcut methods, for tests that hold each to one expectation.
-struct CutMethod {
-  const char* name;
-  bool bidirectional, kk;
-};
-constexpr CutMethod kCutMethods[] = {{"vpl", false, false}, {"bdlc", true, false}, {"bdlc-kk", true, true}};
-
-Image RenderCuts(const Scene& scene, const VplFrame& f, const VplRenderSettings& r,
-                 float error = 0.02f, int threads = 0, ImageRenderStats* stats = nullptr,
-                 float infinite_leaf_chord2 = 0) {
-  VplLightcutSettings s{.render = r, .error = error, .max_cut = 20000};
-  s.floor = 0.01f * f.adaptation;
-  s.infinite_leaf_chord2 = infinite_leaf_chord2;
-  VplLightcuts lc(scene, f.vpls, f.tree, s);
-  return RenderImage(lc, scene.camera().width(), scene.camera().height(), 8, threads, stats);
-}
-
-// A surface VPL at eye vertex `x`, lit from `toward` (the next vertex of
-// the path, nearer the light): what the VPL pass would store there.
-Vpl SurfaceVplAt(const SurfaceHit& x, const Vec3& toward) {
-  Vpl v;
-  v.kind = VplKind::kSurface;
-  v.p = x.p;
-  v.n = x.frame.n;
-  v.ng = x.ng;
-  v.s = x.frame.s;
-  // As EvaluatePair's ψ: the VPS there rounds the same vector to PackedUnit.
-  Vec3 d = toward - x.p, wi = d / std::sqrt(LengthSquared(d));
-  v.wi = wi;
-  v.uv = x.uv;
-  v.uv_width = x.uv_width;
-  v.index = x.shape;
-  v.alpha_d = DirectionalityNorm(*x.bsdf, x.frame.ToLocal(wi), {x.uv, x.uv_width});  // unrounded, as the pass
-  v.I = Color(1.f);
-  return v;
-}
+using test::CutSettings;
+using test::CutMethod;
+using test::kCutMethods;
+using test::RenderCuts;
 
 TEST(Bdlc, RealPathsWeighAtMostOneAndEveryTechniqueAgreesOnEachWeight) {
   // Eye paths of the glossy box, each closed by an emitter VPL: technique j
@@ -105,7 +66,7 @@ TEST(Bdlc, RealPathsWeighAtMostOneAndEveryTechniqueAgreesOnEachWeight) {
     std::vector<PairWeights> w(n);
     bool valid = true;
     for (size_t j = 0; j < n && valid; ++j) {
-      Vpl vpl = j + 1 < n ? SurfaceVplAt(chain[j + 1].hit, j + 2 < n ? chain[j + 2].hit.p : light.p)
+      Vpl vpl = j + 1 < n ? test::VplAtEyeVertex(chain[j + 1], j + 2 < n ? chain[j + 2].hit.p : light.p)
                           : light;
       terms[j] = EvaluatePair(*scene, chain[j], vpl);
       valid = terms[j].valid;
@@ -158,7 +119,7 @@ TEST(Bdlc, PruningRemovesOnlyPairsOfWeightZero) {
   auto scene = test::GlossyBox(10);
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 1000, .seed = 4});
   for (bool kk : {false, true}) {
-    VplRenderSettings r = Settings(f, 4, true, kk);
+    VplRenderSettings r = CutSettings(f, 4, true, kk);
     r.weights.c_clamp = 0.05;
     ImageRenderStats on_stats, off_stats;
     Image on = RenderImage(VplExhaustive(*scene, f.vpls, r), 10, 10, 4, 0, &on_stats);
@@ -177,8 +138,8 @@ TEST(Bdlc, RecoversMostOfTheEnergyVplClampsAwayOnGloss) {
   auto scene = test::GlossyBox(24);
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 2});
   Image pt = test::RenderPt(*scene, {.spp = 1024, .max_depth = -1, .rr_depth = 5, .seed = 2});
-  ImageMetrics vpl = CompareImages(RenderCuts(*scene, f, Settings(f, 4, false)), pt);
-  Image bdlc_image = RenderCuts(*scene, f, Settings(f, 4, true));
+  ImageMetrics vpl = CompareImages(RenderCuts(*scene, f, CutSettings(f, 4, false)), pt);
+  Image bdlc_image = RenderCuts(*scene, f, CutSettings(f, 4, true));
   ASSERT_EQ(CountNonFinite(bdlc_image), 0u);
   ImageMetrics bdlc = CompareImages(bdlc_image, pt);
   RecordProperty("vpl_energy", std::to_string(vpl.energy_ratio));
@@ -202,7 +163,7 @@ TEST(BdlcKk, ConvergesToThePathTracerWithErrorFallingAsOneOverN) {
   Image pt = test::RenderPt(*scene, {.spp = 16384, .max_depth = -1, .rr_depth = 5, .seed = 9});
   auto run = [&](uint64_t vpls, int eye_paths, uint64_t seed) {
     VplFrame f = PrepareVplFrame(*scene, {.vpls = vpls, .seed = seed});
-    VplRenderSettings r = Settings(f, eye_paths, true, true);
+    VplRenderSettings r = CutSettings(f, eye_paths, true, true);
     r.seed = seed;
     return CompareImages(RenderCuts(*scene, f, r, 0.005f), pt);
   };
@@ -225,8 +186,8 @@ TEST(Bdlc, SameImageForOneAndTwoThreads) {
   auto scene = test::GlossyBox(16);
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 5000, .seed = 3});
   for (bool kk : {false, true}) {
-    Image a = RenderCuts(*scene, f, Settings(f, 4, true, kk), 0.02f, 1);
-    Image b = RenderCuts(*scene, f, Settings(f, 4, true, kk), 0.02f, 2);
+    Image a = RenderCuts(*scene, f, CutSettings(f, 4, true, kk), 0.02f, 1);
+    Image b = RenderCuts(*scene, f, CutSettings(f, 4, true, kk), 0.02f, 2);
     for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_EQ(a.pixels[i], b.pixels[i]) << kk;
   }
 }
@@ -244,7 +205,7 @@ TEST(Bdlc, FurnacesAndTheClosedSphereRenderOne) {
     for (bool kk : {false, true}) {
       for (bool clamp : {false, true}) {
         if (clamp && !kk) continue;
-        VplRenderSettings r = Settings(f, 4, true, kk);
+        VplRenderSettings r = CutSettings(f, 4, true, kk);
         if (!clamp) r.weights.c_clamp = kInfinity;
         Image img = RenderCuts(scene, f, r, 0.005f);
         ASSERT_EQ(CountNonFinite(img), 0u);
@@ -262,7 +223,7 @@ TEST(Bdlc, EveryRayTypeAgreesAboutAMask) {
   auto scene = test::MaskedSky();
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 4});
   for (const CutMethod& m : kCutMethods) {
-    VplRenderSettings r = Settings(f, 16, m.bidirectional, m.kk);
+    VplRenderSettings r = CutSettings(f, 16, m.bidirectional, m.kk);
     r.weights.c_clamp = kInfinity;
     Image img = RenderCuts(*scene, f, r, 0.005f);
     ASSERT_EQ(CountNonFinite(img), 0u);
@@ -284,7 +245,7 @@ TEST(Bdlc, ABumpMappedFurnaceNeitherGainsEnergyNorGoesBlack) {
   auto scene = test::BumpedFurnace();
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 9});
   for (const CutMethod& m : kCutMethods) {
-    VplRenderSettings r = Settings(f, 16, m.bidirectional, m.kk);
+    VplRenderSettings r = CutSettings(f, 16, m.bidirectional, m.kk);
     r.weights.c_clamp = kInfinity;
     Image img = RenderCuts(*scene, f, r, 0.005f);
     ASSERT_EQ(CountNonFinite(img), 0u);
@@ -308,7 +269,7 @@ TEST(Bdlc, SunAndSkyLightAFloorAsTheirIrradianceSays) {
   const double expected = test::SunSkyFloorRadiance().g;
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 8});
   for (const CutMethod& m : kCutMethods) {
-    VplRenderSettings r = Settings(f, 16, m.bidirectional, m.kk);
+    VplRenderSettings r = CutSettings(f, 16, m.bidirectional, m.kk);
     r.weights.c_clamp = kInfinity;
     Image img = RenderCuts(*scene, f, r, 0.005f);
     ASSERT_EQ(CountNonFinite(img), 0u);
@@ -340,7 +301,7 @@ TEST(Bdlc, NarrowSkyClustersAsLeavesKeepTheSkylightAndCutThePairs) {
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 3});
   const float chord2 = InfiniteLeafChord2(30);
   for (const CutMethod& m : kCutMethods) {
-    VplRenderSettings r = Settings(f, 16, m.bidirectional, m.kk);
+    VplRenderSettings r = CutSettings(f, 16, m.bidirectional, m.kk);
     r.weights.c_clamp = kInfinity;
     ImageRenderStats full, narrow;
     double a = test::PixelStats(RenderCuts(*scene, f, r, 0.02f, 0, &full), 1).mean;
@@ -392,7 +353,7 @@ TEST(VplImportance, KeepsTheVplsTheCameraSeesWithoutChangingTheImage) {
       << "more paths per VPL";
   // Unbiased: the same image in the mean (the hidden VPLs light nothing
   // seen, the kept ones carry 1/p).
-  VplRenderSettings r = Settings(off, 4, false);
+  VplRenderSettings r = CutSettings(off, 4, false);
   r.weights.c_clamp = kInfinity;
   test::Stats a = test::PixelStats(RenderCuts(*scene, off, r, 0.005f), 1);
   test::Stats b = test::PixelStats(RenderCuts(*scene, automatic, r, 0.005f), 1);
@@ -438,7 +399,7 @@ TEST_P(BdlcHardCase, RendersFiniteAndNearThePathTracer) {
   ASSERT_GT(test::PixelStats(pt).mean, 0) << "the reference is black";
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = 6});
   for (bool kk : {false, true}) {
-    Image img = RenderCuts(*scene, f, Settings(f, c.eye_paths, true, kk));
+    Image img = RenderCuts(*scene, f, CutSettings(f, c.eye_paths, true, kk));
     ASSERT_EQ(CountNonFinite(img), 0u) << kk;
     ImageMetrics m = CompareImages(img, pt);
     RecordProperty(kk ? "kk_energy" : "bdlc_energy", std::to_string(m.energy_ratio));

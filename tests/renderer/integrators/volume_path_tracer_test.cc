@@ -1,7 +1,6 @@
 // Volumetric path tracing against closed forms (MEDIA.md §5): slab
 // transmittance, furnaces that every medium must leave at L_e, the golden
-// single-scattering integrals from a point light, and the methods that do
-// not track media refusing such scenes.
+// single-scattering integrals from a point light, hard cases.
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -26,20 +25,7 @@ namespace {
 using test::LoadXml;
 using test::PixelStats;
 using test::RenderPt;
-
-// A Mitsuba 0.6 document: `media` first, a sensor at `eye` looking at the
-// origin (carrying `sensor_extra`, e.g. a medium), then `body`.
-std::string Scene06(const std::string& media, const std::string& body, const std::string& eye,
-                    int res, float fov, const std::string& sensor_extra = "") {
-  return fmt::format(R"(<scene version="0.6.0">{}
-  <sensor type="perspective">{}
-    <float name="fov" value="{}"/>
-    <transform name="toWorld"><lookat origin="{}" target="0,0,0" up="0,1,0"/></transform>
-    <film type="hdrfilm"><integer name="width" value="{}"/><integer name="height" value="{}"/></film>
-  </sensor>{}
-</scene>)",
-                     media, sensor_extra, fov, eye, res, res, body);
-}
+using test::Scene06;
 
 TEST(VolumePathTracer, ASlabTransmitsExpPerChannelAtEveryAngle) {
   // A slab 1 thick (null boundaries, no scattering) between the camera and
@@ -69,10 +55,7 @@ TEST(VolumePathTracer, ASlabTransmitsExpPerChannelAtEveryAngle) {
   }
 }
 
-// A medium of albedo 1 in a null-bounded unit sphere inside an inward
-// emissive sphere of radiance 0.5 with a black BSDF: every pixel is 0.5
-// (MEDIA.md §5.2), whatever the phase function and the density.
-// pt and bdpt render `scene` at 0.5 everywhere.
+// pt and bdpt render `scene` (test::MediumFurnace) at 0.5 everywhere.
 void ExpectFurnaceImage(const Scene& scene, bool gray = true) {
   VolumePathTracer pt(scene, {.spp = 256, .max_depth = -1, .rr_depth = 8, .seed = 5});
   BidirPathTracer bdpt(scene, {.spp = 128, .max_depth = -1, .rr_depth = 8, .seed = 5});
@@ -94,12 +77,7 @@ void ExpectFurnaceImage(const Scene& scene, bool gray = true) {
 // mean is checked there.
 void ExpectFurnace(const std::string& medium, const char* what, bool gray = true) {
   SCOPED_TRACE(what);
-  std::string body = R"(
-  <shape type="sphere"><float name="radius" value="1"/><ref name="interior" id="fog"/></shape>
-  <shape type="sphere"><float name="radius" value="2"/><boolean name="flipNormals" value="true"/>
-    <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf>
-    <emitter type="area"><rgb name="radiance" value="0.5"/></emitter></shape>)";
-  auto scene = LoadXml(Scene06(medium, body, "0,0.3,1.8", 12, 45));
+  auto scene = LoadXml(test::MediumFurnace(medium));
   ExpectFurnaceImage(*scene, gray);
 }
 
@@ -395,24 +373,6 @@ TEST(VolumePathTracer, RaysMeetingABoundaryFromTheWrongMediumAreCountedAndStop) 
   ImageRenderStats ok;
   RenderImage(pt2, 4, 4, 16, 1, &ok);
   EXPECT_EQ(ok.counters.medium_inconsistencies, 0u);
-}
-
-TEST(VolumePathTracer, MethodsThatDoNotTrackMediaRefuseTheScene) {
-  std::string media = R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="1"/></medium>)";
-  std::string body = R"(
-  <shape type="sphere"><ref name="interior" id="fog"/></shape>
-  <emitter type="constant"><rgb name="radiance" value="1"/></emitter>)";
-  for (const char* method : {"vpl", "bdlc", "bdlc-kk"}) {
-    RenderSettings settings;
-    settings.method = method;
-    try {
-      PrepareFrame(LoadXml(Scene06(media, body, "0,0,4", 4, 30)), settings);
-      ADD_FAILURE() << method << " accepted a scene with a medium";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("participating media"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(method), std::string::npos) << e.what();
-    }
-  }
 }
 
 }  // namespace

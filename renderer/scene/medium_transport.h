@@ -38,6 +38,23 @@ inline Ray MediumRay(const SurfaceHit& hit, const Vec3& d) {
   return Ray{hit.p, d, std::abs(Dot(o - hit.p, hit.ng)) / cos * 1.0001f, kInfinity};
 }
 
+// A path's next vertex, found through media and index-matched boundaries.
+struct MediumStep {
+  enum class Kind : uint8_t { kSurface, kMedium, kEscaped, kEnd };
+  Kind kind = Kind::kEnd;
+  SurfaceHit hit;       // kSurface: the hit (it has a BSDF); kMedium: hit.p is the vertex
+  MediumSample flight;  // kMedium: σ_s and the phase parameters there
+  Vec3 d;               // the unit direction the path arrived along
+};
+
+// Follows `ray` from its origin in `*medium`: a free flight through each
+// medium (its weight multiplies *beta), null boundaries crossed (updating
+// *ray and *medium), up to the next surface with a BSDF or medium vertex.
+// kEnd: no throughput left, a boundary met from the wrong side (counted in
+// medium_inconsistencies), or a runaway loop of crossings.
+MediumStep AdvanceThroughMedia(const Scene& scene, Ray* ray, int* medium, Color* beta,
+                               Sampler& sampler, RenderCounters* counters);
+
 // Transmittance along `ray` (unit direction, from its origin; tmin only
 // skips intersections) toward `target`, starting in `medium`: 0 when a
 // surface with a BSDF is in the way, else the product of the media's
@@ -46,5 +63,15 @@ inline Ray MediumRay(const SurfaceHit& hit, const Vec3& d) {
 // does not end there.
 Color TransmittanceAlong(const Scene& scene, Ray ray, const Vec3& target, int medium,
                          bool to_infinity, Sampler& sampler, RenderCounters* counters);
+
+// τ_w of the bidirectional weights (MEDIA.md §4) for the segment from `a`
+// to `b` (or from `a` along the unit `b` to infinity), starting in
+// `medium`: Y of the exact transmittance of its homogeneous pieces, grid
+// pieces counting 1, surfaces ignored (visibility is the contribution's).
+// A deterministic function of its arguments alone: the technique that
+// joins a VPS at a to a VPL at b and the eye path that stores the segment
+// for the VPS at b call it alike and agree to the bit.
+float WeightTransmittanceBetween(const Scene& scene, const Vec3& a, const Vec3& b, int medium,
+                                 bool to_infinity);
 
 }  // namespace bdlc

@@ -30,12 +30,37 @@ Vec3 GridVolume::GridFromBox(const Vec3& u) const {
   return g;
 }
 
-Vec3 GridVolume::GridCoordinates(const Vec3& p) const { return GridFromBox(BoxPoint(p)); }
+Vec3 GridVolume::GridCoordinates(const Vec3& p) const {
+  if (!placement_.tiled()) return GridFromBox(BoxPoint(p));
+  const Bounds3& box = placement_.box;
+  const GridTiling& t = placement_.tiling;
+  Vec3 v = to_local_.Point(p), q = Warp(v);
+  // The tile's own coordinates, in [0, 1) across x and y.
+  auto fract = [](float x) { return x - std::floor(x); };
+  Vec3 u(fract((q.x - box.lo.x) / t.tile.x), fract((q.y - box.lo.y) / t.tile.y),
+         (v.z - box.lo.z) / (box.hi.z - box.lo.z));
+  return GridFromBox(u);
+}
+
+Vec3 GridVolume::Warp(const Vec3& v) const {
+  const GridTiling& t = placement_.tiling;
+  return Vec3(v.x + t.warp * std::sin(2 * kPi * v.y / t.wavelength.x),
+              v.y + t.warp * std::sin(2 * kPi * v.x / t.wavelength.y), v.z);
+}
+
+Vec3 GridVolume::UnwarpDirection(const Vec3& v, const Vec3& d) const {
+  // J_w = [[1, a, 0], [b, 1, 0], [0, 0, 1]]; its inverse up to the factor
+  // 1 / (1 − ab) > 0, which normalising removes.
+  const GridTiling& t = placement_.tiling;
+  float a = t.warp * 2 * kPi / t.wavelength.x * std::cos(2 * kPi * v.y / t.wavelength.x);
+  float b = t.warp * 2 * kPi / t.wavelength.y * std::cos(2 * kPi * v.x / t.wavelength.y);
+  return Vec3(d.x - a * d.y, d.y - b * d.x, (1 - a * b) * d.z);
+}
 
 int GridVolume::NodeIndex(int i, int axis) const {
   int res = grid_->res[axis];
   if (placement_.convention == GridConvention::kVertexCentred) return i >= 0 && i < res ? i : -1;
-  return Wrap(i, res);
+  return Wrap(i, axis);
 }
 
 float GridVolume::Max() const {
@@ -44,8 +69,11 @@ float GridVolume::Max() const {
   return m;
 }
 
-int GridVolume::Wrap(int i, int res) const {
-  switch (placement_.wrap) {
+int GridVolume::Wrap(int i, int axis) const {
+  int res = grid_->res[axis];
+  // A tile repeats across x and y; along z it is the box's.
+  GridWrap wrap = placement_.tiled() ? (axis < 2 ? GridWrap::kRepeat : GridWrap::kClamp) : placement_.wrap;
+  switch (wrap) {
     case GridWrap::kClamp:
       return std::clamp(i, 0, res - 1);
     case GridWrap::kRepeat:
@@ -65,7 +93,7 @@ void GridVolume::ForEachNode(const Vec3& p, Visit&& visit) const {
   if (placement_.convention == GridConvention::kCellCentred &&
       placement_.filter == GridFilter::kNearest) {
     int n[3];
-    for (int a = 0; a < 3; ++a) n[a] = Wrap(int(std::floor(g[a] + 0.5f)), res[a]);
+    for (int a = 0; a < 3; ++a) n[a] = Wrap(int(std::floor(g[a] + 0.5f)), a);
     visit(1.f, n[0], n[1], n[2]);
     return;
   }
@@ -86,7 +114,7 @@ void GridVolume::ForEachNode(const Vec3& p, Visit&& visit) const {
     for (int a = 0; a < 3; ++a) {
       int bit = (k >> a) & 1;
       n[a] = i[a] + bit;
-      if (placement_.convention == GridConvention::kCellCentred) n[a] = Wrap(n[a], res[a]);
+      if (placement_.convention == GridConvention::kCellCentred) n[a] = Wrap(n[a], a);
       w *= bit ? f[a] : 1 - f[a];
     }
     if (w > 0) visit(w, n[0], n[1], n[2]);
@@ -147,7 +175,9 @@ Vec3 GridVolume::LookupDirection(const Vec3& p) const {
     if (!(len > 0)) return Vec3(0, 0, 0);
     v = next / len;
   }
-  Vec3 world = placement_.to_world.Vector(apply(v));
+  Vec3 local = apply(v);
+  if (placement_.tiled()) local = UnwarpDirection(to_local_.Point(p), local);
+  Vec3 world = placement_.to_world.Vector(local);
   float len = Length(world);
   return len > 0 ? world / len : Vec3(0, 0, 0);
 }

@@ -22,12 +22,26 @@ enum class GridConvention { kVertexCentred, kCellCentred };
 enum class GridWrap { kClamp, kRepeat, kMirror };
 enum class GridFilter { kTrilinear, kNearest };
 
+// bdlc's `bdlc_tiled` volume (our extension, MEDIA.md §6): the grid is
+// one tile, cell-centred, repeated over the box along x and y with period
+// `tile` (volume units; along z it spans the box), and looked up at the
+// warped point q = v + warp · (sin(2π v_y / wavelength.x), sin(2π v_x /
+// wavelength.y), 0) so that its repeats do not align. Fiber directions
+// follow the warp: t = J_w⁻¹ t_tile, normalised. Densities are not rescaled.
+struct GridTiling {
+  Vec2 tile;  // 0: not tiled
+  float warp = 0;
+  Vec2 wavelength{1, 1};
+};
+
 struct GridPlacement {
   Transform to_world;
   Bounds3 box;  // volume space
   GridConvention convention = GridConvention::kVertexCentred;
   GridWrap wrap = GridWrap::kClamp;          // cell-centred only
   GridFilter filter = GridFilter::kTrilinear;  // cell-centred only
+  GridTiling tiling;
+  bool tiled() const { return tiling.tile.x > 0; }
 };
 
 class GridVolume final : public Volume {
@@ -69,7 +83,10 @@ class GridVolume final : public Volume {
   // (none outside a vertex-centred grid).
   template <class Visit>
   void ForEachNode(const Vec3& p, Visit&& visit) const;
-  int Wrap(int i, int res) const;
+  int Wrap(int i, int axis) const;
+  // The warped point of a tiled grid, and J_w⁻¹ d there (unnormalised).
+  Vec3 Warp(const Vec3& v) const;
+  Vec3 UnwarpDirection(const Vec3& v, const Vec3& d) const;
 
   std::shared_ptr<const VoxelGrid> grid_;
   GridPlacement placement_;

@@ -7,6 +7,9 @@ namespace bdlc {
 MajorantGrid::MajorantGrid(const GridVolume& density, float scale) : density_(density) {
   const VoxelGrid& g = density.grid();
   for (int a = 0; a < 3; ++a) res_[a] = std::clamp(g.res[a] / 8, 1, 64);
+  // A tiled grid: a profile over height, each cell the tile's maximum
+  // over its layers (the warp moves points along x and y only).
+  if (density.placement().tiled()) res_[0] = res_[1] = 1, res_[2] = std::clamp(g.res[2], 1, 64);
   cells_.resize(size_t(res_[0]) * res_[1] * res_[2]);
   // Per axis, the node range each majorant cell's footprint reaches.
   std::vector<int> lo[3], hi[3];

@@ -21,7 +21,8 @@ namespace bdlc {
 
 class MajorantGrid {
  public:
-  // Resolution: the density grid's over 8 per axis, in [1, 64] (our choice).
+  // Resolution: the density grid's over 8 per axis, in [1, 64] (our
+  // choice); a tiled grid's: one cell across, a layer per voxel up.
   MajorantGrid(const GridVolume& density, float scale);
 
   float max() const { return max_; }

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes the participating-media scene set of MEDIA.md §6 beside itself:
 the fog box lit by a spot through slats (HG g = 0, 0.5, 0.9, and RGB
-extinction), and the smoke plume from a procedural .vol. Every file is
+extinction), the smoke plume from a procedural .vol, and the cloth slab
+(a woven tile of fibers repeated over a 1 m slab, 1 mm thick). Every file is
 committed, so rendering needs no Python; edit this and rerun instead.
   generate.py          the scenes and the CI-sized grid (32 x 64 x 32)
   generate.py --full   also the full-sized grid (96 x 192 x 96, smoke-full.vol)
@@ -197,6 +198,162 @@ def smoke(name, vol, what):
         f.write(xml)
 
 
+# The cloth slab (MEDIA.md §6), in millimetres inside the tile: warp yarns
+# along x at y = jP, weft yarns along y at x = iP, each an ellipse of
+# semi-axes (CLOTH_A across, CLOTH_B up) whose centre line undulates by
+# CLOTH_H, opposite at every crossing; the phase step j/3 gives twill ribs.
+TILE = (1.5, 1.5, 1.0)          # mm
+TILE_RES = (48, 48, 32)
+CLOTH_P, CLOTH_H, CLOTH_A, CLOTH_B = 0.5, 0.1, 0.22, 0.1
+CLOTH_Z = 0.5                   # the yarn layer's mid-height in the tile
+HALO = 1.3                      # the fuzz reaches 1.3 × the ellipse
+TWIST = math.radians(30)        # ply twist of the fibers about the yarn axis
+
+
+def periodic_noise(x, y, z, cells=(6, 6, 4), seed=11):
+    """Value noise over the tile whose lattice wraps in x and y: no seams."""
+    gx, gy, gz = x / TILE[0] * cells[0], y / TILE[1] * cells[1], z / TILE[2] * cells[2]
+    i, j, k = math.floor(gx), math.floor(gy), math.floor(gz)
+    fx, fy, fz = gx - i, gy - j, gz - k
+    sx, sy, sz = (f * f * (3 - 2 * f) for f in (fx, fy, fz))
+    v = 0.0
+    for c in range(8):
+        a, b, d = c & 1, (c >> 1) & 1, (c >> 2) & 1
+        w = (sx if a else 1 - sx) * (sy if b else 1 - sy) * (sz if d else 1 - sz)
+        v += w * hash01((i + a) % cells[0], (j + b) % cells[1], k + d, seed)
+    return v
+
+
+def normalize(v):
+    ln = math.sqrt(sum(x * x for x in v))
+    return tuple(x / ln for x in v) if ln > 0 else (0.0, 0.0, 0.0)
+
+
+def cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def yarn_sample(along, across, z, phase, sign):
+    """A yarn whose axis runs along `along` at across = 0: (e, T, r) with e
+    the point's elliptical distance, T the unit tangent (in the yarn's own
+    (along, across, z) frame) and r the unit radial direction."""
+    k = 2 * math.pi / (3 * CLOTH_P)
+    zc = CLOTH_Z + sign * CLOTH_H * math.cos(k * along - 2 * math.pi * phase)
+    slope = -sign * CLOTH_H * k * math.sin(k * along - 2 * math.pi * phase)
+    dz = z - zc
+    e = math.hypot(across / CLOTH_A, dz / CLOTH_B)
+    tangent = normalize((1.0, 0.0, slope))
+    radial = (0.0, across, dz)
+    dot = sum(radial[i] * tangent[i] for i in range(3))
+    radial = normalize(tuple(radial[i] - dot * tangent[i] for i in range(3)))
+    return e, tangent, radial
+
+
+def cloth_voxel(x, y, z):
+    """(density, fiber) at a tile point, mm: the nearest yarn's."""
+    best = None
+    for j in range(-1, 4):   # warp yarns along x, including the neighbours' across the edges
+        e, t, r = yarn_sample(x, y - j * CLOTH_P, z, j / 3, +1)
+        if best is None or e < best[0]:
+            best = (e, t, r)
+    for i in range(-1, 4):   # weft yarns along y: the frame (y, x, z) swapped back
+        e, t, r = yarn_sample(y, x - i * CLOTH_P, z, i / 3, -1)
+        if e < best[0]:
+            best = (e, (t[1], t[0], t[2]), (r[1], r[0], r[2]))
+    e, t, r = best
+    if e > HALO:
+        return 0.0, (0.0, 0.0, 0.0)
+    if e > 1:
+        return 0.05, t  # fuzz: stray fibers along the yarn
+    twisted = normalize(tuple(math.cos(TWIST) * t[i] + math.sin(TWIST) * c for i, c in enumerate(cross(t, r))))
+    if e < 1e-6:
+        twisted = t  # on the axis the radial direction is undefined
+    return 0.6 + 0.4 * periodic_noise(x, y, z), twisted
+
+
+def write_cloth_tile():
+    """The tile as two .vol files (uint8 density, float32 orientation),
+    cell-centred: voxel (i, j, k) at ((i, j, k) + 0.5) · tile / res."""
+    density, orientation = [], []
+    for k in range(TILE_RES[2]):
+        z = (k + 0.5) * TILE[2] / TILE_RES[2]
+        for j in range(TILE_RES[1]):
+            y = (j + 0.5) * TILE[1] / TILE_RES[1]
+            for i in range(TILE_RES[0]):
+                x = (i + 0.5) * TILE[0] / TILE_RES[0]
+                d, t = cloth_voxel(x, y, z)
+                density.append(min(255, max(0, round(d * 255))))
+                orientation.extend(t)
+    lo, hi = (0.0, 0.0, 0.0), tuple(v / 1000 for v in TILE)  # metres
+    with open(os.path.join(HERE, "cloth-density.vol"), "wb") as f:
+        f.write(b"VOL" + bytes([3]) + struct.pack("<i3ii6f", 3, *TILE_RES, 1, *lo, *hi) + bytes(density))
+    with open(os.path.join(HERE, "cloth-orientation.vol"), "wb") as f:
+        f.write(b"VOL" + bytes([3]) + struct.pack("<i3ii6f", 1, *TILE_RES, 3, *lo, *hi)
+                + struct.pack("<%df" % len(orientation), *orientation))
+
+
+def cloth(name, what):
+    """A 1 m slab of the tile, z up, resting 0.5 mm above a diffuse floor,
+    lit by a grazing spot and a small area light; the camera close enough
+    that a yarn spans pixels."""
+    slab_lo, slab_hi = (-0.5, -0.5, 0.0005), (0.5, 0.5, 0.0015)
+    tiled = """<volume name="{name}" type="bdlc_tiled">
+            <string name="filename" value="{file}"/>
+            <point name="min" x="{lo[0]:g}" y="{lo[1]:g}" z="{lo[2]:g}"/>
+            <point name="max" x="{hi[0]:g}" y="{hi[1]:g}" z="{hi[2]:g}"/>
+            <vector name="tile" x="{t[0]:g}" y="{t[1]:g}" z="{t[2]:g}"/>
+            <float name="warp" value="0.0003"/>
+            <vector name="warp_wavelength" x="0.017" y="0.013" z="1"/>
+        </volume>"""
+    t = tuple(v / 1000 for v in TILE)
+    medium = f"""    <medium type="heterogeneous" id="cloth">
+        {tiled.format(name="density", file="cloth-density.vol", lo=slab_lo, hi=slab_hi, t=t)}
+        {tiled.format(name="orientation", file="cloth-orientation.vol", lo=slab_lo, hi=slab_hi, t=t)}
+        <volume name="albedo" type="constvolume"><rgb name="value" value="0.95, 0.35, 0.3"/></volume>
+        <float name="scale" value="20000"/>
+        <phase type="microflake"><float name="stddev" value="0.1"/></phase>
+    </medium>
+"""
+    c = tuple((slab_lo[i] + slab_hi[i]) / 2 for i in range(3))
+    h = tuple((slab_hi[i] - slab_lo[i]) / 2 for i in range(3))
+    xml = f"""<?xml version="1.0"?>
+<!-- {what}
+     Written by generate.py; see README.md. -->
+<scene version="0.6.0">
+    <default name="spp" value="64"/>
+    <default name="res" value="128"/>
+    <integrator type="volpath"><integer name="maxDepth" value="-1"/></integrator>
+{medium}    <sensor type="perspective">
+        <float name="fov" value="30"/>
+        <transform name="toWorld"><lookat origin="0, -0.07, 0.045" target="0, 0, 0.001" up="0, 0, 1"/></transform>
+        <sampler type="independent"><integer name="sampleCount" value="$spp"/></sampler>
+        <film type="hdrfilm"><integer name="width" value="$res"/><integer name="height" value="$res"/></film>
+    </sensor>
+    <shape type="rectangle">
+        <transform name="toWorld"><scale value="0.6"/></transform>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf>
+    </shape>
+    <shape type="cube">
+        <transform name="toWorld"><scale x="{h[0]:g}" y="{h[1]:g}" z="{h[2]:g}"/><translate x="{c[0]:g}" y="{c[1]:g}" z="{c[2]:g}"/></transform>
+        <ref name="interior" id="cloth"/>
+    </shape>
+    <emitter type="spot">
+        <transform name="toWorld"><lookat origin="-0.25, 0.05, 0.045" target="0, 0, 0" up="0, 0, 1"/></transform>
+        <float name="cutoffAngle" value="12"/>
+        <float name="beamWidth" value="9"/>
+        <rgb name="intensity" value="8"/>
+    </emitter>
+    <shape type="rectangle">
+        <transform name="toWorld"><scale value="0.05"/><rotate x="1" angle="180"/><translate x="0.05" y="0.1" z="0.4"/></transform>
+        <bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf>
+        <emitter type="area"><rgb name="radiance" value="12"/></emitter>
+    </shape>
+</scene>
+"""
+    with open(os.path.join(HERE, name), "w") as f:
+        f.write(xml)
+
+
 if __name__ == "__main__":
     for name, g in (("fog-box-g0.xml", 0), ("fog-box-g05.xml", 0.5), ("fog-box-g09.xml", 0.9)):
         fog_box(name, f"The fog box: a spot through three slats into fog (sigma_t 1/m, albedo 0.8, HG g = {g}).",
@@ -205,6 +362,9 @@ if __name__ == "__main__":
             "0.6, 1.0, 1.6", 0.5)
     write_plume("smoke.vol", (32, 64, 32))
     smoke("smoke.xml", "smoke.vol", "The smoke plume (32 x 64 x 32 grid, scale 40/m, albedo 0.9) in the box under its light.")
+    write_cloth_tile()
+    cloth("cloth.xml", "The cloth slab: a woven tile (1.5 x 1.5 x 1 mm, 48 x 48 x 32) of Gaussian fibers "
+          "(stddev 0.1, scale 20000/m, albedo 0.95, 0.35, 0.3) tiled and warped over a 1 m slab 1 mm thick.")
     if "--full" in sys.argv:
         write_plume("smoke-full.vol", (96, 192, 96))
         smoke("smoke-full.xml", "smoke-full.vol", "The smoke plume at full size (96 x 192 x 96).")

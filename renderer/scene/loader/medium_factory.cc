@@ -173,7 +173,7 @@ std::unique_ptr<Medium> MediumFactory::BuildHomogeneous(const SceneObject& o) {
 
 std::shared_ptr<const GridVolume> MediumFactory::BuildGrid(const SceneObject& v) {
   const Property* file_prop = v.Find("filename");
-  if (!file_prop) v.Fail("a gridvolume needs a filename");
+  if (!file_prop) v.Fail("a " + v.type + " needs a filename");
   std::string path = ctx_.ResolvePath(v, v.GetString("filename", ""), file_prop);
   std::ifstream in(path, std::ios::binary);
   std::stringstream bytes;
@@ -189,7 +189,33 @@ std::shared_ptr<const GridVolume> MediumFactory::BuildGrid(const SceneObject& v)
   place.to_world = v.GetTransform("to_world");
   if (place.to_world.IsSingular()) v.Fail(*v.Find("to_world"), "to_world is singular");
   place.box = grid->bounds;
-  if (ctx_.version_major() >= 2) {
+  if (v.type == "bdlc_tiled") {
+    // Ours (grid_volume.h, GridTiling): in either Mitsuba's documents.
+    place.convention = GridConvention::kCellCentred;
+    if (!v.Has("min") || !v.Has("max")) v.Fail("a bdlc_tiled volume needs the box it fills: min and max");
+    if (!v.Has("tile")) v.Fail("a bdlc_tiled volume needs its tile's size along x and y: tile");
+    place.box.lo = v.GetVector("min", Vec3(0));
+    place.box.hi = v.GetVector("max", Vec3(1));
+    for (int a = 0; a < 3; ++a)
+      if (!(place.box.lo[a] < place.box.hi[a]) || !std::isfinite(place.box.hi[a] - place.box.lo[a]))
+        v.Fail(*v.Find("min"), "the box from min to max is empty or not finite");
+    Vec3 tile = v.GetVector("tile", Vec3(0));
+    if (!(tile.x > 0 && tile.y > 0) || !std::isfinite(tile.x) || !std::isfinite(tile.y))
+      v.Fail(*v.Find("tile"), "the tile's x and y must be positive and finite");
+    place.tiling.tile = Vec2(tile.x, tile.y);
+    place.tiling.warp = v.GetFloat("warp", 0);
+    Vec3 wavelength = v.GetVector("warp_wavelength", Vec3(1, 1, 1));
+    place.tiling.wavelength = Vec2(wavelength.x, wavelength.y);
+    if (!(place.tiling.warp >= 0) || !std::isfinite(place.tiling.warp))
+      v.Fail(*v.Find("warp"), "warp must be a finite length ≥ 0");
+    if (!(wavelength.x > 0 && wavelength.y > 0) || !std::isfinite(wavelength.x) || !std::isfinite(wavelength.y))
+      v.Fail(*v.Find("warp_wavelength"), "the warp's wavelengths must be positive and finite");
+    // |∂q_x/∂v_y|, |∂q_y/∂v_x| < 1 keeps the warp one-to-one (det J > 0).
+    float shear = 2 * kPi * place.tiling.warp / std::min(wavelength.x, wavelength.y);
+    if (!(shear < 0.9f))
+      v.Fail(*v.Find("warp"), fmt::format("warp {} folds space (2π · warp / wavelength = {:.3g} must stay below 0.9)",
+                                          place.tiling.warp, shear));
+  } else if (ctx_.version_major() >= 2) {
     // Mitsuba 3: cell-centred; the data spans the unit cube under to_world
     // unless use_grid_bbox.
     place.convention = GridConvention::kCellCentred;
@@ -237,7 +263,7 @@ std::shared_ptr<const Volume> MediumFactory::BuildVolume(const SceneObject& medi
     medium.Fail(*p, "'" + name + "' must be a <volume>, a float or a colour");
   p->used = true;
   const SceneObject& v = *p->object;
-  if (v.type == "gridvolume") return BuildGrid(v);
+  if (v.type == "gridvolume" || v.type == "bdlc_tiled") return BuildGrid(v);
   if (v.type == "constvolume") {
     std::shared_ptr<const Volume> c;
     if (const Property* val = v.Find("value"); val && val->kind == Property::Kind::kVector)
@@ -247,7 +273,7 @@ std::shared_ptr<const Volume> MediumFactory::BuildVolume(const SceneObject& medi
     ctx_.CheckUnused(v);
     return c;
   }
-  v.Fail("unsupported volume type '" + v.type + "' (gridvolume, constvolume)");
+  v.Fail("unsupported volume type '" + v.type + "' (gridvolume, constvolume, bdlc_tiled)");
 }
 
 std::unique_ptr<Medium> MediumFactory::BuildHeterogeneous(const SceneObject& o) {

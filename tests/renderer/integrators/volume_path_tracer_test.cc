@@ -335,8 +335,9 @@ TEST(VolumePathTracer, HardCasesStayFiniteAndOnTheirClosedForms) {
 }
 
 TEST(VolumePathTracer, TheShippedMediaScenesRenderFinite) {
+  // Every method, at sizes that keep the cloth's dense pairs affordable.
   int scenes = 0;
-  for (const char* name : {"fog-box-g0", "fog-box-g05", "fog-box-g09", "fog-box-rgb", "smoke"}) {
+  for (const char* name : {"fog-box-g0", "fog-box-g05", "fog-box-g09", "fog-box-rgb", "smoke", "cloth"}) {
     SceneLoadOptions options;
     options.defines = {{"res", "12"}, {"spp", "8"}};
     auto scene = LoadScene(std::string(BDLC_SOURCE_DIR) + "/scenes/media/" + name + ".xml", options);
@@ -349,9 +350,25 @@ TEST(VolumePathTracer, TheShippedMediaScenesRenderFinite) {
     EXPECT_EQ(CountNonFinite(img), 0u) << name;
     EXPECT_GT(PixelStats(img).mean, 0) << name << " is black";
     EXPECT_EQ(stats.counters.medium_inconsistencies, 0u) << name;
+    for (const char* method : {"bdpt", "vpl", "bdlc", "bdlc-kk"}) {
+      RenderSettings settings;
+      settings.method = method;
+      settings.width = settings.height = 6;  // the cloth's pairs track through dense fibers
+      settings.spp = 4;
+      settings.vpls = 2000;
+      settings.eye_paths = 2;
+      settings.adaptation = 0.1f;  // no pre-pass
+      std::unique_ptr<RenderFrame> frame = PrepareFrame(LoadScene(std::string(BDLC_SOURCE_DIR) + "/scenes/media/" + name + ".xml", options), settings);
+      ImageRenderStats st;
+      Image im = RenderImage(*frame->integrator, 6, 6, 16, 0, &st);
+      EXPECT_EQ(CountNonFinite(im), 0u) << name << " " << method;
+      EXPECT_GT(PixelStats(im).mean, 0) << name << " " << method << " is black";
+      EXPECT_EQ(st.counters.medium_inconsistencies, 0u) << name << " " << method;
+      EXPECT_EQ(st.counters.nonfinite_samples, 0u) << name << " " << method;
+    }
     ++scenes;
   }
-  EXPECT_EQ(scenes, 5);
+  EXPECT_EQ(scenes, 6);
 }
 
 TEST(VolumePathTracer, RaysMeetingABoundaryFromTheWrongMediumAreCountedAndStop) {

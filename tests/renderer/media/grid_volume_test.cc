@@ -1,12 +1,16 @@
 // Grid lookups in both Mitsubas' conventions (MEDIA.md §1, §5.6): where the
 // nodes sit, what lies between and beyond them, the wrap modes, the
-// placement in the world, and fiber directions as structure tensors.
+// placement in the world, fiber directions as structure tensors, and the
+// tiled, warped grid of the cloth (bdlc_tiled).
 #include <cmath>
 #include <memory>
 
 #include <gtest/gtest.h>
 
+#include "renderer/core/rng.h"
 #include "renderer/media/grid_volume.h"
+#include "renderer/media/majorant_grid.h"
+#include "renderer/sampling/warp.h"
 
 namespace bdlc {
 namespace {
@@ -129,6 +133,81 @@ TEST(GridVolume, DirectionsInterpolateWithoutSign) {
   EXPECT_NEAR(std::abs(rq.y), 1, 1e-4);
   std::fill(h->data.begin(), h->data.end(), 0.f);
   EXPECT_EQ(LengthSquared(hv.LookupDirection(Vec3(0.5f, 0.5f, 0.5f))), 0);
+}
+
+// A tile of 6 × 5 × 4 over a slab of 20 × 20 tiles, 0.1 × 0.1 each.
+GridPlacement TiledPlace(float warp) {
+  GridPlacement p = Place(GridConvention::kCellCentred, Box(Vec3(0, 0, 0), Vec3(2, 2, 0.3f)));
+  p.tiling.tile = Vec2(0.1f, 0.1f);
+  p.tiling.warp = warp;
+  p.tiling.wavelength = Vec2(1.7f, 1.3f);
+  return p;
+}
+
+TEST(GridVolume, ATiledGridRepeatsItsTileAcrossTheSlabAtTheWarpedPoint) {
+  // Unwarped: every tile is the same, node for node, and values near a
+  // tile edge continue into the next tile (no seam: the repeat wraps the
+  // trilinear footprint). Warped: a point reads the unwarped grid at w(p).
+  auto g = Grid(6, 5, 4);
+  GridVolume flat(g, TiledPlace(0)), warped(g, TiledPlace(0.03f));
+  Sampler sampler(3, 0, 0, 0);
+  for (int k = 0; k < 2000; ++k) {
+    Vec3 p(1.8f * sampler.Next1D(), 1.8f * sampler.Next1D(), 0.3f * sampler.Next1D());
+    int tx = int(sampler.Next1D() * 2), ty = int(sampler.Next1D() * 2);
+    Vec3 q = p + Vec3(0.1f * tx, 0.1f * ty, 0);
+    ASSERT_NEAR(flat.Lookup(p), flat.Lookup(q), 2e-4) << "tile repeat at " << p.x << "," << p.y;
+    const float w = 0.03f;
+    Vec3 moved(p.x + w * std::sin(2 * kPi * p.y / 1.7f), p.y + w * std::sin(2 * kPi * p.x / 1.3f), p.z);
+    ASSERT_NEAR(warped.Lookup(p), flat.Lookup(moved), 2e-4) << "warp at " << p.x << "," << p.y;
+  }
+  // Across a tile edge the value is the trilinear mix of the last node of
+  // one tile and the first of the next.
+  // (y, z at node (2, 1)'s centre.)
+  float edge = flat.Lookup(Vec3(0.1f, 0.05f, 0.1125f));
+  EXPECT_NEAR(edge, (g->At(5, 2, 1) + g->At(0, 2, 1)) / 2, 1e-3);
+}
+
+TEST(GridVolume, ATiledGridsFibersFollowTheWarp) {
+  // A fiber t_tile in the tile is the image of a curve: moving along the
+  // looked-up world direction t by ε moves the warped point along t_tile.
+  auto g = Grid(6, 5, 4, 3);
+  Vec3 tile_dir = Normalize(Vec3(1, 2, 0.5f));
+  for (size_t i = 0; i < g->data.size(); i += 3) g->data[i] = tile_dir.x, g->data[i + 1] = tile_dir.y, g->data[i + 2] = tile_dir.z;
+  const float w = 0.03f;
+  GridVolume warped(g, TiledPlace(w));
+  auto warp = [&](const Vec3& v) {
+    return Vec3(v.x + w * std::sin(2 * kPi * v.y / 1.7f), v.y + w * std::sin(2 * kPi * v.x / 1.3f), v.z);
+  };
+  Sampler sampler(4, 0, 0, 0);
+  for (int k = 0; k < 500; ++k) {
+    Vec3 p(1.8f * sampler.Next1D(), 1.8f * sampler.Next1D(), 0.3f * sampler.Next1D());
+    Vec3 t = warped.LookupDirection(p);
+    ASSERT_NEAR(Length(t), 1, 1e-5);
+    Vec3 moved = Normalize(warp(p + t * 1e-3f) - warp(p - t * 1e-3f));
+    EXPECT_GT(std::abs(Dot(moved, tile_dir)), 0.9999f) << "at " << p.x << "," << p.y;
+  }
+}
+
+TEST(GridVolume, ATiledGridsMajorantIsAProfileOverHeightAboveEveryValue) {
+  auto g = Grid(6, 5, 4);
+  GridVolume warped(g, TiledPlace(0.03f));
+  MajorantGrid majorant(warped, 2.5f);
+  EXPECT_EQ(majorant.res()[0], 1);
+  EXPECT_EQ(majorant.res()[1], 1);
+  EXPECT_EQ(majorant.res()[2], 4);
+  Sampler sampler(5, 0, 0, 0);
+  for (int k = 0; k < 200; ++k) {
+    // A ray across the slab: every σ_t along it under the cell's bound.
+    Vec3 o(2 * sampler.Next1D(), 2 * sampler.Next1D(), 0.3f * sampler.Next1D());
+    Vec3 d = SquareToUniformSphere(sampler.Next2D());
+    majorant.Walk(o, d, 3, [&](float t0, float t1, float bound) {
+      for (int s = 0; s < 16; ++s) {
+        float t = t0 + (t1 - t0) * (s + 0.5f) / 16;
+        EXPECT_LE(2.5f * warped.Lookup(o + d * t), bound) << "ray " << k;
+      }
+      return true;
+    });
+  }
 }
 
 }  // namespace

@@ -147,10 +147,22 @@ TEST(MediumLoading, WhatIsRefusedIsNamedWithItsLine) {
     <volume name="density" type="gridvolume"><string name="filename" value="{}"/></volume>
     <volume name="albedo" type="constvolume"><float name="value" value="0.5"/></volume></medium>)", file);
   };
+  std::string good = (test::TempDir("medium_loading") / "good.vol").string();
+  std::ofstream(good, std::ios::binary) << EncodeVolFile(rgb);
+  auto tiled = [&](const std::string& params) {
+    return fmt::format(R"(<medium type="heterogeneous" id="m">
+    <volume name="density" type="bdlc_tiled"><string name="filename" value="{}"/>{}</volume></medium>)", good, params);
+  };
+  const std::string box = R"(<point name="min" x="0" y="0" z="0"/><point name="max" x="1" y="1" z="0.01"/>)";
   struct Bad {
     std::string medium, says;
   };
   const Bad bad[] = {
+      {tiled(""), "needs the box it fills"},
+      {tiled(box), "needs its tile's size"},
+      {tiled(box + R"(<vector name="tile" x="0" y="0.1" z="0"/>)"), "positive and finite"},
+      {tiled(box + R"(<vector name="tile" x="0.1" y="0.1" z="0"/><float name="warp" value="0.2"/>)"), "folds space"},
+      {tiled(box + R"(<vector name="tile" x="0.1" y="0.1" z="0"/><float name="warp" value="-1"/>)"), "warp must be"},
       {R"(<medium type="homogeneous" id="m"><float name="sigmaT" value="1"/><float name="sigmaA" value="1"/></medium>)", "not a mix"},
       {R"(<medium type="homogeneous" id="m"><string name="material" value="skin1"/><float name="sigmaT" value="1"/></medium>)", "not both"},
       {R"(<medium type="homogeneous" id="m"><string name="material" value="cheese"/></medium>)", "unknown material preset 'cheese'"},

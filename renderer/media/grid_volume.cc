@@ -108,16 +108,15 @@ void GridVolume::ForEachNode(const Vec3& p, Visit&& visit) const {
         (i[a] < 0 || i[a] + 1 >= res[a]))
       return;  // Mitsuba 0.6: zero unless all eight nodes exist
   }
+  // Each axis's two nodes, wrapped once.
+  int nodes[3][2];
+  for (int a = 0; a < 3; ++a)
+    for (int bit = 0; bit < 2; ++bit)
+      nodes[a][bit] = placement_.convention == GridConvention::kCellCentred ? Wrap(i[a] + bit, a) : i[a] + bit;
   for (int k = 0; k < 8; ++k) {
-    int n[3];
     float w = 1;
-    for (int a = 0; a < 3; ++a) {
-      int bit = (k >> a) & 1;
-      n[a] = i[a] + bit;
-      if (placement_.convention == GridConvention::kCellCentred) n[a] = Wrap(n[a], a);
-      w *= bit ? f[a] : 1 - f[a];
-    }
-    if (w > 0) visit(w, n[0], n[1], n[2]);
+    for (int a = 0; a < 3; ++a) w *= (k >> a) & 1 ? f[a] : 1 - f[a];
+    if (w > 0) visit(w, nodes[0][k & 1], nodes[1][(k >> 1) & 1], nodes[2][(k >> 2) & 1]);
   }
 }
 

@@ -64,6 +64,7 @@ class HeterogeneousMedium final : public Medium {
                       Sampler& sampler) const override;
   // 1: the weights' τ_w counts grids as clear (MEDIA.md §4).
   Color WeightTransmittance(const Vec3&, const Vec3&, float) const override { return Color(1); }
+  bool AttenuatesWeights() const override { return false; }
 
  private:
   float AreaBound() const;  // for the majorant; needs fiber_ and sggx_ set

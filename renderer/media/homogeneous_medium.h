@@ -26,6 +26,7 @@ class HomogeneousMedium final : public Medium {
   Color Transmittance(const Vec3& o, const Vec3& d, float length,
                       Sampler& sampler) const override;
   Color WeightTransmittance(const Vec3& o, const Vec3& d, float length) const override;
+  bool AttenuatesWeights() const override { return sigma_t_.Max() > 0; }
 
   // e^{−σ_t ℓ} per channel, with e^{−0·∞} = 1.
   Color Transmittance(float length) const;

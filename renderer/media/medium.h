@@ -46,6 +46,8 @@ class Medium {
   virtual Color Transmittance(const Vec3& o, const Vec3& d, float length,
                               Sampler& sampler) const = 0;
   virtual Color WeightTransmittance(const Vec3& o, const Vec3& d, float length) const = 0;
+  // Whether WeightTransmittance can be below 1 anywhere (false for grids).
+  virtual bool AttenuatesWeights() const = 0;
 
   const PhaseFunction& phase() const { return *phase_; }
 

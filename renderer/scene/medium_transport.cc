@@ -67,6 +67,7 @@ Color TransmittanceAlong(const Scene& scene, Ray ray, const Vec3& target, int me
 
 float WeightTransmittanceBetween(const Scene& scene, const Vec3& a, const Vec3& b, int medium,
                                  bool to_infinity) {
+  if (!scene.media_attenuate_weights()) return 1;  // grids only: every piece counts 1
   Vec3 d = b;
   float length = kInfinity;
   if (!to_infinity) {

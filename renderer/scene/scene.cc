@@ -41,6 +41,7 @@ void Scene::Finalize() {
       light_media_[lights_[shapes_[a.shape].light].get()] = shapes_[a.shape].exterior;
   }
   pending_area_.clear();
+  for (const auto& m : media_) media_attenuate_weights_ |= m->AttenuatesWeights();
 
   for (const Shape& s : shapes_) bounds_.Extend(s.ComputeBounds());
   if (bounds_.Empty()) bounds_.Extend(Vec3(0));

@@ -67,6 +67,8 @@ class Scene {
   // none of it.
   bool has_media() const { return !media_.empty() || null_boundaries_; }
   const std::vector<std::shared_ptr<const Medium>>& media() const { return media_; }
+  // Some medium's τ_w of the weights can be below 1 (Medium::AttenuatesWeights).
+  bool media_attenuate_weights() const { return media_attenuate_weights_; }
   const Medium* medium(int index) const { return index >= 0 ? media_[index].get() : nullptr; }
   int camera_medium() const { return camera_medium_; }
   int LightMedium(const Light* light) const {
@@ -97,6 +99,7 @@ class Scene {
   std::vector<std::shared_ptr<const Medium>> media_;
   int camera_medium_ = -1;
   bool null_boundaries_ = false;
+  bool media_attenuate_weights_ = false;
   std::unordered_map<const Light*, int> light_media_;
   std::unique_ptr<Accel> accel_;
   struct PendingArea {

@@ -122,7 +122,9 @@ def hash01(i, j, k, seed):
     return h / 4294967295.0
 
 
-def value_noise(x, y, z, seed):
+def value_noise(x, y, z, seed, wrap=None):
+    """Smooth noise on the integer lattice; `wrap` = (nx, ny) makes the
+    lattice repeat every nx cells in x and ny in y."""
     i, j, k = math.floor(x), math.floor(y), math.floor(z)
     fx, fy, fz = x - i, y - j, z - k
     sx, sy, sz = (f * f * (3 - 2 * f) for f in (fx, fy, fz))
@@ -130,7 +132,10 @@ def value_noise(x, y, z, seed):
     for c in range(8):
         a, b, d = c & 1, (c >> 1) & 1, (c >> 2) & 1
         w = (sx if a else 1 - sx) * (sy if b else 1 - sy) * (sz if d else 1 - sz)
-        v += w * hash01(i + a, j + b, k + d, seed)
+        li, lj = i + a, j + b
+        if wrap:
+            li, lj = li % wrap[0], lj % wrap[1]
+        v += w * hash01(li, lj, k + d, seed)
     return v
 
 
@@ -212,16 +217,8 @@ TWIST = math.radians(30)        # ply twist of the fibers about the yarn axis
 
 def periodic_noise(x, y, z, cells=(6, 6, 4), seed=11):
     """Value noise over the tile whose lattice wraps in x and y: no seams."""
-    gx, gy, gz = x / TILE[0] * cells[0], y / TILE[1] * cells[1], z / TILE[2] * cells[2]
-    i, j, k = math.floor(gx), math.floor(gy), math.floor(gz)
-    fx, fy, fz = gx - i, gy - j, gz - k
-    sx, sy, sz = (f * f * (3 - 2 * f) for f in (fx, fy, fz))
-    v = 0.0
-    for c in range(8):
-        a, b, d = c & 1, (c >> 1) & 1, (c >> 2) & 1
-        w = (sx if a else 1 - sx) * (sy if b else 1 - sy) * (sz if d else 1 - sz)
-        v += w * hash01((i + a) % cells[0], (j + b) % cells[1], k + d, seed)
-    return v
+    return value_noise(x / TILE[0] * cells[0], y / TILE[1] * cells[1], z / TILE[2] * cells[2], seed,
+                       wrap=cells[:2])
 
 
 def normalize(v):

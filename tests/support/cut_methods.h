@@ -4,7 +4,11 @@
 // through each technique's own code).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
 
 #include "renderer/frame/vpl_frame.h"
 #include "renderer/integrators/vpl_lightcuts.h"
@@ -60,6 +64,67 @@ inline Vpl VplAtEyeVertex(const Vps& x, const Vec3& toward) {
   v.alpha_d = DirectionalityNorm(*h.bsdf, h.frame.ToLocal(wi), {h.uv, h.uv_width});  // unrounded, as the pass
   v.I = Color(1.f);
   return v;
+}
+
+// An eye path `chain` closed by `light`: technique j is the VPS chain[j]
+// with the VPL the light pass would store at chain[j + 1] (the last one
+// with `light`); each technique's weights, and the one-loop reference over
+// the whole path with T τ_w as the pairs take it. `valid` is false when
+// some pair carries nothing.
+struct ClosedPath {
+  bool valid = false;
+  std::vector<PairTerms> terms;
+  std::vector<PairWeights> w;
+  std::vector<double> ref;
+};
+
+inline ClosedPath WeighClosedPath(const Scene& scene, const std::vector<Vps>& chain, const Vpl& light,
+                                  const WeightSettings& ws) {
+  ClosedPath c;
+  size_t n = chain.size();
+  c.terms.resize(n);
+  c.w.resize(n);
+  for (size_t j = 0; j < n; ++j) {
+    Vpl vpl = j + 1 < n ? VplAtEyeVertex(chain[j + 1], j + 2 < n ? chain[j + 2].hit.p : light.p) : light;
+    c.terms[j] = EvaluatePair(scene, chain[j], vpl);
+    if (!c.terms[j].valid) return c;
+    c.w[j] = PairTechniqueWeights(scene, chain[j], vpl, c.terms[j], ws);
+  }
+  std::vector<double> m, d, t;
+  std::vector<bool> delta(n + 1, false);
+  d.push_back(0);  // D_1 enters no weight: Γ_1 = ∞, and there is no w_0
+  for (size_t j = 0; j < n; ++j) {
+    m.push_back(WeightScalar(c.terms[j].M));
+    d.push_back(WeightScalar(c.terms[j].D));
+    t.push_back(c.terms[j].T * c.terms[j].tau_w);  // in float, as the pairs take it
+  }
+  m.push_back(0);
+  c.ref = PathWeights(m, d, delta, t, true, ws);
+  c.valid = true;
+  return c;
+}
+
+// Each technique's w_j equals the reference's and what technique j + 1
+// recomputes as its w_{j−1}, to rounding; returns Σ w (checked ≤ 1).
+// Counts the later techniques that take weight, and the worst mismatch.
+inline double ExpectTechniquesAgree(const ClosedPath& c, uint64_t path, int* later_weight,
+                                    double* worst_mismatch) {
+  double sum = 0;
+  size_t n = c.w.size();
+  for (size_t j = 0; j < n; ++j) {
+    const std::vector<PairWeights>& w = c.w;
+    sum += w[j].w;
+    double scale = std::max(c.ref[j], 1e-3);
+    *worst_mismatch = std::max(*worst_mismatch, std::abs(w[j].w - c.ref[j]) / scale);
+    EXPECT_NEAR(w[j].w, c.ref[j], 1e-9 * scale) << "path " << path << ", technique " << j + 1 << " of " << n;
+    if (j > 0) {
+      EXPECT_NEAR(w[j].w_prev, w[j - 1].w, 1e-9 * std::max(w[j - 1].w, 1e-3))
+          << "path " << path << ": technique " << j + 1 << " recomputes w_" << j << " otherwise";
+      *later_weight += w[j].w > 1e-3;
+    }
+  }
+  EXPECT_LE(sum, 1 + 1e-12) << "path " << path;
+  return sum;
 }
 
 }  // namespace bdlc::test

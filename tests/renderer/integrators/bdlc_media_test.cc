@@ -55,7 +55,7 @@ TEST(BdlcMedia, RealPathsThroughFogWeighAtMostOneAndEveryTechniqueAgrees) {
     WeightSettings ws{.c_clamp = 0.05, .c_d = 1};
     EyePathSettings eye{.max_depth = -1, .bidirectional = true, .weights = ws, .prune = false};
     int paths = 0, medium_vps = 0, later_weight = 0, below_one = 0;
-    double worst_sum = 0;
+    double worst_sum = 0, worst_mismatch = 0;
     for (uint64_t e = 0; e < 6000; ++e) {
       Sampler sampler(3, kCameraDomain, e, 0);
       Ray ray = CameraRay(*scene, int(e % 16), int(e / 16 % 16), sampler);
@@ -68,45 +68,17 @@ TEST(BdlcMedia, RealPathsThroughFogWeighAtMostOneAndEveryTechniqueAgrees) {
       EXPECT_EQ(counters.medium_inconsistencies, 0u);
       if (chain.empty()) continue;
       const Vpl& light = *emitters[Mix64(e) % emitters.size()];
-      size_t n = chain.size();
-      std::vector<PairTerms> terms(n);
-      std::vector<PairWeights> w(n);
-      bool valid = true;
-      for (size_t j = 0; j < n && valid; ++j) {
-        Vpl vpl = j + 1 < n ? test::VplAtEyeVertex(chain[j + 1], j + 2 < n ? chain[j + 2].hit.p : light.p)
-                            : light;
-        terms[j] = EvaluatePair(*scene, chain[j], vpl);
-        valid = terms[j].valid;
-        if (valid) w[j] = PairTechniqueWeights(*scene, chain[j], vpl, terms[j], ws);
-      }
-      if (!valid) continue;
+      test::ClosedPath closed = test::WeighClosedPath(*scene, chain, light, ws);
+      if (!closed.valid) continue;
       ++paths;
       for (const Vps& v : chain) medium_vps += v.InMedium();
-      std::vector<double> m, d, t;
-      std::vector<bool> delta(n + 1, false);
-      d.push_back(0);
-      for (size_t j = 0; j < n; ++j) {
-        m.push_back(WeightScalar(terms[j].M));
-        d.push_back(WeightScalar(terms[j].D));
-        t.push_back(terms[j].T * terms[j].tau_w);  // in float, as the pairs take it
-        EXPECT_LE(terms[j].tau_w, 1.f);
-        EXPECT_GT(terms[j].tau_w, 0.f);
+      for (const PairTerms& t : closed.terms) {
+        EXPECT_LE(t.tau_w, 1.f);
+        EXPECT_GT(t.tau_w, 0.f);
       }
-      m.push_back(0);
-      std::vector<double> ref = PathWeights(m, d, delta, t, true, ws);
-      double sum = 0;
-      for (size_t j = 0; j < n; ++j) {
-        sum += w[j].w;
-        EXPECT_NEAR(w[j].w, ref[j], 1e-9 * std::max(ref[j], 1e-3)) << "path " << e << ", technique " << j + 1;
-        if (j > 0) {
-          EXPECT_NEAR(w[j].w_prev, w[j - 1].w, 1e-9 * std::max(w[j - 1].w, 1e-3))
-              << "path " << e << ": technique " << j + 1 << " recomputes w_" << j << " otherwise";
-          later_weight += w[j].w > 1e-3;
-        }
-      }
-      below_one += n >= 2 && sum < 0.999;
+      double sum = test::ExpectTechniquesAgree(closed, e, &later_weight, &worst_mismatch);
+      below_one += chain.size() >= 2 && sum < 0.999;
       worst_sum = std::max(worst_sum, sum);
-      EXPECT_LE(sum, 1 + 1e-12) << "path " << e;
     }
     RecordProperty("worst_sum", fmt::format("{:.17g}", worst_sum));
     EXPECT_GT(paths, 2000);

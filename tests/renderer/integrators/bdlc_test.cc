@@ -61,46 +61,14 @@ TEST(Bdlc, RealPathsWeighAtMostOneAndEveryTechniqueAgreesOnEachWeight) {
     });
     if (chain.empty()) continue;
     const Vpl& light = *emitters[Mix64(e) % emitters.size()];
-    size_t n = chain.size();
-    std::vector<PairTerms> terms(n);
-    std::vector<PairWeights> w(n);
-    bool valid = true;
-    for (size_t j = 0; j < n && valid; ++j) {
-      Vpl vpl = j + 1 < n ? test::VplAtEyeVertex(chain[j + 1], j + 2 < n ? chain[j + 2].hit.p : light.p)
-                          : light;
-      terms[j] = EvaluatePair(*scene, chain[j], vpl);
-      valid = terms[j].valid;
-      if (valid) w[j] = PairTechniqueWeights(*scene, chain[j], vpl, terms[j], ws);
-    }
-    if (!valid) continue;
+    test::ClosedPath closed = test::WeighClosedPath(*scene, chain, light, ws);
+    if (!closed.valid) continue;
     ++paths;
+    size_t n = chain.size();
     long_paths += n >= 2;
-    // The reference over v_1 … v_n and the light.
-    std::vector<double> m, d, t;
-    std::vector<bool> delta(n + 1, false);
-    d.push_back(0);  // D_1 enters no weight: Γ_1 = ∞, and there is no w_0
-    for (size_t j = 0; j < n; ++j) {
-      m.push_back(WeightScalar(terms[j].M));
-      d.push_back(WeightScalar(terms[j].D));
-      t.push_back(terms[j].T);
-    }
-    m.push_back(0);
-    std::vector<double> ref = PathWeights(m, d, delta, t, true, ws);
-    double sum = 0;
-    for (size_t j = 0; j < n; ++j) {
-      sum += w[j].w;
-      double tol = 1e-9 * std::max(ref[j], 1e-3);
-      worst_mismatch = std::max(worst_mismatch, std::abs(w[j].w - ref[j]) / std::max(ref[j], 1e-3));
-      EXPECT_NEAR(w[j].w, ref[j], tol) << "path " << e << ", technique " << j + 1 << " of " << n;
-      if (j > 0) {
-        EXPECT_NEAR(w[j].w_prev, w[j - 1].w, 1e-9 * std::max(w[j - 1].w, 1e-3))
-            << "path " << e << ": technique " << j + 1 << " recomputes w_" << j << " otherwise";
-        later_weight += w[j].w > 1e-3;
-      }
-    }
+    double sum = test::ExpectTechniquesAgree(closed, e, &later_weight, &worst_mismatch);
     if (n >= 2 && sum < 0.999) ++mu_bound;
     worst_sum = std::max(worst_sum, sum);
-    EXPECT_LE(sum, 1 + 1e-12) << "path " << e;
   }
   RecordProperty("paths", paths);
   RecordProperty("worst_sum", fmt::format("{:.17g}", worst_sum));

@@ -313,14 +313,7 @@ def cloth(name, what):
 """
     c = tuple((slab_lo[i] + slab_hi[i]) / 2 for i in range(3))
     h = tuple((slab_hi[i] - slab_lo[i]) / 2 for i in range(3))
-    xml = f"""<?xml version="1.0"?>
-<!-- {what}
-     Written by generate.py; see README.md. -->
-<scene version="0.6.0">
-    <default name="spp" value="64"/>
-    <default name="res" value="128"/>
-    <integrator type="volpath"><integer name="maxDepth" value="-1"/></integrator>
-{medium}    <sensor type="perspective">
+    xml = HEADER.format(what=what) + medium + f"""    <sensor type="perspective">
         <float name="fov" value="30"/>
         <transform name="toWorld"><lookat origin="0, -0.07, 0.045" target="0, 0, 0.001" up="0, 0, 1"/></transform>
         <sampler type="independent"><integer name="sampleCount" value="$spp"/></sampler>

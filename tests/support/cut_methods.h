@@ -11,9 +11,11 @@
 #include <gtest/gtest.h>
 
 #include "renderer/frame/vpl_frame.h"
+#include "renderer/integrators/camera_sample.h"
 #include "renderer/integrators/vpl_lightcuts.h"
 #include "renderer/materials/bsdf.h"
 #include "renderer/render/render_image.h"
+#include "renderer/vpl/eye_path.h"
 #include "renderer/vpl/vpl_terms.h"
 
 namespace bdlc::test {
@@ -64,6 +66,28 @@ inline Vpl VplAtEyeVertex(const Vps& x, const Vec3& toward) {
   v.alpha_d = DirectionalityNorm(*h.bsdf, h.frame.ToLocal(wi), {h.uv, h.uv_width});  // unrounded, as the pass
   v.I = Color(1.f);
   return v;
+}
+
+// The VPLs a frame holds on area emitters (to close eye paths with).
+inline std::vector<const Vpl*> EmitterVpls(const VplFrame& f) {
+  std::vector<const Vpl*> out;
+  for (const Vpl& v : f.vpls.vpls)
+    if (v.kind == VplKind::kCosine) out.push_back(&v);
+  return out;
+}
+
+// The VPSs of eye path `e` (seeded by it) through pixel (e mod res, e / res mod res).
+inline std::vector<Vps> EyeChain(const Scene& scene, uint64_t e, int res, const EyePathSettings& eye) {
+  Sampler sampler(3, kCameraDomain, e, 0);
+  Ray ray = CameraRay(scene, int(e % res), int(e / res % res), sampler);
+  std::vector<Vps> chain;
+  RenderCounters counters;
+  TraceEyePath(scene, ray, Color(1.f), eye, sampler, &counters, [&](const Vps& v) {
+    chain.push_back(v);
+    return Color();
+  });
+  EXPECT_EQ(counters.medium_inconsistencies, 0u);
+  return chain;
 }
 
 // An eye path `chain` closed by `light`: technique j is the VPS chain[j]

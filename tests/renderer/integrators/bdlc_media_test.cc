@@ -48,24 +48,14 @@ TEST(BdlcMedia, RealPathsThroughFogWeighAtMostOneAndEveryTechniqueAgrees) {
       <float name="albedo" value="0.9"/><phase type="hg"><float name="g" value="0.5"/></phase></medium>)"}) {
     auto scene = LoadXml(test::MediumFurnace(medium, 16));
     VplFrame f = PrepareVplFrame(*scene, {.vpls = 2000, .seed = 7, .clamp = {}, .adaptation = 0.5f});
-    std::vector<const Vpl*> emitters;
-    for (const Vpl& v : f.vpls.vpls)
-      if (v.kind == VplKind::kCosine) emitters.push_back(&v);
+    std::vector<const Vpl*> emitters = test::EmitterVpls(f);
     ASSERT_GT(emitters.size(), 100u);
     WeightSettings ws{.c_clamp = 0.05, .c_d = 1};
     EyePathSettings eye{.max_depth = -1, .bidirectional = true, .weights = ws, .prune = false};
     int paths = 0, medium_vps = 0, later_weight = 0, below_one = 0;
     double worst_sum = 0, worst_mismatch = 0;
     for (uint64_t e = 0; e < 6000; ++e) {
-      Sampler sampler(3, kCameraDomain, e, 0);
-      Ray ray = CameraRay(*scene, int(e % 16), int(e / 16 % 16), sampler);
-      std::vector<Vps> chain;
-      RenderCounters counters;
-      TraceEyePath(*scene, ray, Color(1.f), eye, sampler, &counters, [&](const Vps& v) {
-        chain.push_back(v);
-        return Color();
-      });
-      EXPECT_EQ(counters.medium_inconsistencies, 0u);
+      std::vector<Vps> chain = test::EyeChain(*scene, e, 16, eye);
       if (chain.empty()) continue;
       const Vpl& light = *emitters[Mix64(e) % emitters.size()];
       test::ClosedPath closed = test::WeighClosedPath(*scene, chain, light, ws);

@@ -42,23 +42,14 @@ TEST(Bdlc, RealPathsWeighAtMostOneAndEveryTechniqueAgreesOnEachWeight) {
   // Measured: 16,250 paths, worst Σ w = 1, worst mismatch 0.
   auto scene = test::GlossyBox(32);
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 4000, .seed = 7});
-  std::vector<const Vpl*> emitters;
-  for (const Vpl& v : f.vpls.vpls)
-    if (v.kind == VplKind::kCosine) emitters.push_back(&v);
+  std::vector<const Vpl*> emitters = test::EmitterVpls(f);
   ASSERT_GT(emitters.size(), 100u);
   WeightSettings ws{.c_clamp = 0.05, .c_d = 1};
   EyePathSettings eye{.max_depth = -1, .bidirectional = true, .weights = ws, .prune = false};
   int paths = 0, long_paths = 0, mu_bound = 0, later_weight = 0;
   double worst_sum = 0, worst_mismatch = 0;
   for (uint64_t e = 0; e < 20000; ++e) {
-    Sampler sampler(3, kCameraDomain, e, 0);
-    Ray ray = CameraRay(*scene, int(e % 32), int(e / 32 % 32), sampler);
-    std::vector<Vps> chain;
-    RenderCounters counters;
-    TraceEyePath(*scene, ray, Color(1.f), eye, sampler, &counters, [&](const Vps& v) {
-      chain.push_back(v);
-      return Color();
-    });
+    std::vector<Vps> chain = test::EyeChain(*scene, e, 32, eye);
     if (chain.empty()) continue;
     const Vpl& light = *emitters[Mix64(e) % emitters.size()];
     test::ClosedPath closed = test::WeighClosedPath(*scene, chain, light, ws);

@@ -20,6 +20,7 @@
 #include "renderer/integrators/camera_sample.h"
 #include "renderer/vpl/eye_path.h"
 #include "renderer/vpl/vpl_pass.h"
+#include "renderer/scene/loader/scene_loader.h"
 #include "tests/support/temp_dir.h"
 #include "tests/support/test_scenes.h"
 
@@ -104,14 +105,17 @@ std::vector<std::vector<uint32_t>> Members(const LightTree& tree) {
   return members;
 }
 
-// S Σ w M T D I of one VPS over VPLs, per channel, visibility taken as 1.
+// S Σ w M T τ D I of one VPS over VPLs, per channel, visibility taken as 1
+// and τ as τ_w: the exact transmittance of gray homogeneous media, above
+// every estimate through grids (τ_w = 1 there); 1 without media. (The
+// clamp caps w M T τ_w D, so a sum with τ = 1 may exceed C_clamp.)
 Color WeightedSum(const Scene& scene, const VplSet& set, const Vps& v,
                   const std::vector<uint32_t>& vpls, const WeightSettings& weights) {
   Color sum;
   for (uint32_t m : vpls) {
     PairTerms t = EvaluatePair(scene, v, set.vpls[m]);
     if (!t.valid) continue;
-    Color mtd = t.M * t.D * t.T;
+    Color mtd = t.M * t.D * t.T * t.tau_w;
     float w = float(PairWeight(scene, v, set.vpls[m], t, weights));
     sum += mtd * set.vpls[m].I * w * v.S;
   }
@@ -324,6 +328,60 @@ TEST(ClusterBounds, WeightFoldedBoundsCoverEveryBidirectionalPair) {
   RecordProperty("later_vps", later);
   RecordProperty("finite_gamma_vps", folded);
   RecordProperty("pairs_checked", checked);
+}
+
+TEST(ClusterBounds, BoundsCoverEveryPairOfMediumVplsAndVps) {
+  // In forward-scattering fog (HG g = 0.9) and in the cloth (Gaussian
+  // fibers along a tiled, warped orientation grid): cube maps and phase
+  // bounds over cones of medium VPL clusters, phase bounds of medium VPS
+  // clusters, τ̂ = 1 — every pair bound above its members' weighted sum
+  // (bdlc's weights, visibility and transmittance taken as 1).
+  SceneLoadOptions options;
+  options.defines = {{"res", "16"}};
+  std::unique_ptr<Scene> scenes[] = {
+      test::LoadXml(test::MediumFurnace(R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="2"/>
+        <float name="albedo" value="0.9"/><phase type="hg"><float name="g" value="0.9"/></phase></medium>)", 16)),
+      LoadScene(std::string(BDLC_SOURCE_DIR) + "/scenes/media/cloth.xml", options)};
+  scenes[1]->Finalize();
+  WeightSettings ws{.c_clamp = 0.05, .c_d = 1};
+  MultidimSettings s{.weights = ws};
+  LightcutSettings ls{.weights = ws};
+  for (const auto& scene : scenes) {
+    VplSet vpls = TraceVpls(*scene, {.target_vpls = 1500, .seed = 11});
+    LightTree tree = BuildLightTree(*scene, vpls, 1, 4);
+    const auto& nodes = tree.nodes();
+    std::vector<std::vector<uint32_t>> members = Members(tree);
+    int medium_vpls = 0, medium_vps = 0, checked = 0, violations = 0;
+    for (const Vpl& v : vpls.vpls) medium_vpls += v.kind == VplKind::kMedium;
+    std::vector<Vps> vps = EyePathVps(*scene, 60, ws, 3);
+    for (const Vps& v : vps) medium_vps += v.InMedium();
+    GatherTree gather(vps, 3);
+    for (uint32_t g = 0; g < gather.nodes().size(); g += 3) {
+      const GatherNode& G = gather.nodes()[g];
+      for (size_t l = 0; l < nodes.size(); l += 29) {
+        if (G.leaf && nodes[l].leaf) continue;
+        float bound = PairErrorBound(vps, gather, g, tree, uint32_t(l), s);
+        Color total;
+        for (uint32_t k = G.first; k < G.first + G.count; ++k)
+          total += WeightedSum(*scene, vpls, vps[gather.order()[k]], members[l], ws);
+        ++checked;
+        if (total.Max() > bound * 1.001 + 1e-9 && ++violations < 5)
+          ADD_FAILURE() << "gather " << g << " (" << G.count << " VPSs), light " << l << ": sum "
+                        << total.Max() << " > bound " << bound;
+        if (G.leaf && !nodes[l].leaf) {
+          const Vps& v = vps[G.rep];
+          float node_bound = NodeErrorBound(v, tree, uint32_t(l), ls);
+          if (WeightedSum(*scene, vpls, v, members[l], ws).Max() > node_bound * 1.001 + 1e-9 && ++violations < 5)
+            ADD_FAILURE() << "VPS " << G.rep << ", light " << l << " above its node bound";
+        }
+      }
+    }
+    EXPECT_EQ(violations, 0);
+    EXPECT_GT(checked, 1000);
+    EXPECT_GT(medium_vpls, 500) << "the light pass must scatter in the medium";
+    EXPECT_GT(medium_vps, 60) << "eye paths must make VPSs in the medium";
+    EXPECT_GT(tree.maps().size(), 20u) << "anisotropic medium clusters take cube maps";
+  }
 }
 
 // One multidimensional cut per pixel against the exhaustive sum, at 24²,

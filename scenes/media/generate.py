@@ -89,21 +89,23 @@ def slats():
 
 
 def fog_box(name, what, sigma_t, g):
+    """sigma_t None: the same box without fog (what MEDIA.md's paper-settings
+    comparison renders beside the fog)."""
     medium = f"""    <medium type="homogeneous" id="fog">
         <rgb name="sigmaT" value="{sigma_t}"/>
         <float name="albedo" value="0.8"/>
         <phase type="hg"><float name="g" value="{g}"/></phase>
     </medium>
-"""
+""" if sigma_t else ""
+    fog_ref = '\n        <ref id="fog"/>' if sigma_t else ""
     spot = f"""    <emitter type="spot">
         <transform name="toWorld"><lookat origin="{', '.join('%g' % x for x in SPOT_FROM)}" target="{', '.join('%g' % x for x in SPOT_TO)}" up="0, 1, 0"/></transform>
         <float name="cutoffAngle" value="20"/>
         <float name="beamWidth" value="15"/>
-        <rgb name="intensity" value="4"/>
-        <ref id="fog"/>
+        <rgb name="intensity" value="4"/>{fog_ref}
     </emitter>
 """
-    xml = (HEADER.format(what=what) + medium + sensor('\n        <ref id="fog"/>') + room() + slats()
+    xml = (HEADER.format(what=what) + medium + sensor(fog_ref) + room() + slats()
            + spot + "</scene>\n")
     with open(os.path.join(HERE, name), "w") as f:
         f.write(xml)
@@ -348,6 +350,7 @@ if __name__ == "__main__":
     for name, g in (("fog-box-g0.xml", 0), ("fog-box-g05.xml", 0.5), ("fog-box-g09.xml", 0.9)):
         fog_box(name, f"The fog box: a spot through three slats into fog (sigma_t 1/m, albedo 0.8, HG g = {g}).",
                 "1", g)
+    fog_box("fog-box-clear.xml", "The fog box without its fog: the same room, slats and spot in vacuum.", None, 0)
     fog_box("fog-box-rgb.xml", "The fog box with RGB extinction (0.6, 1.0, 1.6)/m, HG g = 0.5.",
             "0.6, 1.0, 1.6", 0.5)
     write_plume("smoke.vol", (32, 64, 32))

@@ -274,6 +274,30 @@ TEST(VolumePathTracer, BdptAgreesWithPtOnTheShippedScenes) {
 
 // The hard cases of issue 21 for the unbiased methods: finite, and where a
 // closed form exists, on it.
+// The lightcut methods on a hard case's document: no non-finite pixel, and
+// each method's mean in its window [lo, hi] (vpl, bdlc, bdlc-kk).
+void ExpectLightcutsWithin(const std::string& xml, const double (&lo)[3], const double (&hi)[3],
+                           const char* what) {
+  const char* methods[] = {"vpl", "bdlc", "bdlc-kk"};
+  for (int m = 0; m < 3; ++m) {
+    RenderSettings settings;
+    settings.method = methods[m];
+    settings.vpls = 5000;
+    settings.eye_paths = 8;
+    settings.adaptation = 0.5f;  // no pre-pass: C_clamp from L_a = 0.5
+    auto frame = PrepareFrame(LoadSceneFromString(xml, "test.xml", "."), settings);
+    const Camera& cam = frame->scene->camera();
+    ImageRenderStats st;
+    Image img = RenderImage(*frame->integrator, cam.width(), cam.height(), 16, 0, &st);
+    EXPECT_EQ(CountNonFinite(img), 0u) << what << " " << methods[m];
+    EXPECT_EQ(st.counters.nonfinite_samples, 0u) << what << " " << methods[m];
+    double mean = PixelStats(img).mean;
+    EXPECT_GE(mean, lo[m]) << what << " " << methods[m];
+    EXPECT_LE(mean, hi[m]) << what << " " << methods[m];
+    ::testing::Test::RecordProperty(fmt::format("{}_{}", what, methods[m]), fmt::format("{:.6f}", mean));
+  }
+}
+
 TEST(VolumePathTracer, HardCasesStayFiniteAndOnTheirClosedForms) {
   auto both = [](const Scene& scene, int spp) {
     VolumePathTracer pt(scene, {.spp = spp, .max_depth = -1, .rr_depth = 8, .seed = 21});
@@ -290,9 +314,11 @@ TEST(VolumePathTracer, HardCasesStayFiniteAndOnTheirClosedForms) {
   // albedo 0.9: the transmitted part is e^{−τ}, the scattered one ≤ what
   // an albedo-1 slab would add.
   for (const auto& [tau, lo, hi] : {std::tuple{1e4, 0.0, 0.05}, {1e-6, 1 - 1e-5, 1 + 1e-5}}) {
-    auto scene = LoadXml(Scene06(fmt::format(R"(<medium type="homogeneous" id="slab">
+    std::string xml = Scene06(fmt::format(R"(<medium type="homogeneous" id="slab">
       <float name="sigmaT" value="{}"/><float name="albedo" value="0.9"/></medium>)", tau),
-                                 body, "0,0,5", 4, 0.5f));
+                              body, "0,0,5", 4, 0.5f);
+    ExpectLightcutsWithin(xml, {lo, lo, lo}, {hi, hi, hi}, tau > 1 ? "slab_tau_1e4" : "slab_tau_1e-6");
+    auto scene = LoadXml(xml);
     auto [a, b] = both(*scene, 64);
     for (const Image* img : {&a, &b}) {
       EXPECT_EQ(CountNonFinite(*img), 0u) << "τ " << tau;
@@ -301,11 +327,18 @@ TEST(VolumePathTracer, HardCasesStayFiniteAndOnTheirClosedForms) {
       EXPECT_LE(st.mean, hi) << "τ " << tau;
     }
   }
-  // HG g = ±0.99 and fibers of γ = 0.01 in the furnace: still 0.5.
-  ExpectFurnace(R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="2"/>
-    <float name="albedo" value="1"/><phase type="hg"><float name="g" value="0.99"/></phase></medium>)", "hg 0.99");
-  ExpectFurnace(R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="2"/>
-    <float name="albedo" value="1"/><phase type="hg"><float name="g" value="-0.99"/></phase></medium>)", "hg -0.99");
+  // HG g = ±0.99 and fibers of γ = 0.01 in the furnace: still 0.5. The
+  // lightcut methods: finite; bdlc-kk within 10 % of 0.5 (D up to 1.6·10³
+  // makes its 5000 VPLs noisy: measured 0.509, 0.500, 0.498); vpl and bdlc
+  // below L_e, what their clamp and w^D remove (measured vpl 0.04–0.11,
+  // bdlc 0.20–0.35).
+  const double kLo[3] = {0, 0, 0.45}, kHi[3] = {0.5, 0.52, 0.55};
+  for (const char* g : {"0.99", "-0.99"}) {
+    std::string medium = fmt::format(R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="2"/>
+    <float name="albedo" value="1"/><phase type="hg"><float name="g" value="{}"/></phase></medium>)", g);
+    ExpectFurnace(medium, g);
+    ExpectLightcutsWithin(test::MediumFurnace(medium), kLo, kHi, g[0] == '-' ? "hg_-0.99" : "hg_0.99");
+  }
   VoxelGrid g;
   g.res[0] = g.res[1] = g.res[2] = 4;
   g.bounds.lo = Vec3(-1, -1, -1);
@@ -313,22 +346,30 @@ TEST(VolumePathTracer, HardCasesStayFiniteAndOnTheirClosedForms) {
   g.data.assign(64, 1.f);
   std::string path = (test::TempDir("media_hard") / "ones.vol").string();
   std::ofstream(path, std::ios::binary) << EncodeVolFile(g);
-  ExpectFurnace(fmt::format(R"(<medium type="heterogeneous" id="fog">
+  std::string fiber = fmt::format(R"(<medium type="heterogeneous" id="fog">
     <volume name="density" type="gridvolume"><string name="filename" value="{}"/></volume>
     <volume name="albedo" type="constvolume"><float name="value" value="1"/></volume>
     <volume name="orientation" type="constvolume"><vector name="value" x="0" y="1" z="0"/></volume>
-    <phase type="microflake"><float name="stddev" value="0.01"/></phase></medium>)", path), "fiber γ 0.01");
+    <phase type="microflake"><float name="stddev" value="0.01"/></phase></medium>)", path);
+  ExpectFurnace(fiber, "fiber γ 0.01");
+  ExpectLightcutsWithin(test::MediumFurnace(fiber), kLo, kHi, "fiber_0.01");
   // A point light 10⁻⁴ from where the fog is densest around the camera's
   // view, and the camera itself inside a grid medium: finite.
-  auto near = LoadXml(Scene06(fmt::format(R"(<medium type="heterogeneous" id="fog">
+  std::string near_xml = Scene06(fmt::format(R"(<medium type="heterogeneous" id="fog">
     <volume name="density" type="gridvolume"><string name="filename" value="{}"/></volume>
     <volume name="albedo" type="constvolume"><float name="value" value="0.9"/></volume>
     <float name="scale" value="3"/></medium>)", path),
                               R"(<shape type="cube"><ref name="interior" id="fog"/></shape>
     <emitter type="point"><point name="position" x="0" y="0" z="0.0001"/><rgb name="intensity" value="1"/>
       <ref id="fog"/></emitter>)",
-                              "0,0.2,0.5", 8, 60, R"(<ref id="fog"/>)"));
+                              "0,0.2,0.5", 8, 60, R"(<ref id="fog"/>)");
+  auto near = LoadXml(near_xml);
   auto [a, b] = both(*near, 16);
+  // pt at 16 spp is itself noisy here (bdpt at 8 reads 1.39 against its
+  // 1.15): bdlc and bdlc-kk within 30 % of pt (measured 1.112), vpl below.
+  double pt_mean = PixelStats(a).mean;
+  const double near_lo[3] = {0, 0.7 * pt_mean, 0.7 * pt_mean}, near_hi[3] = {1.3 * pt_mean, 1.3 * pt_mean, 1.3 * pt_mean};
+  ExpectLightcutsWithin(near_xml, near_lo, near_hi, "near_point_light");
   EXPECT_EQ(CountNonFinite(a), 0u);
   EXPECT_EQ(CountNonFinite(b), 0u);
   EXPECT_GT(PixelStats(a).mean, 0);

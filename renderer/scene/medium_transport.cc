@@ -42,6 +42,16 @@ Color TransmittanceAlong(const Scene& scene, Ray ray, const Vec3& target, int me
                          bool to_infinity, Sampler& sampler, RenderCounters* counters) {
   Color tr(1);
   const Vec3 d = ray.d;
+  if (!scene.medium_boundaries()) {
+    // One medium all the way: a visibility test, then its transmittance.
+    float remaining = to_infinity ? kInfinity : Dot(target - ray.o, d) * (1 - 1e-4f);
+    if (!(remaining > ray.tmin)) return tr;
+    ray.tmax = remaining;
+    ++counters->shadow_rays;
+    if (scene.Occluded(ray)) return Color(0);
+    const Medium* m = scene.medium(medium);
+    return m ? m->Transmittance(ray.o, d, remaining, sampler) : tr;
+  }
   // Boundaries crossed: a closed scene cannot need more; a runaway loop
   // (a degenerate mesh) is cut off as blocked.
   for (int crossing = 0; crossing < 1024; ++crossing) {
@@ -79,6 +89,13 @@ float WeightTransmittanceBetween(const Scene& scene, const Vec3& a, const Vec3& 
   // The endpoints' own surfaces are not crossings: the segment's ends are
   // trimmed by a fraction of its length (of the scene's size to infinity).
   float trim = 1e-4f * (to_infinity ? Length(scene.bounds().Diagonal()) : length);
+  if (!scene.medium_boundaries()) {
+    // One medium all the way.
+    const Medium* m = scene.medium(medium);
+    if (!m) return 1;
+    if (!(length < kInfinity)) return m->AttenuatesWeights() ? 0.f : 1.f;
+    return m->WeightTransmittance(a, d, length).Luminance();
+  }
   Color tau(1);
   float t0 = 0;
   Ray ray{a, d, trim, to_infinity ? kInfinity : length - trim};
@@ -86,7 +103,7 @@ float WeightTransmittanceBetween(const Scene& scene, const Vec3& a, const Vec3& 
     std::optional<SurfaceHit> hit = scene.Intersect(ray);
     float t1 = hit ? hit->t : length;
     if (const Medium* m = scene.medium(medium)) {
-      if (!(t1 < kInfinity)) return 0;  // an unbounded medium to infinity
+      if (!(t1 < kInfinity)) return m->AttenuatesWeights() ? 0.f : 1.f;  // a medium to infinity
       tau *= m->WeightTransmittance(a + d * t0, d, t1 - t0);
     }
     if (!hit) break;

@@ -42,6 +42,7 @@ void Scene::Finalize() {
   }
   pending_area_.clear();
   for (const auto& m : media_) media_attenuate_weights_ |= m->AttenuatesWeights();
+  for (const Shape& s : shapes_) medium_boundaries_ |= !s.bsdf || s.IsMediumTransition();
 
   for (const Shape& s : shapes_) bounds_.Extend(s.ComputeBounds());
   if (bounds_.Empty()) bounds_.Extend(Vec3(0));

@@ -69,6 +69,10 @@ class Scene {
   const std::vector<std::shared_ptr<const Medium>>& media() const { return media_; }
   // Some medium's τ_w of the weights can be below 1 (Medium::AttenuatesWeights).
   bool media_attenuate_weights() const { return media_attenuate_weights_; }
+  // Some shape is a medium transition or index-matched: a ray may change
+  // medium on its way. Without, every segment stays in the medium it
+  // starts in (fog filling a room).
+  bool medium_boundaries() const { return medium_boundaries_; }
   const Medium* medium(int index) const { return index >= 0 ? media_[index].get() : nullptr; }
   int camera_medium() const { return camera_medium_; }
   int LightMedium(const Light* light) const {
@@ -100,6 +104,7 @@ class Scene {
   int camera_medium_ = -1;
   bool null_boundaries_ = false;
   bool media_attenuate_weights_ = false;
+  bool medium_boundaries_ = false;
   std::unordered_map<const Light*, int> light_media_;
   std::unique_ptr<Accel> accel_;
   struct PendingArea {

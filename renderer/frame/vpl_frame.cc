@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include <spdlog/spdlog.h>
 #include <tbb/parallel_for.h>
 
 #include "renderer/core/rng.h"
@@ -63,6 +64,9 @@ VplFrame PrepareVplFrame(const Scene& scene, const VplFrameSettings& s) {
   // that kept VPLs carry. Without one it was 22× less relMSE there.
   bool clamped = !s.clamp || std::isfinite(*s.clamp);
   VplImportance importance = s.importance == VplImportance::kAuto && clamped ? VplImportance::kOff : s.importance;
+  if (importance == VplImportance::kOn && scene.has_media())
+    spdlog::warn("vpl_importance: on is ignored in a scene with media (its sensor points and visibility "
+                 "test know none); every VPL is kept");
   f.vpls = TraceVpls(scene, {.target_vpls = s.vpls, .seed = s.seed, .max_depth = s.max_depth,
                              .importance = importance});
   auto t0 = std::chrono::steady_clock::now();

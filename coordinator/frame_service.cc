@@ -170,7 +170,9 @@ grpc::Status FrameService::Submit(grpc::ServerContext* ctx, const wire::TileResu
                      "expected 0 or " + std::to_string(n * 4) + " cut-size bytes, got " +
                          std::to_string(req->cut_sizes().size()));
   result.cut_sizes.resize(req->cut_sizes().size() / 4);
-  std::memcpy(result.cut_sizes.data(), req->cut_sizes().data(), req->cut_sizes().size());
+  // Methods without cuts send none: memcpy must not see the empty vector's null data.
+  if (!result.cut_sizes.empty())
+    std::memcpy(result.cut_sizes.data(), req->cut_sizes().data(), req->cut_sizes().size());
   switch (scheduler_.Check(req->lease_id(), index, req->worker_id())) {
     case TileScheduler::Outcome::kUnknown:
       return reject_as("unknown_lease", grpc::StatusCode::FAILED_PRECONDITION, "no such lease");

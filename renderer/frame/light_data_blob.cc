@@ -41,7 +41,7 @@ std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
     w.Put(n.cone.sin_half);
     w.Put(n.d_cos), w.Put(n.d_hemi), w.Put(n.d_omni);
     w.Put(n.right), w.Put(n.rep);
-    w.Put(uint8_t(n.leaf | n.infinite << 1 | n.oriented << 2 | n.mapped << 3));
+    w.Put(uint8_t(n.leaf | n.infinite << 1 | n.oriented << 2 | n.mapped << 3 | n.delta << 4));
   }
   w.Put(uint64_t(tree.maps().size()));
   for (size_t m = 0; m < tree.maps().size(); ++m) {
@@ -94,9 +94,9 @@ void DeserializeLightData(std::string_view blob, VplSet* set, LightTree* tree) {
     n.d_cos = r.Get<float>(), n.d_hemi = r.Get<float>(), n.d_omni = r.Get<float>();
     n.right = r.Get<uint32_t>(), n.rep = r.Get<uint32_t>();
     uint8_t flags = r.Get<uint8_t>();
-    if (flags > 15) ThrowInputError("light data", "bad flags {} of node {}", flags, i);
+    if (flags > 31) ThrowInputError("light data", "bad flags {} of node {}", flags, i);
     n.leaf = flags & 1, n.infinite = (flags >> 1) & 1, n.oriented = (flags >> 2) & 1;
-    n.mapped = (flags >> 3) & 1;
+    n.mapped = (flags >> 3) & 1, n.delta = (flags >> 4) & 1;
     // Children come after their parent, the left one next (as Build lays
     // them out and descents assume): no cycles.
     bool bad = !n.leaf && (i + 1 >= nn || n.right >= nn || n.right <= i + 1);

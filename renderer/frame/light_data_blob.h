@@ -12,7 +12,7 @@
 
 namespace bdlc {
 
-constexpr uint32_t kLightDataVersion = 8;  // 8: each VPL's texture footprint
+constexpr uint32_t kLightDataVersion = 9;  // 9: a node's delta-emitter flag
 
 std::string SerializeLightData(const VplSet& vpls, const LightTree& tree);
 // Throws InputError naming what is wrong (magic, version, size, checksum).

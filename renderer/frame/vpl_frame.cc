@@ -53,7 +53,10 @@ LightTree BuildLightTree(const Scene& scene, const VplSet& vpls, float c_d, uint
       return m;
     };
   };
-  return LightTree(vpls.vpls, c_d, &glossy, bound, map_members);
+  std::vector<uint8_t> delta(vpls.vpls.size());
+  for (size_t i = 0; i < delta.size(); ++i)
+    delta[i] = RoleOf(scene, vpls.vpls[i]) == VplRole::kDeltaEmitter;
+  return LightTree(vpls.vpls, c_d, &glossy, bound, map_members, &delta);
 }
 
 VplFrame PrepareVplFrame(const Scene& scene, const VplFrameSettings& s) {

@@ -2,6 +2,8 @@
 // the cone of directions between them, the distance, the directionality.
 #pragma once
 
+#include <algorithm>
+
 #include "renderer/lightcuts/light_tree.h"
 #include "renderer/materials/cone_bound.h"
 
@@ -19,5 +21,15 @@ float MinDistance2(const Vec3& x, const LightNode& node);
 // leaving the cluster toward the sensor point), from the node's terms.
 // `map`: the node's cube map (LightTree::MapOf), if it has one.
 float MaxDirectionality(const LightNode& node, const CubeMapBound* map, const Cone& toward_x);
+
+// Bound of Σ_k I_k w_k M_k T_k D_k over a cluster's VPLs, per unit VPS
+// strength, from `mtd` ≥ every pair's M T D: w^C caps each pair at
+// C_clamp but a delta emitter's (VplRole), whose share of the intensity's
+// largest channel `delta_i` bounds (LightTree::DeltaIntensity).
+inline float ClampedClusterBound(float i_max, float delta_i, float mtd, float c_clamp) {
+  float b = i_max * std::min(c_clamp, mtd);
+  if (delta_i > 0 && mtd > c_clamp) b += delta_i * (mtd - c_clamp);
+  return b;
+}
 
 }  // namespace bdlc

@@ -26,8 +26,9 @@ bool Oriented(VplKind k) { return k == VplKind::kSurface || k == VplKind::kCosin
 
 
 LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<uint8_t>* glossy,
-                     const GlossyBound& glossy_bound, uint32_t map_members)
-    : c_d_(c_d), glossy_(glossy) {
+                     const GlossyBound& glossy_bound, uint32_t map_members,
+                     const std::vector<uint8_t>* delta)
+    : c_d_(c_d), glossy_(glossy), delta_(delta) {
   std::vector<uint32_t> finite, infinite;
   Bounds3 b;
   for (uint32_t i = 0; i < vpls.size(); ++i) {
@@ -68,7 +69,8 @@ LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<
     infinite_root_ = Build(vpls, items.data(), uint32_t(items.size()), true);
   }
   if (glossy_ && glossy_bound) BuildMaps(glossy_bound, std::max(map_members, 2u));
-  glossy_ = nullptr;  // the caller's flags are needed during the build only
+  glossy_ = delta_ = nullptr;  // the caller's flags are needed during the build only
+  BuildDeltaIntensities();
   BuildDescentSteps();
   BuildRepresentativeTable();
   MoveToHugePages(&nodes_);
@@ -148,6 +150,28 @@ void LightTree::ReorderVpls(std::vector<Vpl>* vpls) {
   MoveToHugePages(vpls);
 }
 
+void LightTree::BuildDeltaIntensities() {
+  delta_i_.clear();
+  // Into flagged subtrees only (Build flags a delta leaf's ancestors; a
+  // blob brings its flags), restating each flag from what is below it.
+  auto visit = [&](auto&& self, uint32_t node) -> Color {
+    LightNode& n = nodes_[node];
+    if (!n.delta) return Color();
+    Color sum = n.leaf ? n.I : self(self, Left(node)) + self(self, n.right);
+    n.delta = sum.Max() > 0;
+    if (n.delta) delta_i_.push_back({node, sum.Max()});
+    return sum;
+  };
+  for (uint32_t root : {finite_root_, infinite_root_})
+    if (root != kNone) visit(visit, root);
+  std::sort(delta_i_.begin(), delta_i_.end());
+}
+
+float LightTree::FlaggedDeltaIntensity(uint32_t node) const {
+  auto it = std::lower_bound(delta_i_.begin(), delta_i_.end(), std::pair<uint32_t, float>{node, 0.f});
+  return it != delta_i_.end() && it->first == node ? it->second : 0.f;
+}
+
 const CubeMapBound* LightTree::MapOf(uint32_t node) const {
   if (!nodes_[node].mapped) return nullptr;
   auto it = std::lower_bound(mapped_.begin(), mapped_.end(), node);
@@ -212,6 +236,7 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, BuildItem* items, uint32
     node.rep = items[0].vpl;
     node.leaf = 1;
     node.infinite = infinite;
+    node.delta = delta_ && (*delta_)[items[0].vpl];
     SetLeafBounds(&node, v, glossy_ ? (*glossy_)[items[0].vpl] : 0);
     return id;
   }
@@ -246,6 +271,7 @@ uint32_t LightTree::Build(const std::vector<Vpl>& vpls, BuildItem* items, uint32
   node.infinite = infinite;
   node.rep = HashToUnit(id, 0) < LeftProbability(l, r) ? l.rep : r.rep;
   node.oriented = l.oriented || r.oriented;
+  node.delta = l.delta || r.delta;
   if (l.oriented && r.oriented) node.cone = ConeUnion(l.cone, r.cone);
   else node.cone = l.oriented ? l.cone : r.cone;
   node.d_cos = std::max(l.d_cos, r.d_cos);
@@ -312,6 +338,7 @@ LightTree LightTree::FromNodes(std::vector<LightNode> nodes, uint32_t finite_roo
   t.maps_ = std::move(maps);
   t.finite_root_ = finite_root;
   t.infinite_root_ = infinite_root;
+  t.BuildDeltaIntensities();
   t.BuildDescentSteps();
   t.BuildRepresentativeTable();
   MoveToHugePages(&t.nodes_);

@@ -39,6 +39,9 @@ struct LightNode {
   // Many glossy members: min(D, C_D) of all of them is bounded by a cube map
   // (LightTree::MapOf), and d_hemi leaves them out.
   uint8_t mapped : 1 = 0;
+  // Holds a delta emitter's VPL, whose pairs are not clamped (VplRole): its
+  // share of I is LightTree::DeltaIntensity.
+  uint8_t delta : 1 = 0;
   // Row of the node in the representative table (upper levels only), or
   // kNoSlot. Not serialised: rebuilt from the nodes.
   uint16_t slot = 0xffff;
@@ -78,9 +81,11 @@ class LightTree {
   // `glossy` tells, per VPL, that its D is not bounded by d_cos · cos
   // (from its BSDF); null when every surface VPL is diffuse.
   // With `glossy_bound`, clusters of many glossy VPLs get cube maps.
+  // `delta` marks, per VPL, the VPLs of delta emitters (null: none is).
   explicit LightTree(const std::vector<Vpl>& vpls, float c_d = 1,
                      const std::vector<uint8_t>* glossy = nullptr,
-                     const GlossyBound& glossy_bound = {}, uint32_t map_members = kMapMembers);
+                     const GlossyBound& glossy_bound = {}, uint32_t map_members = kMapMembers,
+                     const std::vector<uint8_t>* delta = nullptr);
 
   const std::vector<LightNode>& nodes() const { return nodes_; }
   // Nodes are laid out depth first: a left child follows its parent.
@@ -92,6 +97,12 @@ class LightTree {
   size_t bytes() const;
   // The cube map of a mapped node, else null.
   const CubeMapBound* MapOf(uint32_t node) const;
+  // The largest channel of the summed intensity of the delta emitters' VPLs
+  // in the cluster: 0 unless the node's `delta` flag is set. Few nodes have
+  // it (a delta light's leaf and its ancestors), so a sorted list holds them.
+  float DeltaIntensity(uint32_t node) const {
+    return nodes_[node].delta ? FlaggedDeltaIntensity(node) : 0.f;
+  }
   // Mapped nodes in increasing order, and their maps.
   const std::vector<uint32_t>& mapped_nodes() const { return mapped_; }
   const std::vector<CubeMapBound>& maps() const { return maps_; }
@@ -134,6 +145,9 @@ class LightTree {
   uint32_t Build(const std::vector<Vpl>& vpls, BuildItem* items, uint32_t n, bool infinite);
   void SetLeafBounds(LightNode* node, const Vpl& v, uint8_t glossy) const;
   void BuildMaps(const GlossyBound& bound, uint32_t map_members);
+  // Flags the ancestors of the delta leaves and sums their intensities.
+  void BuildDeltaIntensities();
+  float FlaggedDeltaIntensity(uint32_t node) const;
   uint32_t Descend(uint32_t node, uint32_t set) const;
   // Tabulates the representatives of the nodes above depth 0.7 log2(n), so the
   // table stays a small fraction of the tree at any size.
@@ -165,9 +179,11 @@ class LightTree {
   std::vector<uint32_t> table_;  // slot × kTabulatedSets
   std::vector<uint32_t> mapped_;
   std::vector<CubeMapBound> maps_;
+  std::vector<std::pair<uint32_t, float>> delta_i_;  // (node, DeltaIntensity), by node
   // Build inputs, valid during construction only.
   float c_d_ = 1;
   const std::vector<uint8_t>* glossy_ = nullptr;
+  const std::vector<uint8_t>* delta_ = nullptr;
 
   std::vector<LightNode> nodes_;
   uint32_t finite_root_ = kNone, infinite_root_ = kNone;

@@ -54,14 +54,15 @@ float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
   Cone toward = c.Reversed();
   float d_hat = MaxDirectionality(n, nullptr, toward);
   float m_hat = MaxMaterialOverCone(vps, c);
+  float delta_i = tree.DeltaIntensity(node);
   // The cube map only when the clamp does not bind already.
-  if (!(m_hat > 0 && d_hat > 0 && m_hat * t_hat * d_hat >= c_clamp)) {
+  if (delta_i > 0 || !(m_hat > 0 && d_hat > 0 && m_hat * t_hat * d_hat >= c_clamp)) {
     if (const CubeMapBound* map = tree.MapOf(node)) d_hat += map->MaxOver(toward);
   }
   if (d_hat == 0) return 0;
   float mtd = m_hat * t_hat * d_hat;
   if (std::isnan(mtd)) mtd = kInfinity;  // 0 · ∞: no bound
-  return vps.S.Max() * n.I.Max() * std::min(c_clamp, mtd);
+  return vps.S.Max() * ClampedClusterBound(n.I.Max(), delta_i, mtd, c_clamp);
 }
 
 Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tree, const Vps& vps,

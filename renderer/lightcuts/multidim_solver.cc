@@ -82,7 +82,10 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   // The clamp often binds (near or overlapping boxes): the costly terms —
   // cube maps and lobeless members — only when they can change the bound.
   float clamped = G.S.Max() * L.I.Max() * c_clamp;
-  auto binds = [&](float m, float d) { return m > 0 && d > 0 && m * t_hat * d >= c_clamp; };
+  float delta_i = lights.DeltaIntensity(l);  // pairs the clamp does not bound
+  auto binds = [&](float m, float d) {
+    return delta_i == 0 && m > 0 && d > 0 && m * t_hat * d >= c_clamp;
+  };
   Cone toward = c.Reversed();
   float d_hat = MaxDirectionality(L, nullptr, toward);
   float m_hat = MaxLobeMaterialOverCone(G, c);
@@ -101,7 +104,7 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   }
   float mtd = m_hat * t_hat * d_hat;
   if (std::isnan(mtd)) mtd = kInfinity;
-  return G.S.Max() * L.I.Max() * std::min(c_clamp, mtd);
+  return G.S.Max() * ClampedClusterBound(L.I.Max(), delta_i, mtd, c_clamp);
 }
 
 Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightTree& lights,

@@ -37,13 +37,17 @@ double VplFactor(double gamma, double d_next) {
   return std::min(Ratio(gamma, d_next), 1.0);
 }
 
+double VplFactor(double gamma, double d_next, VplRole vpl) {
+  return vpl == VplRole::kDeltaEmitter ? 1 : VplFactor(gamma, d_next);
+}
+
 double SegmentWeight(double sum_before, double mu, double m, double t, double d_next,
-                     bool vpl_on_emitter, const WeightSettings& s) {
+                     VplRole vpl, const WeightSettings& s) {
   if (std::isinf(m) || std::isinf(d_next)) return 0;  // a segment ending on a delta vertex
   double w = 1 - sum_before;  // w^E
   double mtd = m * t * d_next;
-  if (mtd > 0) w = std::min(w, std::min(s.c_clamp / mtd, 1.0));  // w^C
-  if (!vpl_on_emitter && d_next > 0) w = std::min(w, std::min(s.c_d / d_next, 1.0));  // w^D
+  if (vpl != VplRole::kDeltaEmitter && mtd > 0) w = std::min(w, std::min(s.c_clamp / mtd, 1.0));  // w^C
+  if (vpl == VplRole::kScattering && d_next > 0) w = std::min(w, std::min(s.c_d / d_next, 1.0));  // w^D
   if (!s.kollig_keller) w = std::min(w, mu - sum_before);  // w^μ
   return std::max(0.0, w);
 }
@@ -110,7 +114,7 @@ bool VpsWeightState::Prunable(double d_max, const WeightSettings& s) const {
 double VpsWeightState::PrevWeight(double d, const WeightSettings& s, bool on_emitter) const {
   if (first || prev_delta) return 0;
   return SegmentWeight(sum_before_prev, VplFactor(gamma_prev, d) * p_prev, m_prev, t_prev, d,
-                       on_emitter, s);
+                       on_emitter ? VplRole::kEmitter : VplRole::kScattering, s);
 }
 
 double VpsWeightState::EmissionWeight(double d, const WeightSettings& s) const {
@@ -122,20 +126,20 @@ double VpsWeightState::EmissionWeight(double d, const WeightSettings& s) const {
 }
 
 PairWeights WeighPair(const VpsWeightState& v, double m, double d, double d_next, double t,
-                      bool vpl_on_emitter, bool vpl_delta, const WeightSettings& s) {
+                      VplRole vpl, bool vpl_delta, const WeightSettings& s) {
   PairWeights p;
   // w_{j−1}: VPS at v_{j−1}, VPL at v_j (an eye vertex, never an emitter).
   p.w_prev = v.PrevWeight(d, s);
   if (vpl_delta || std::isinf(m)) return p;  // no technique ends on a delta vertex
   double sum = v.sum_before_prev + p.w_prev;
-  double mu = VplFactor(v.gamma, d_next) * MuFactor(v.gamma, d, m) * v.p_prev;
-  p.w = SegmentWeight(sum, mu, m, t, d_next, vpl_on_emitter, s);
+  double mu = VplFactor(v.gamma, d_next, vpl) * MuFactor(v.gamma, d, m) * v.p_prev;
+  p.w = SegmentWeight(sum, mu, m, t, d_next, vpl, s);
   return p;
 }
 
 std::vector<double> PathWeights(const std::vector<double>& m, const std::vector<double>& d,
                                 const std::vector<bool>& delta, const std::vector<double>& t,
-                                bool light_on_emitter, const WeightSettings& s) {
+                                VplRole light, const WeightSettings& s) {
   size_t n = m.size();  // vertices v_1 … v_n; v_n on the light
   std::vector<double> w(n > 0 ? n - 1 : 0);
   double theta = 0, p = 1, sum = 0;
@@ -144,8 +148,9 @@ std::vector<double> PathWeights(const std::vector<double>& m, const std::vector<
     double f = MuFactor(gamma, d[j], m[j]);
     bool ends_on_delta = delta[j] || delta[j + 1];
     if (!ends_on_delta) {
-      double mu = VplFactor(gamma, d[j + 1]) * f * p;
-      w[j] = SegmentWeight(sum, mu, m[j], t[j], d[j + 1], light_on_emitter && j + 2 == n, s);
+      VplRole role = j + 2 == n ? light : VplRole::kScattering;
+      double mu = VplFactor(gamma, d[j + 1], role) * f * p;
+      w[j] = SegmentWeight(sum, mu, m[j], t[j], d[j + 1], role, s);
     }
     sum += w[j];
     p *= f;

@@ -3,8 +3,9 @@
 // v_{j+1} — takes, so that the weights along any path sum to at most one.
 //
 //   w_j = max(0, min(w^E_j, w^C_j, w^D_j, w^μ_j))                     (4)
-//   w^E_j = 1 − Σ_{i<j} w_i,  w^C_j = min(C_clamp / (M_j T_j D_{j+1}), 1),
-//   w^D_j = min(C_D / D_{j+1}, 1) (not for VPLs on emitters),  w^μ_j = μ_j − Σ_{i<j} w_i
+//   w^E_j = 1 − Σ_{i<j} w_i,  w^C_j = min(C_clamp / (M_j T_j D_{j+1}), 1)
+//   (not for delta emitters), w^D_j = min(C_D / D_{j+1}, 1) (not for VPLs on
+//   emitters),  w^μ_j = μ_j − Σ_{i<j} w_i
 //   Θ_j = Σ_{i<j} sqrt(1/(π M_i)),  Γ_j = ∞ if Θ_j < sqrt(1/(π C_M)) else C_μ
 //   F_i = min(Γ_i/D_i, Γ_i/M_i, 1),  P_j = ∏_{i≤j} F_i,  μ_j = min(Γ_j/D_{j+1}, 1) P_j
 //
@@ -14,11 +15,27 @@
 // Weights are deterministic functions of the path: no pdfs, S or I.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "renderer/core/vec.h"  // kInfinity
 
 namespace bdlc {
+
+// What the VPL at the end of a segment is, for the constraints that apply.
+enum class VplRole : uint8_t {
+  kScattering,    // a light path's scattering vertex: w^C and w^D
+  kEmitter,       // a sample of an area or environment light: w^C only
+  // A point, spot or directional light: no w^C, no w^D, no VPL factor in
+  // μ (VplFactor). Its VPL is the light itself, not a sample of it (one per
+  // light, MergeDeltaEmitterVpls), so it carries none of the VPL pass's
+  // noise that w^C exists to hide (Walter et al. 2012 §4 (2)); and no
+  // other technique can take what a constraint removes, as no eye path
+  // reaches a delta light: the clamp lost the spot's glow in fog and two
+  // thirds of the cloth's direct light. Our choice; the pair is then
+  // next-event estimation, unbiased, with its known variance as d → 0.
+  kDeltaEmitter,
+};
 
 struct WeightSettings {
   double c_clamp = kInfinity;  // L_a / (800 I_avg)
@@ -36,10 +53,15 @@ double Gamma(double theta, const WeightSettings& s);
 double MuFactor(double gamma, double d, double m);
 // min(Γ / D_{j+1}, 1): the VPL's factor of μ_j.
 double VplFactor(double gamma, double d_next);
+// The same for a VPL of this role: 1 for a delta emitter. The factor makes
+// μ non-increasing along a path that goes on from v_{j+1} (F_{j+1} ≤ it)
+// and leaves a sharp VPL to the next eye vertex; at a delta light no path
+// goes on and no eye vertex can take it (as w^D, ALGORITHM.md §4 item 3).
+double VplFactor(double gamma, double d_next, VplRole vpl);
 
 // Eq. 4 for one segment: `sum_before` = Σ_{i<j} w_i, `mu` = μ_j.
 double SegmentWeight(double sum_before, double mu, double m, double t, double d_next,
-                     bool vpl_on_emitter, const WeightSettings& s);
+                     VplRole vpl, const WeightSettings& s);
 
 // What a VPS at v_j keeps of its eye path for its weights (§4b).
 struct VpsWeightState {
@@ -95,14 +117,14 @@ struct PairWeights {
 // `m`, `d`: M_j and D_j at ψ_j (direction v_j → v_{j+1}); `d_next`: the
 // VPL's D_{j+1} toward v_j; `t`: T_{j,j+1}.
 PairWeights WeighPair(const VpsWeightState& vps, double m, double d, double d_next, double t,
-                      bool vpl_on_emitter, bool vpl_delta, const WeightSettings& s);
+                      VplRole vpl, bool vpl_delta, const WeightSettings& s);
 
 // A whole path v_1 … v_ℓ (camera excluded), all in one loop: the reference
 // the techniques are tested against. `m`, `d`, `delta` per vertex (the last
-// is the light: only its d and `light_on_emitter` are used); `t[i]` = T of
-// the segment v_{i+1} → v_{i+2}. Returns w_1 … w_{ℓ−1}.
+// is the light: only its d and `light` are used); `t[i]` = T of the segment
+// v_{i+1} → v_{i+2}. Returns w_1 … w_{ℓ−1}.
 std::vector<double> PathWeights(const std::vector<double>& m, const std::vector<double>& d,
                                 const std::vector<bool>& delta, const std::vector<double>& t,
-                                bool light_on_emitter, const WeightSettings& s);
+                                VplRole light, const WeightSettings& s);
 
 }  // namespace bdlc

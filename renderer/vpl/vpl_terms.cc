@@ -102,7 +102,7 @@ PairWeights PairTechniqueWeights(const Scene& scene, const Vps& vps, const Vpl& 
   double d = 0;
   if ((!v.first && !v.prev_delta) || !std::isinf(v.gamma))
     d = WeightScalar(VpsDirectionality(scene, vps, t.psi, vps.wo_world));
-  return WeighPair(v, WeightScalar(t.M), d, WeightScalar(t.D), t.T * t.tau_w, OnLight(vpl.kind),
+  return WeighPair(v, WeightScalar(t.M), d, WeightScalar(t.D), t.T * t.tau_w, RoleOf(scene, vpl),
                    false, s);
 }
 

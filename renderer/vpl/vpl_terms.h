@@ -81,6 +81,20 @@ Color PairTransmittance(const Scene& scene, const Vps& vps, const Vpl& vpl, cons
 // weighted term of any channel stays below its pair's bound.
 inline double WeightScalar(const Color& c) { return c.Max(); }
 
+// Which constraints the VPL's pairs take (VplRole): a scattering vertex,
+// a sample of an area or environment light, or a delta light itself.
+inline VplRole RoleOf(const Scene& scene, const Vpl& vpl) {
+  switch (vpl.kind) {
+    case VplKind::kSurface:
+    case VplKind::kMedium: return VplRole::kScattering;
+    case VplKind::kIsotropic:
+    case VplKind::kSpot: return VplRole::kDeltaEmitter;  // point and spot lights only
+    case VplKind::kCosine: return VplRole::kEmitter;
+    case VplKind::kInfinite: break;
+  }
+  return scene.lights()[vpl.index]->IsDelta() ? VplRole::kDeltaEmitter : VplRole::kEmitter;
+}
+
 // The weight of the pair (eq. 4 through the VPS's own technique, §4b): for
 // a VPS that starts its eye path it is standard VPL's min(w^C, w^D, 1); a
 // later VPS recomputes its predecessor's weight from its own D toward the

@@ -123,7 +123,7 @@ inline ClosedPath WeighClosedPath(const Scene& scene, const std::vector<Vps>& ch
     t.push_back(c.terms[j].T * c.terms[j].tau_w);  // in float, as the pairs take it
   }
   m.push_back(0);
-  c.ref = PathWeights(m, d, delta, t, true, ws);
+  c.ref = PathWeights(m, d, delta, t, RoleOf(scene, light), ws);
   c.valid = true;
   return c;
 }

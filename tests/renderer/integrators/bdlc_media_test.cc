@@ -3,7 +3,7 @@
 // agreeing on every weight and their sum at most one; the pruning radius of
 // an isotropic medium vertex against its golden values; bounds of medium
 // VPLs and VPSs above every sampled value; the medium furnace (bdlc-kk at
-// L_e, vpl ≤ bdlc ≤ L_e).
+// L_e, vpl ≤ bdlc ≤ L_e); a point light in fog keeping its direct light.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -21,6 +21,8 @@
 #include "renderer/media/homogeneous_medium.h"
 #include "renderer/media/isotropic_phase.h"
 #include "renderer/media/sggx_phase.h"
+#include "renderer/integrators/volume_path_tracer.h"
+#include "renderer/render/render_image.h"
 #include "renderer/sampling/warp.h"
 #include "renderer/scene/medium_transport.h"
 #include "renderer/vpl/eye_path.h"
@@ -246,6 +248,53 @@ TEST(BdlcMedia, TheMediumFurnaceGivesBdlcKkTheEmittedRadianceAndVplLess) {
       EXPECT_NEAR(mean[1], 0.5, tol) << "bdlc: μ stays 1 in isotropic fog, as bdlc-kk's";
     }
   }
+}
+
+TEST(BdlcMedia, APointLightInFogKeepsItsDirectLightUnderAStrictClamp) {
+  // A point light in a ball of fog (σ_t 2, albedo 0.5, isotropic), off the
+  // frame so that every eye ray passes it at 0.1 or more (finite variance
+  // for pt's next-event estimation). C_clamp = 0.01 binds on its pairs
+  // within 0.8 of it: with w^C on them, bdlc-kk lost that light for good
+  // (no eye path reaches a delta light; measured 0.687 of pt). Unclamped,
+  // as the delta emitter's role gives, bdlc-kk and bdlc (μ = 1 in
+  // isotropic fog) render pt's energy (measured 1.012); vpl, whose medium
+  // VPLs stay clamped, no more than it (0.732).
+  std::string xml = test::Scene06(
+      R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="2"/><float name="albedo" value="0.5"/></medium>)",
+      R"(<shape type="sphere"><float name="radius" value="1"/><ref name="interior" id="fog"/></shape>
+    <emitter type="point"><point name="position" x="0.42" y="0" z="0"/><rgb name="intensity" value="1"/>
+      <ref id="fog"/></emitter>)",
+      "0,0,1.8", 16, 20);
+  auto scene = LoadXml(xml);
+  constexpr int kSeeds = 6;
+  double pt_sum = 0, pt_sum2 = 0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    VolumePathTracer pt(*scene, {.spp = 512, .max_depth = -1, .rr_depth = 5, .seed = uint64_t(seed + 1)});
+    double m = test::PixelStats(RenderImage(pt, 16, 16, 16, 0, nullptr), 0).mean;
+    pt_sum += m, pt_sum2 += m * m;
+  }
+  double pt = pt_sum / kSeeds;
+  double pt_err = std::sqrt(std::max(0.0, pt_sum2 / kSeeds - pt * pt) / (kSeeds - 1));
+  double mean[3] = {};
+  for (uint64_t seed = 0; seed < kSeeds; ++seed) {
+    VplFrame f = PrepareVplFrame(*scene, {.vpls = 20000, .seed = seed, .clamp = 0.01f, .adaptation = 0.5f});
+    for (int m = 0; m < 3; ++m) {
+      const test::CutMethod& method = test::kCutMethods[m];
+      VplRenderSettings r = CutSettings(f, 16, method.bidirectional, method.kk);
+      r.seed = seed;
+      Image img = RenderCuts(*scene, f, r, 0.02f, 0);
+      EXPECT_EQ(CountNonFinite(img), 0u) << method.name;
+      mean[m] += test::PixelStats(img, 0).mean / kSeeds;
+    }
+  }
+  for (int m = 0; m < 3; ++m)
+    RecordProperty(fmt::format("{}_over_pt", test::kCutMethods[m].name), fmt::format("{:.4f}", mean[m] / pt));
+  RecordProperty("pt", fmt::format("{:.5f} ± {:.5f}", pt, pt_err));
+  ASSERT_GT(pt, 0);
+  double tol = 4 * pt_err + 0.02 * pt;
+  EXPECT_NEAR(mean[2], pt, tol) << "bdlc-kk";
+  EXPECT_NEAR(mean[1], pt, tol) << "bdlc";
+  EXPECT_LT(mean[0], pt + tol) << "vpl";
 }
 
 }  // namespace

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include "renderer/core/error.h"
+#include "renderer/frame/light_data_blob.h"
 #include "renderer/lightcuts/light_tree.h"
 #include "renderer/frame/vpl_frame.h"
 #include "renderer/vpl/vpl_pass.h"
+#include "renderer/vpl/vpl_terms.h"
 #include "renderer/scene/loader/scene_loader.h"
 #include "tests/support/chi_square.h"
 #include "tests/support/test_scenes.h"
@@ -53,6 +55,50 @@ TEST(LightTree, EveryVplInExactlyOneLeafWithConsistentBounds) {
       EXPECT_LE(v.p[c], root.hi[c]);
     }
   }
+}
+
+TEST(LightTree, DeltaEmittersFlagTheirAncestorsWithTheirIntensity) {
+  // A floor lit by two point lights, a spot and an area light: every node
+  // knows the summed intensity of the delta emitters below it (their pairs
+  // are not clamped), and nothing else is flagged; a light-data blob keeps it.
+  auto scene = test::LoadXml(test::Scene06("", R"(
+  <shape type="rectangle"><transform name="toWorld"><scale value="4"/></transform>
+    <bsdf type="diffuse"/></shape>
+  <shape type="rectangle"><transform name="toWorld"><scale value="0.3"/><rotate x="1" angle="180"/>
+    <translate z="2"/></transform><emitter type="area"><rgb name="radiance" value="4"/></emitter></shape>
+  <emitter type="point"><point name="position" x="1" y="0" z="1"/><rgb name="intensity" value="2"/></emitter>
+  <emitter type="point"><point name="position" x="-1" y="1" z="0.5"/><rgb name="intensity" value="1,3,1"/></emitter>
+  <emitter type="spot"><transform name="toWorld"><lookat origin="0,-1,1" target="0,0,0"/></transform>
+    <rgb name="intensity" value="5"/></emitter>)", "0,-3,3", 8, 40));
+  VplSet set = TraceVpls(*scene, {.target_vpls = 3000, .seed = 3});
+  LightTree tree = BuildLightTree(*scene, set, 1);
+  const auto& nodes = tree.nodes();
+  // Members' delta intensity, bottom-up (children follow their parent).
+  std::vector<Color> delta(nodes.size());
+  int delta_leaves = 0;
+  for (size_t i = nodes.size(); i-- > 0;) {
+    if (nodes[i].leaf) {
+      bool is_delta = RoleOf(*scene, set.vpls[nodes[i].rep]) == VplRole::kDeltaEmitter;
+      delta[i] = is_delta ? nodes[i].I : Color();
+      delta_leaves += is_delta;
+    } else {
+      delta[i] = delta[LightTree::Left(uint32_t(i))] + delta[nodes[i].right];
+    }
+  }
+  EXPECT_EQ(delta_leaves, 3) << "one VPL per delta light";
+  int flagged = 0;
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    EXPECT_EQ(bool(nodes[i].delta), delta[i].Max() > 0) << "node " << i;
+    EXPECT_FLOAT_EQ(tree.DeltaIntensity(uint32_t(i)), delta[i].Max()) << "node " << i;
+    flagged += nodes[i].delta;
+  }
+  EXPECT_GT(flagged, 3);
+  EXPECT_LT(flagged, int(nodes.size()) / 10) << "a delta leaf's ancestors only";
+  VplSet back;
+  LightTree back_tree;
+  DeserializeLightData(SerializeLightData(set, tree), &back, &back_tree);
+  for (uint32_t i = 0; i < nodes.size(); ++i)
+    ASSERT_EQ(back_tree.DeltaIntensity(i), tree.DeltaIntensity(i)) << "node " << i;
 }
 
 TEST(LightTree, RepresentativesAreDrawnInProportionToIntensity) {

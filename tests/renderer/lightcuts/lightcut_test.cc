@@ -335,7 +335,8 @@ TEST(ClusterBounds, BoundsCoverEveryPairOfMediumVplsAndVps) {
   // fibers along a tiled, warped orientation grid): cube maps and phase
   // bounds over cones of medium VPL clusters, phase bounds of medium VPS
   // clusters, τ̂ = 1 — every pair bound above its members' weighted sum
-  // (bdlc's weights, visibility and transmittance taken as 1).
+  // (bdlc's weights, visibility and transmittance taken as 1). The cloth's
+  // spot light is unclamped: clusters holding it exceed S I C_clamp.
   SceneLoadOptions options;
   options.defines = {{"res", "16"}};
   std::unique_ptr<Scene> scenes[] = {
@@ -351,7 +352,9 @@ TEST(ClusterBounds, BoundsCoverEveryPairOfMediumVplsAndVps) {
     LightTree tree = BuildLightTree(*scene, vpls, 1, 4);
     const auto& nodes = tree.nodes();
     std::vector<std::vector<uint32_t>> members = Members(tree);
-    int medium_vpls = 0, medium_vps = 0, checked = 0, violations = 0;
+    int medium_vpls = 0, medium_vps = 0, checked = 0, violations = 0, above_clamp = 0;
+    bool delta_light = false;
+    for (const auto& light : scene->lights()) delta_light |= light->IsDelta();
     for (const Vpl& v : vpls.vpls) medium_vpls += v.kind == VplKind::kMedium;
     std::vector<Vps> vps = EyePathVps(*scene, 60, ws, 3);
     for (const Vps& v : vps) medium_vps += v.InMedium();
@@ -365,6 +368,7 @@ TEST(ClusterBounds, BoundsCoverEveryPairOfMediumVplsAndVps) {
         for (uint32_t k = G.first; k < G.first + G.count; ++k)
           total += WeightedSum(*scene, vpls, vps[gather.order()[k]], members[l], ws);
         ++checked;
+        above_clamp += total.Max() > G.S.Max() * nodes[l].I.Max() * float(ws.c_clamp) * 1.001f;
         if (total.Max() > bound * 1.001 + 1e-9 && ++violations < 5)
           ADD_FAILURE() << "gather " << g << " (" << G.count << " VPSs), light " << l << ": sum "
                         << total.Max() << " > bound " << bound;
@@ -381,6 +385,8 @@ TEST(ClusterBounds, BoundsCoverEveryPairOfMediumVplsAndVps) {
     EXPECT_GT(medium_vpls, 500) << "the light pass must scatter in the medium";
     EXPECT_GT(medium_vps, 60) << "eye paths must make VPSs in the medium";
     EXPECT_GT(tree.maps().size(), 20u) << "anisotropic medium clusters take cube maps";
+    if (delta_light) EXPECT_GT(above_clamp, 0) << "pairs with the delta light must test its unclamped bound";
+    else EXPECT_EQ(above_clamp, 0);
   }
 }
 

@@ -17,13 +17,14 @@ constexpr double kInf = kInfinity;
 // The techniques' weights of a path, each from its VPS's own state.
 std::vector<double> TechniqueWeights(const std::vector<double>& m, const std::vector<double>& d,
                                      const std::vector<bool>& delta, const std::vector<double>& t,
-                                     bool light_on_emitter, const WeightSettings& s) {
+                                     VplRole light, const WeightSettings& s) {
   size_t n = m.size();
   std::vector<double> w(n - 1);
   VpsWeightState vps;
   for (size_t j = 0; j + 1 < n; ++j) {
     bool last = j + 2 == n;
-    PairWeights p = WeighPair(vps, m[j], d[j], d[j + 1], t[j], light_on_emitter && last, delta[j + 1], s);
+    PairWeights p = WeighPair(vps, m[j], d[j], d[j + 1], t[j], last ? light : VplRole::kScattering,
+                              delta[j + 1], s);
     if (!delta[j]) w[j] = p.w;
     if (j > 0) EXPECT_NEAR(p.w_prev, w[j - 1], 1e-12) << "the VPS recomputes its predecessor's weight";
     vps = vps.Next(m[j], d[j], t[j], delta[j], j > 0 ? w[j - 1] : 0, s);
@@ -63,8 +64,8 @@ TEST(BidirWeights, GoldenValuesOfTheAlgorithm) {
   for (const Golden& g : cases) {
     WeightSettings s;
     s.c_clamp = g.c_clamp;
-    std::vector<double> ref = PathWeights(g.m, g.d, g.delta, g.t, true, s);
-    std::vector<double> tech = TechniqueWeights(g.m, g.d, g.delta, g.t, true, s);
+    std::vector<double> ref = PathWeights(g.m, g.d, g.delta, g.t, VplRole::kEmitter, s);
+    std::vector<double> tech = TechniqueWeights(g.m, g.d, g.delta, g.t, VplRole::kEmitter, s);
     ASSERT_EQ(ref.size(), g.w.size()) << g.name;
     for (size_t j = 0; j < g.w.size(); ++j) {
       EXPECT_NEAR(ref[j], g.w[j], 1e-9) << g.name << ": w_" << j + 1;
@@ -82,8 +83,8 @@ TEST(BidirWeights, DeltaAndZeroConventions) {
   EXPECT_EQ(VplFactor(kInf, 1e9), 1);
   EXPECT_EQ(Gamma(0, WeightSettings{}), kInf) << "Γ_1 = ∞, so μ_1 = 1";
   WeightSettings s;
-  EXPECT_EQ(SegmentWeight(0, 1, 1, 1, kInf, false, s), 0) << "a VPL on a delta vertex";
-  EXPECT_EQ(SegmentWeight(0, 1, kInf, 1, 1, false, s), 0) << "a VPS on a delta vertex";
+  EXPECT_EQ(SegmentWeight(0, 1, 1, 1, kInf, VplRole::kScattering, s), 0) << "a VPL on a delta vertex";
+  EXPECT_EQ(SegmentWeight(0, 1, kInf, 1, 1, VplRole::kScattering, s), 0) << "a VPS on a delta vertex";
 }
 
 // A random path: lengths 2-8, vertices Lambertian-like, glossy (M, D up to
@@ -115,9 +116,9 @@ TEST(BidirWeights, PropertiesHoldOnAMillionRandomPaths) {
     RandomPath p = Draw(rng);
     WeightSettings s;
     s.c_clamp = std::pow(10, u(rng) * 8 - 4);
-    bool emitter = u(rng) < 0.5;
-    std::vector<double> w = TechniqueWeights(p.m, p.d, p.delta, p.t, emitter, s);
-    std::vector<double> ref = PathWeights(p.m, p.d, p.delta, p.t, emitter, s);
+    VplRole light = VplRole(int(u(rng) * 3));
+    std::vector<double> w = TechniqueWeights(p.m, p.d, p.delta, p.t, light, s);
+    std::vector<double> ref = PathWeights(p.m, p.d, p.delta, p.t, light, s);
     double sum = 0, theta = 0, mu_prev = 1, gamma_prev = kInf, prod = 1;
     bool ended = false;
     for (size_t j = 0; j < w.size(); ++j) {
@@ -125,7 +126,10 @@ TEST(BidirWeights, PropertiesHoldOnAMillionRandomPaths) {
       ASSERT_GE(w[j], 0);
       double gamma = Gamma(theta, s);
       ASSERT_LE(gamma, gamma_prev) << "Γ is non-increasing";
-      double mu = p.delta[j] || p.delta[j + 1] ? -1 : VplFactor(gamma, p.d[j + 1]) * MuFactor(gamma, p.d[j], p.m[j]) * prod;
+      VplRole role = j + 1 == w.size() ? light : VplRole::kScattering;
+      double mu = p.delta[j] || p.delta[j + 1]
+                      ? -1
+                      : VplFactor(gamma, p.d[j + 1], role) * MuFactor(gamma, p.d[j], p.m[j]) * prod;
       if (mu >= 0) {
         ASSERT_LE(mu, mu_prev * (1 + 1e-12)) << "μ is non-increasing";
         mu_prev = mu;
@@ -169,7 +173,8 @@ TEST(BidirWeights, TheEmissionTechniqueTakesAtMostWhatTheOthersLeft) {
     VpsWeightState vps;
     double sum = 0, w_last = 0;
     for (size_t j = 0; j + 1 < n; ++j) {
-      PairWeights pw = WeighPair(vps, p.m[j], p.d[j], p.d[j + 1], p.t[j], j + 2 == n, p.delta[j + 1], s);
+      PairWeights pw = WeighPair(vps, p.m[j], p.d[j], p.d[j + 1], p.t[j],
+                                 j + 2 == n ? VplRole::kEmitter : VplRole::kScattering, p.delta[j + 1], s);
       double w = p.delta[j] ? 0 : pw.w;
       sum += w;
       vps = vps.Next(p.m[j], p.d[j], p.t[j], p.delta[j], j > 0 ? w_last : 0, s);
@@ -184,13 +189,44 @@ TEST(BidirWeights, TheEmissionTechniqueTakesAtMostWhatTheOthersLeft) {
   // Sharp gloss (M_1 = 300) clamped toward the light: Γ_2 = ∞, the rest is emission's.
   WeightSettings s{.c_clamp = 0.1};
   VpsWeightState v1, v2 = v1.Next(300, 300, 1, false, 0, s);
-  double w1 = WeighPair(v1, 300, 300, 0.3, 1, true, false, s).w;
+  double w1 = WeighPair(v1, 300, 300, 0.3, 1, VplRole::kEmitter, false, s).w;
   EXPECT_NEAR(w1, 0.1 / 90, 1e-12);
   EXPECT_NEAR(v2.EmissionWeight(0.3, s), 1 - w1, 1e-12);
   // A Lambertian v_1, unclamped: the emitter VPL takes it all.
   WeightSettings open;
   VpsWeightState d2 = v1.Next(0.3, 0.3, 1, false, 0, open);
   EXPECT_EQ(d2.EmissionWeight(0.3, open), 0);
+}
+
+TEST(BidirWeights, DeltaEmittersTakeWhatTheEarlierTechniquesLeft) {
+  // A spot light at the end (D = 20): no w^C, no w^D and no VPL factor in
+  // μ on its segment, so the last technique takes P_j − Σ however large
+  // M T D and D are; an area light's sample in its place is clamped (its
+  // remainder is emission's) and limited by Γ / D.
+  WeightSettings s{.c_clamp = 0.01};
+  // Lambertian, Lambertian, light: w_1 = C / (M T D) = 0.01 / 0.36; Γ_2 = 1,
+  // F_2 = 1 (M_2 = D_2 = 0.3), so μ_2 = 1 for the spot, 1/20 for an area light.
+  std::vector<double> m{0.3, 0.3, 0}, d{0.3, 0.3, 20}, t{4, 1e4};
+  std::vector<bool> delta{false, false, false};
+  std::vector<double> w = PathWeights(m, d, delta, t, VplRole::kDeltaEmitter, s);
+  std::vector<double> tech = TechniqueWeights(m, d, delta, t, VplRole::kDeltaEmitter, s);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NEAR(w[0], 0.01 / 0.36, 1e-12);
+  EXPECT_NEAR(w[1], 1 - 0.01 / 0.36, 1e-12) << "M T D = 6·10^4 ≫ C_clamp, D = 20 ≫ C_D: nothing binds";
+  EXPECT_NEAR(tech[1], w[1], 1e-12) << "through its technique";
+  std::vector<double> area = PathWeights(m, d, delta, t, VplRole::kEmitter, s);
+  EXPECT_NEAR(area[1], 0.01 / 6e4, 1e-15) << "an area light's VPL stays clamped";
+  std::vector<double> near_t{4, 1e-3};  // M T D = 0.006 < C_clamp: w^μ binds
+  area = PathWeights(m, d, delta, near_t, VplRole::kEmitter, s);
+  EXPECT_NEAR(area[1], 1.0 / 20 - area[0], 1e-12) << "and within Γ_2 / D_3";
+  // A glossy second vertex (M_2 = D_2 = 5, Γ_2 = 1): F_2 = 1/5 still binds.
+  s.c_clamp = kInf;
+  std::vector<double> gloss_m{0.3, 5, 0}, gloss_d{0.3, 5, 20};
+  w = PathWeights(gloss_m, gloss_d, delta, t, VplRole::kDeltaEmitter, s);
+  EXPECT_NEAR(w[0], 0.2, 1e-12) << "w^D of the glossy VPL";
+  EXPECT_NEAR(w[1], 0.0, 1e-12) << "μ_2 = P_2 = 1/5, all spent by w_1";
+  // The first VPS (standard VPL) takes a delta light's whole pair.
+  EXPECT_EQ(WeighPair(VpsWeightState{}, 5, 0.3, 20, 1e6, VplRole::kDeltaEmitter, false, s).w, 1);
 }
 
 TEST(BidirWeights, KolligKellerIsBdlcWithMuOne) {
@@ -205,8 +241,8 @@ TEST(BidirWeights, KolligKellerIsBdlcWithMuOne) {
     WeightSettings mu_one = kk;
     mu_one.kollig_keller = false;
     mu_one.c_mu = kInf;  // Γ = ∞ at every vertex: μ ≡ 1
-    std::vector<double> a = PathWeights(p.m, p.d, p.delta, p.t, true, kk);
-    std::vector<double> b = PathWeights(p.m, p.d, p.delta, p.t, true, mu_one);
+    std::vector<double> a = PathWeights(p.m, p.d, p.delta, p.t, VplRole::kEmitter, kk);
+    std::vector<double> b = PathWeights(p.m, p.d, p.delta, p.t, VplRole::kEmitter, mu_one);
     for (size_t j = 0; j < a.size(); ++j) {
       double prod = 1;
       for (size_t i = 0; i < j; ++i) prod *= 1 - a[i];
@@ -226,9 +262,10 @@ TEST(BidirWeights, LengthOneEyePathsAreStandardVpl) {
     double m = std::pow(10, u(rng) * 6 - 3), d = std::pow(10, u(rng) * 6 - 3), t = std::pow(10, u(rng) * 6 - 3);
     WeightSettings s;
     s.c_clamp = std::pow(10, u(rng) * 6 - 3);
-    bool emitter = u(rng) < 0.5;
-    double expected = std::min(std::min(s.c_clamp / (m * t * d), 1.0), emitter ? 1.0 : std::min(1 / d, 1.0));
-    ASSERT_NEAR(WeighPair(VpsWeightState{}, m, 0.3, d, t, emitter, false, s).w, expected, 1e-12);
+    VplRole light = VplRole(int(u(rng) * 3));
+    double w_c = light == VplRole::kDeltaEmitter ? 1.0 : std::min(s.c_clamp / (m * t * d), 1.0);
+    double w_d = light == VplRole::kScattering ? std::min(1 / d, 1.0) : 1.0;
+    ASSERT_NEAR(WeighPair(VpsWeightState{}, m, 0.3, d, t, light, false, s).w, std::min(w_c, w_d), 1e-12);
   }
 }
 
@@ -249,7 +286,7 @@ TEST(BidirWeights, PruningNeverDropsAPairOfNonZeroWeight) {
     VpsWeightState vps;
     std::vector<double> w;
     for (size_t i = 0; i < j; ++i) {
-      PairWeights pw = WeighPair(vps, p.m[i], p.d[i], p.d[i + 1], p.t[i], false, p.delta[i + 1], s);
+      PairWeights pw = WeighPair(vps, p.m[i], p.d[i], p.d[i + 1], p.t[i], VplRole::kScattering, p.delta[i + 1], s);
       double w_prev = i > 0 ? w[i - 1] : 0;
       w.push_back(p.delta[i] ? 0 : pw.w);
       vps = vps.Next(p.m[i], p.d[i], p.t[i], p.delta[i], w_prev, s);
@@ -264,10 +301,10 @@ TEST(BidirWeights, PruningNeverDropsAPairOfNonZeroWeight) {
       double dj = std::isinf(d_max) ? std::pow(10, u(rng) * 8 - 4) : d_max * u(rng);
       double mj = std::pow(10, u(rng) * 4 - 2);
       double d_next = std::pow(10, u(rng) * 4 - 2), t = std::pow(10, u(rng) * 8 - 4);
-      PairWeights pw = WeighPair(vps, mj, dj, d_next, t, u(rng) < 0.5, false, s);
+      PairWeights pw = WeighPair(vps, mj, dj, d_next, t, VplRole(int(u(rng) * 3)), false, s);
       ASSERT_LE(pw.w, 1e-12) << "path " << k << ": a pruned VPS had weight " << pw.w;
       VpsWeightState next = vps.Next(mj, dj, t, false, pw.w_prev, s);
-      PairWeights later = WeighPair(next, 0.3, 0.3, 0.3, 1, true, false, s);
+      PairWeights later = WeighPair(next, 0.3, 0.3, 0.3, 1, VplRole(int(u(rng) * 3)), false, s);
       ASSERT_LE(later.w, 1e-12) << "path " << k << ": a VPS after a pruned one had weight " << later.w;
     }
   }

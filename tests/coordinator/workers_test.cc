@@ -96,7 +96,11 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"vpl_fog", "scenes/media/fog-box-g09.xml",
              "--method vpl --vpls 5000 --eye-paths 4 --res 32x24 --set tile_size=8"},
         Case{"bdlc_smoke", "scenes/media/smoke.xml",
-             "--method bdlc --vpls 5000 --eye-paths 4 --res 32x24 --set tile_size=8"}),
+             "--method bdlc --vpls 5000 --eye-paths 4 --res 32x24 --set tile_size=8"},
+        // The cloth: two .vol files and the tiled, warped grid over them;
+        // the spot's unclamped pairs.
+        Case{"bdlc_kk_cloth", "scenes/media/cloth.xml",
+             "--method bdlc-kk --vpls 2000 --eye-paths 2 --res 12x8 --set tile_size=4"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -74,6 +74,7 @@ add_library(bdlc_renderer
   vpl/vpl_pass.cc
   vpl/vpl_acceptance.cc
   vpl/vpl_terms.cc
+  vpl/equiangular_technique.cc
   vpl/bidir_weights.cc
   frame/vpl_frame.cc
   frame/light_data_blob.cc

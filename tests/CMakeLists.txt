@@ -29,6 +29,7 @@ target_sources(bdlc_test_support PRIVATE support/test_scenes.cc support/hard_cas
 target_compile_definitions(bdlc_test_support PUBLIC BDLC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
                            PRIVATE BDLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bdlc_test(warp_test SOURCES renderer/sampling/warp_test.cc)
+bdlc_test(equiangular_test SOURCES renderer/sampling/equiangular_test.cc)
 bdlc_test(phase_function_test SOURCES renderer/media/phase_function_test.cc)
 bdlc_test(homogeneous_medium_test SOURCES renderer/media/homogeneous_medium_test.cc)
 bdlc_test(voxel_grid_test SOURCES renderer/media/voxel_grid_test.cc)

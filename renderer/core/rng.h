@@ -30,6 +30,7 @@ enum SamplerDomain : uint64_t {
   kPrepassDomain = 3,
   kVplAcceptanceDomain = 4,  // sensor points, and each VPL's acceptance
   kPairTransmittanceDomain = 5,  // ratio tracking along one VPS–VPL connection
+  kEquiangularDomain = 6,  // equiangular vertices on an eye path's camera ray
 };
 
 class Sampler {

@@ -4,13 +4,14 @@
 
 #include "renderer/core/rng.h"
 #include "renderer/integrators/camera_sample.h"
+#include "renderer/vpl/equiangular_technique.h"
 #include "renderer/vpl/eye_path.h"
 #include "renderer/vpl/vpl_terms.h"
 
 namespace bdlc {
 
 VplExhaustive::VplExhaustive(const Scene& scene, const VplSet& vpls, VplRenderSettings settings)
-    : scene_(scene), vpls_(vpls), s_(settings) {}
+    : scene_(scene), vpls_(vpls), s_(settings), point_lights_(PointLightVpls(vpls)) {}
 
 Color VplExhaustive::ShadeVps(const Vps& vps, RenderCounters* counters) const {
   Color sum;
@@ -38,11 +39,17 @@ Color VplExhaustive::RenderPixel(int x, int y, RenderCounters* counters) const {
     Sampler sampler(s_.seed, kCameraDomain, pixel, uint64_t(e));
     Ray ray = CameraRay(scene_, x, y, sampler);
     ++counters->camera_samples;
-    Color L = TraceEyePath(scene_, ray, Color(inv_e), s_.eye(), sampler, counters,
+    EyePathSettings eye = s_.eye();
+    Color L = TraceEyePath(scene_, ray, Color(inv_e), eye, sampler, counters,
                            [&](const Vps& vps) {
                              ++counters->sensor_points;
                              return ShadeVps(vps, counters);
                            });
+    if (eye.equiangular) {
+      Sampler eq(s_.seed, kEquiangularDomain, pixel, uint64_t(e));
+      L += EquiangularTechnique(scene_, vpls_, point_lights_, ray, scene_.camera_medium(), Color(inv_e),
+                                s_.weights, eq, counters);
+    }
     if (!L.IsFinite()) ++counters->nonfinite_samples;
     for (int c = 0; c < 3; ++c) acc[c] += L[c];
   }

@@ -27,8 +27,15 @@ struct VplRenderSettings {
   // Eye paths beyond their first non-delta vertex (bidirectional lightcuts).
   bool bidirectional = false;
   bool prune = true;  // EyePathSettings::prune
+  // Single scattering from point and spot lights on the camera ray also by
+  // equiangular sampling (equiangular_technique.h), where the camera is in
+  // a homogeneous medium; off only in tests that compare with it.
+  bool equiangular = true;
 
-  EyePathSettings eye() const { return {max_depth, bidirectional, weights, prune}; }
+  EyePathSettings eye() const {
+    // Only where the eye path makes a VPS at its first vertex.
+    return {max_depth, bidirectional, weights, prune, equiangular && (max_depth < 0 || max_depth > 1)};
+  }
 };
 
 class VplExhaustive final : public Integrator {
@@ -47,6 +54,7 @@ class VplExhaustive final : public Integrator {
   const Scene& scene_;
   const VplSet& vpls_;
   VplRenderSettings s_;
+  std::vector<uint32_t> point_lights_;  // VPLs of point and spot lights (PointLightVpls)
   mutable std::atomic<uint64_t> pairs_{0};
 };
 

@@ -4,13 +4,14 @@
 
 #include "renderer/core/rng.h"
 #include "renderer/integrators/camera_sample.h"
+#include "renderer/vpl/equiangular_technique.h"
 #include "renderer/vpl/eye_path.h"
 
 namespace bdlc {
 
 VplLightcuts::VplLightcuts(const Scene& scene, const VplSet& vpls, const LightTree& tree,
                            VplLightcutSettings settings)
-    : scene_(scene), vpls_(vpls), tree_(tree), s_(settings) {}
+    : scene_(scene), vpls_(vpls), tree_(tree), s_(settings), point_lights_(PointLightVpls(vpls)) {}
 
 Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
   const Camera& cam = scene_.camera();
@@ -42,6 +43,11 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
                               RecordCut(st.cut_size - before, counters);
                               return c;
                             });
+    if (r.eye().equiangular) {
+      Sampler eq(r.seed, kEquiangularDomain, pixel, uint64_t(e));
+      Le += EquiangularTechnique(scene_, vpls_, point_lights_, ray, scene_.camera_medium(), Color(inv_e),
+                                 r.weights, eq, counters);
+    }
     if (!Le.IsFinite()) ++counters->nonfinite_samples;
     L += Le;
   }

@@ -46,6 +46,7 @@ class VplLightcuts final : public Integrator {
   const VplSet& vpls_;
   const LightTree& tree_;
   VplLightcutSettings s_;
+  std::vector<uint32_t> point_lights_;  // VPLs of point and spot lights (PointLightVpls)
 };
 
 }  // namespace bdlc

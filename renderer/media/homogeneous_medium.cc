@@ -49,6 +49,13 @@ MediumSample HomogeneousMedium::SampleDistance(const Vec3&, const Vec3&, float l
   return s;
 }
 
+float HomogeneousMedium::FlightDensity(float t) const {
+  // As SampleDistance computes its pdf: the mean over the channels.
+  bool gray = sigma_t_.r == sigma_t_.g && sigma_t_.g == sigma_t_.b;
+  Color tr = Transmittance(t);
+  return gray ? sigma_t_.r * tr.r : (sigma_t_ * tr).Average();
+}
+
 Color HomogeneousMedium::Transmittance(const Vec3&, const Vec3&, float length, Sampler&) const {
   return Transmittance(length);
 }

@@ -27,6 +27,10 @@ class HomogeneousMedium final : public Medium {
                       Sampler& sampler) const override;
   Color WeightTransmittance(const Vec3& o, const Vec3& d, float length) const override;
   bool AttenuatesWeights() const override { return sigma_t_.Max() > 0; }
+  // The density with which SampleDistance scatters at t (below the
+  // segment's length), for techniques that weigh free flight against
+  // another sampler of the same vertex.
+  float FlightDensity(float t) const;
 
   // e^{−σ_t ℓ} per channel, with e^{−0·∞} = 1.
   Color Transmittance(float length) const;

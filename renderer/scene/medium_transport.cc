@@ -16,6 +16,8 @@ MediumStep AdvanceThroughMedia(const Scene& scene, Ray* ray, int* medium, Color*
       if (step.flight.scattered) {
         step.kind = MediumStep::Kind::kMedium;
         step.hit.p = ray->o + step.d * step.flight.t;
+        step.first_piece = crossings == 0;
+        step.piece_length = hit ? hit->t : kInfinity;
         return step;
       }
     }

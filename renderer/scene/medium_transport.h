@@ -45,6 +45,10 @@ struct MediumStep {
   SurfaceHit hit;       // kSurface: the hit (it has a BSDF); kMedium: hit.p is the vertex
   MediumSample flight;  // kMedium: σ_s and the phase parameters there
   Vec3 d;               // the unit direction the path arrived along
+  // kMedium: whether the vertex lies on the ray's first piece (no null
+  // boundary crossed), and that piece's length (infinity: nothing ahead).
+  bool first_piece = false;
+  float piece_length = 0;
 };
 
 // Follows `ray` from its origin in `*medium`: a free flight through each

@@ -28,6 +28,7 @@
 #include "renderer/scene/medium_transport.h"
 #include "renderer/scene/scene.h"
 #include "renderer/vpl/bidir_weights.h"
+#include "renderer/vpl/equiangular_technique.h"
 #include "renderer/vpl/vpl_terms.h"
 
 namespace bdlc {
@@ -38,6 +39,9 @@ struct EyePathSettings {
   WeightSettings weights;      // for the VPS states and pruning (bidirectional)
   // Off only in tests, which show that pruning removes zero-weight pairs only.
   bool prune = true;
+  // The caller adds the equiangular technique (equiangular_technique.h):
+  // the first VPS on the camera ray's first medium piece is tagged for it.
+  bool equiangular = false;
 };
 
 // The largest D_j of a vertex seen from `wo_world` over every direction light
@@ -162,6 +166,11 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
         if (s.max_depth >= 0 && depth >= s.max_depth) break;
         Vps v{in_medium->hit, Vec3(), beta, 1.f, state, wo_world, medium,
               &scene.medium(medium)->phase(), in_medium->flight.phase_ctx};
+        if (s.equiangular && depth == 1 && in_medium->first_piece && EquiangularApplies(scene, medium)) {
+          v.segment_origin = ray.o;  // the camera ray: a first-piece flight leaves it as it was
+          v.segment_length = in_medium->piece_length;
+          v.segment_t = in_medium->flight.t;
+        }
         if (s.bidirectional && s.prune && state.Prunable(MaxDirectionalityOverLight(v), s.weights)) {
           ++counters->pruned_subpaths;
           break;

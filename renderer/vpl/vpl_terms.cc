@@ -7,6 +7,7 @@
 #include "renderer/lights/delta_lights.h"
 #include "renderer/materials/bsdf.h"
 #include "renderer/scene/medium_transport.h"
+#include "renderer/vpl/equiangular_technique.h"
 
 namespace bdlc {
 
@@ -91,7 +92,9 @@ Color PairTransmittance(const Scene& scene, const Vps& vps, const Vpl& vpl, cons
 
 double PairWeight(const Scene& scene, const Vps& vps, const Vpl& vpl, const PairTerms& t,
                   const WeightSettings& s) {
-  return PairTechniqueWeights(scene, vps, vpl, t, s).w;
+  double w = PairTechniqueWeights(scene, vps, vpl, t, s).w;
+  if (vps.segment_t >= 0) w *= EquiangularFlightShare(scene, vps, vpl);
+  return w;
 }
 
 PairWeights PairTechniqueWeights(const Scene& scene, const Vps& vps, const Vpl& vpl,

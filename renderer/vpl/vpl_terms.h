@@ -27,6 +27,12 @@ struct Vps {
   // In a medium: its phase function and the function's parameters there.
   const PhaseFunction* phase_fn = nullptr;
   PhaseContext phase;
+  // An eye path's first vertex on the camera ray's first medium piece,
+  // which the equiangular technique samples too (equiangular_technique.h):
+  // the piece's origin and length, the vertex's distance along it (−1:
+  // not such a vertex). The ray's direction is −wo_world.
+  Vec3 segment_origin;
+  float segment_length = 0, segment_t = -1;
 
   bool InMedium() const { return phase_fn != nullptr; }
 };
@@ -100,7 +106,9 @@ inline VplRole RoleOf(const Scene& scene, const Vpl& vpl) {
 // later VPS recomputes its predecessor's weight from its own D toward the
 // light. w^D applies to scattering VPLs only: no later technique takes what
 // it removes, and on an emitter it would remove direct light for good
-// (ALGORITHM.md §4, our choice).
+// (ALGORITHM.md §4, our choice). A first VPS that the equiangular
+// technique samples too takes its share of a point light's pair
+// (EquiangularFlightShare).
 double PairWeight(const Scene& scene, const Vps& vps, const Vpl& vpl, const PairTerms& t,
                   const WeightSettings& s);
 // Both weights the pair's technique computes: w_{j−1} (recomputed) and w_j.

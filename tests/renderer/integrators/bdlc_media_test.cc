@@ -297,5 +297,58 @@ TEST(BdlcMedia, APointLightInFogKeepsItsDirectLightUnderAStrictClamp) {
   EXPECT_LT(mean[0], pt + tol) << "vpl";
 }
 
+TEST(BdlcMedia, EquiangularSamplingTamesTheGlowOfAPointLightInView) {
+  // The camera in fog (σ_t 0.5, albedo 0.5) looking at a point light in a
+  // black room: the pixels whose rays pass the light get their single
+  // scattering from the first VPS, whose 1/d² has infinite variance under
+  // free flight alone. With the equiangular technique beside it (balance
+  // heuristic), the same mean and far less noise between two frame seeds.
+  std::string xml = test::Scene06(
+      R"(<medium type="homogeneous" id="fog"><float name="sigmaT" value="0.5"/><float name="albedo" value="0.5"/></medium>)",
+      R"(<shape type="sphere"><float name="radius" value="4"/><bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></shape>
+    <emitter type="point"><point name="position" x="0" y="0" z="0"/><rgb name="intensity" value="1"/><ref id="fog"/></emitter>)",
+      "0,0,2", 16, 30, R"(<ref id="fog"/>)");
+  auto scene = LoadXml(xml);
+  ASSERT_GE(scene->camera_medium(), 0);
+  struct Result {
+    Image a, b;  // two frame seeds
+    uint64_t tagged = 0;
+  };
+  auto render = [&](bool equiangular) {
+    Result out;
+    for (uint64_t seed : {1, 2}) {
+      VplFrame f = PrepareVplFrame(*scene, {.vpls = 5000, .seed = seed, .clamp = 0.05f, .adaptation = 0.5f});
+      VplRenderSettings r = CutSettings(f, 16, true);
+      r.seed = seed;
+      r.equiangular = equiangular;
+      (seed == 1 ? out.a : out.b) = RenderCuts(*scene, f, r, 0.02f, 0);
+    }
+    return out;
+  };
+  Result on = render(true), off = render(false);
+  for (const Image* img : {&on.a, &on.b, &off.a, &off.b}) EXPECT_EQ(CountNonFinite(*img), 0u);
+  // Away from the light (outside the central 6 × 6 pixels) both estimators
+  // have finite variance: the same mean within the seeds' noise.
+  auto outer_mean = [](const Image& img) {
+    double s = 0;
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        if (std::abs(x - 7.5) < 3 && std::abs(y - 7.5) < 3) continue;
+        s += img.at(x, y).r, ++n;
+      }
+    return s / n;
+  };
+  double m_on = 0.5 * (outer_mean(on.a) + outer_mean(on.b)), m_off = 0.5 * (outer_mean(off.a) + outer_mean(off.b));
+  RecordProperty("outer_mean_on", fmt::format("{:.5f}", m_on));
+  RecordProperty("outer_mean_off", fmt::format("{:.5f}", m_off));
+  EXPECT_NEAR(m_on, m_off, 0.03 * m_off);
+  // Noise: relMSE between the two seeds' images, over the whole image.
+  double noise_on = CompareImages(on.a, on.b).rel_mse, noise_off = CompareImages(off.a, off.b).rel_mse;
+  RecordProperty("seed_relmse_on", fmt::format("{:.5f}", noise_on));
+  RecordProperty("seed_relmse_off", fmt::format("{:.5f}", noise_off));
+  EXPECT_LT(noise_on * 3, noise_off);
+}
+
 }  // namespace
 }  // namespace bdlc

@@ -22,13 +22,13 @@ float MinDistance2(const Vec3& x, const LightNode& node);
 // `map`: the node's cube map (LightTree::MapOf), if it has one.
 float MaxDirectionality(const LightNode& node, const CubeMapBound* map, const Cone& toward_x);
 
-// Bound of Σ_k I_k w_k M_k T_k D_k over a cluster's VPLs, per unit VPS
-// strength, from `mtd` ≥ every pair's M T D: w^C caps each pair at
-// C_clamp but a delta emitter's (VplRole), whose share of the intensity's
-// largest channel `delta_i` bounds (LightTree::DeltaIntensity).
-inline float ClampedClusterBound(float i_max, float delta_i, float mtd, float c_clamp) {
-  float b = i_max * std::min(c_clamp, mtd);
-  if (delta_i > 0 && mtd > c_clamp) b += delta_i * (mtd - c_clamp);
+// Bound of S Σ_k I_k w_k M_k T_k D_k over a cluster's VPLs from `mtd` ≥
+// every pair's M T D (S, I: their largest channels): w^C caps each pair
+// at C_clamp but a delta emitter's (VplRole), whose share of the
+// intensity's largest channel `delta_i` bounds (LightTree::DeltaIntensity).
+inline float ClampedClusterBound(float s_max, float i_max, float delta_i, float mtd, float c_clamp) {
+  float b = s_max * i_max * std::min(c_clamp, mtd);
+  if (delta_i > 0 && mtd > c_clamp) b += s_max * delta_i * (mtd - c_clamp);
   return b;
 }
 

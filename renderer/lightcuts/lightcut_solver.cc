@@ -62,7 +62,7 @@ float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
   if (d_hat == 0) return 0;
   float mtd = m_hat * t_hat * d_hat;
   if (std::isnan(mtd)) mtd = kInfinity;  // 0 · ∞: no bound
-  return vps.S.Max() * ClampedClusterBound(n.I.Max(), delta_i, mtd, c_clamp);
+  return ClampedClusterBound(vps.S.Max(), n.I.Max(), delta_i, mtd, c_clamp);
 }
 
 Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tree, const Vps& vps,

@@ -104,7 +104,7 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   }
   float mtd = m_hat * t_hat * d_hat;
   if (std::isnan(mtd)) mtd = kInfinity;
-  return G.S.Max() * ClampedClusterBound(L.I.Max(), delta_i, mtd, c_clamp);
+  return ClampedClusterBound(G.S.Max(), L.I.Max(), delta_i, mtd, c_clamp);
 }
 
 Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightTree& lights,

@@ -32,6 +32,8 @@ class SpotLight final : public Light {
   // ∫ Falloff dω over the sphere [sr].
   float FalloffIntegral() const { return falloff_integral_; }
   const Frame& frame() const { return frame_; }
+  // cos of the cutoff angle: no light leaves outside it.
+  float cos_cutoff() const { return cos_cutoff_; }
 
  private:
   Vec3 p_;

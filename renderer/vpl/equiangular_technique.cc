@@ -1,5 +1,6 @@
 #include "renderer/vpl/equiangular_technique.h"
 
+#include "renderer/lights/delta_lights.h"
 #include "renderer/media/homogeneous_medium.h"
 #include "renderer/sampling/equiangular.h"
 
@@ -18,13 +19,31 @@ float FlightShare(double p_ff, double p_eq) {
   return sum > 0 ? float(p_ff / sum) : 1.f;
 }
 
+// The equiangular sampler of a light's VPL for the piece from `o` along
+// `d` of `length`: over the part a spot's cone lights (its cutoff below
+// 90°; the whole piece otherwise), none where the piece misses the cone.
+// One function for both samplers' densities, so their weights sum to one.
+std::optional<Equiangular> LitPiece(const Scene& scene, const Vpl& light, const Vec3& o, const Vec3& d,
+                                    float length) {
+  float t_a = 0, t_b = length;
+  if (light.kind == VplKind::kSpot) {
+    const auto* spot = dynamic_cast<const SpotLight*>(scene.lights()[light.index].get());
+    if (spot && spot->cos_cutoff() > 1e-3f) {
+      auto lit = RayInCone(o, d, length, light.p, spot->frame().n, spot->cos_cutoff());
+      if (!lit) return std::nullopt;
+      t_a = lit->first, t_b = lit->second;
+    }
+  }
+  return Equiangular::Toward(o, d, t_a, t_b, light.p);
+}
+
 }  // namespace
 
 bool EquiangularApplies(const Scene& scene, int medium) { return Homogeneous(scene, medium) != nullptr; }
 
 float EquiangularFlightShare(const Scene& scene, const Vps& vps, const Vpl& vpl) {
   if (vps.segment_t < 0 || !IsPointLight(vpl)) return 1;
-  auto eq = Equiangular::Toward(vps.segment_origin, -vps.wo_world, vps.segment_length, vpl.p);
+  auto eq = LitPiece(scene, vpl, vps.segment_origin, -vps.wo_world, vps.segment_length);
   if (!eq) return 1;
   return FlightShare(Homogeneous(scene, vps.medium)->FlightDensity(vps.segment_t), eq->Pdf(vps.segment_t));
 }
@@ -51,7 +70,7 @@ Color EquiangularTechnique(const Scene& scene, const VplSet& vpls, const std::ve
   for (uint32_t i : lights) {
     const Vpl& light = vpls.vpls[i];
     float u = sampler.Next1D();
-    auto eq = Equiangular::Toward(ray.o, d, length, light.p);
+    auto eq = LitPiece(scene, light, ray.o, d, length);
     if (!eq) continue;
     float t = eq->Sample(u);
     double p_eq = eq->Pdf(t);

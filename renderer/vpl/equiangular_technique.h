@@ -10,8 +10,11 @@
 // per light with density p_eq(t) ∝ 1/d²; the two are weighed by the
 // balance heuristic, p / (p_ff + p_eq), so together they still count the
 // path once: the free-flight VPS's pair takes p_ff / (p_ff + p_eq)
-// (PairWeight), the equiangular vertex the rest. Only where p_ff is a
-// function of t alone (homogeneous media: Medium::FlightDensity).
+// (PairWeight), the equiangular vertex the rest. For a spot, the
+// equiangular vertex is drawn on the part of the piece its cone lights
+// (any interval keeps the sum unbiased: outside it free flight takes all).
+// Only where p_ff is a function of t alone (homogeneous media:
+// HomogeneousMedium::FlightDensity).
 #pragma once
 
 #include <vector>

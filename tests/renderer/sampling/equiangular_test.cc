@@ -91,5 +91,42 @@ TEST(Equiangular, ARayThroughTheLightHasNoSampler) {
   EXPECT_TRUE(Equiangular::Toward(Vec3(0), Vec3(1, 0, 0), 4, Vec3(2, 1e-3f, 0)));
 }
 
+TEST(Equiangular, ARayMeetsACuttoffConeInTheIntervalFound) {
+  // Random rays and cones (half angles 5°–80°): every t on the ray is
+  // inside the cone iff it lies in the interval (away from its ends by a
+  // hair), and rays that miss get none.
+  Sampler s(8, 2, 0, 0);
+  auto unit = [&] {
+    Vec2 u = s.Next2D();
+    float z = 1 - 2 * u.x, r = std::sqrt(std::max(0.f, 1 - z * z)), phi = 2 * 3.14159265f * u.y;
+    return Vec3(r * std::cos(phi), r * std::sin(phi), z);
+  };
+  int hits = 0, misses = 0;
+  for (int k = 0; k < 3000; ++k) {
+    Vec3 o = (Vec3(s.Next1D(), s.Next1D(), s.Next1D()) - Vec3(0.5f)) * 4.f, d = unit(), axis = unit();
+    float half = (5 + 75 * s.Next1D()) * 3.14159265f / 180, t_max = k % 5 == 0 ? kInfinity : 6 * s.Next1D();
+    Vec3 apex(0.2f, -0.1f, 0.3f);
+    auto in = RayInCone(o, d, t_max, apex, axis, std::cos(half));
+    float span = std::isinf(t_max) ? 40.f : t_max;
+    for (int i = 0; i < 200; ++i) {
+      float t = span * (i + 0.5f) / 200;
+      Vec3 v = o + d * t - apex;
+      float len = std::sqrt(Dot(v, v));
+      double margin = double(Dot(v, axis)) - std::cos(half) * len;
+      if (std::abs(margin) < 1e-4 * len) continue;  // on the surface: either way
+      bool inside = margin > 0;
+      if (!in) {
+        ASSERT_FALSE(inside) << "ray " << k << " at t " << t << " is inside a cone it was said to miss";
+        continue;
+      }
+      bool within = t >= in->first * (1 - 1e-5f) - 1e-6f && t <= in->second * (1 + 1e-5f) + 1e-6f;
+      ASSERT_EQ(inside, within) << "ray " << k << " at t " << t << ", interval [" << in->first << ", " << in->second << "]";
+    }
+    (in ? hits : misses)++;
+  }
+  EXPECT_GT(hits, 300);
+  EXPECT_GT(misses, 300);
+}
+
 }  // namespace
 }  // namespace bdlc

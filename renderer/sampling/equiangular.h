@@ -92,7 +92,8 @@ inline std::optional<std::pair<float, float>> RayInCone(const Vec3& o, const Vec
     add(-C / B);
   }
   if (da != 0) add(-wa / da);
-  std::sort(cuts, cuts + n);
+  for (int i = 1; i < n; ++i)  // at most four: an insertion sort
+    for (int j = i; j > 0 && cuts[j] < cuts[j - 1]; --j) std::swap(cuts[j], cuts[j - 1]);
   double lo = -1, hi = -1;
   for (int i = 0; i < n; ++i) {
     double a = cuts[i], b = i + 1 < n ? cuts[i + 1] : double(t_max);

@@ -152,8 +152,7 @@ void MergeDeltaEmitterVpls(const Scene& scene, std::vector<Vpl>* vpls) {
   size_t out = 0;
   for (size_t i = 0; i < vpls->size(); ++i) {
     const Vpl& v = (*vpls)[i];
-    bool delta_emitter = OnLight(v.kind) && scene.lights()[v.index]->IsDelta();
-    if (delta_emitter) {
+    if (RoleOf(scene, v) == VplRole::kDeltaEmitter) {
       for (int c = 0; c < 3; ++c) sum[v.index][c] += v.I[c];
       if (merged_at[v.index] >= 0) continue;
       merged_at[v.index] = int64_t(out);
@@ -197,9 +196,7 @@ VplSet TraceVpls(const Scene& scene, const VplPassSettings& s) {
     acceptance.emplace(scene, s.seed);
     if (acceptance->empty()) acceptance.reset();
   }
-  auto is_delta_emitter = [&](const Vpl& v) {
-    return OnLight(v.kind) && scene.lights()[v.index]->IsDelta();
-  };
+  auto is_delta_emitter = [&](const Vpl& v) { return RoleOf(scene, v) == VplRole::kDeltaEmitter; };
   if (acceptance) {
     // A pilot of its own light paths (indices apart from the pass's) sets
     // Φ̄ and, for auto, whether acceptance helps: where at least half of

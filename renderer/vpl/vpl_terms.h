@@ -26,12 +26,12 @@ struct Vps {
   int medium = -1;     // the medium the eye path arrived in (in a medium: its own)
   // In a medium: its phase function and the function's parameters there.
   const PhaseFunction* phase_fn = nullptr;
-  PhaseContext phase;
+  PhaseContext phase{};
   // An eye path's first vertex on the camera ray's first medium piece,
   // which the equiangular technique samples too (equiangular_technique.h):
   // the piece's origin and length, the vertex's distance along it (−1:
   // not such a vertex). The ray's direction is −wo_world.
-  Vec3 segment_origin;
+  Vec3 segment_origin{};
   float segment_length = 0, segment_t = -1;
 
   bool InMedium() const { return phase_fn != nullptr; }

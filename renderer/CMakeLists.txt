@@ -25,6 +25,7 @@ add_library(bdlc_renderer
   media/grid_volume.cc
   media/majorant_grid.cc
   media/heterogeneous_medium.cc
+  subsurface/diffusion_profile.cc
   lights/area_light.cc
   lights/delta_lights.cc
   lights/environment_light.cc

@@ -3,6 +3,7 @@
 // including geometry that lies on coordinate planes through the origin.
 #include <gtest/gtest.h>
 
+#include "renderer/core/rng.h"
 #include "renderer/image/metrics.h"
 #include "tests/support/test_scenes.h"
 
@@ -47,6 +48,39 @@ TEST(Robustness, ImageDoesNotDependOnSceneScale) {
     // would darken (energy ratio < 1), leaks brighten a corner.
     EXPECT_NEAR(m.energy_ratio, 1.0, 0.01);
     EXPECT_LT(m.rel_mse, 2e-3);
+  }
+}
+
+TEST(Robustness, RaysSpawnedOnASphereDoNotHitItAgainWhereItsCentreIsFar) {
+  // Spheres of centre (0, 0, −R) seen at their top, where p = c + R n has
+  // coordinates near 0 but rounding at the scale of R. A ray that goes on
+  // from a hit, through the surface or back off it, meets the sphere next
+  // across its inside (≥ R/10 away for these directions) or not at all.
+  for (float radius : {0.5f, 1e3f}) {
+    SCOPED_TRACE("radius " + std::to_string(radius));
+    std::string r = std::to_string(radius);
+    auto scene = test::LoadXml(test::SceneXml(
+        R"(<shape type="sphere"><point name="center" x="0" y="0" z="-)" + r + R"("/><float name="radius" value=")" +
+            r + R"("/></shape><emitter type="constant"/>)",
+        4, 4, R"(<lookat origin="0, 0, 3" target="0, 0, 0" up="0, 1, 0"/>)"));
+    ASSERT_TRUE(scene);
+    Sampler s(4, 0, 0, 0);
+    int again = 0, hits = 0;
+    for (int i = 0; i < 20000; ++i) {
+      // From above, within 1 % of R of the top, steeply down.
+      Vec3 target((s.Next1D() - 0.5f) * 0.02f * radius, (s.Next1D() - 0.5f) * 0.02f * radius, 0);
+      Vec3 origin = target + Vec3(s.Next1D() - 0.5f, s.Next1D() - 0.5f, 2) * (0.1f * radius);
+      std::optional<SurfaceHit> hit = scene->Intersect(Ray{origin, target - origin});
+      if (!hit) continue;
+      ++hits;
+      Vec3 down = Normalize(target - origin);
+      for (const Vec3& d : {down, Vec3(-down.x, -down.y, -down.z)}) {
+        std::optional<SurfaceHit> next = scene->Intersect(hit->SpawnRay(d));
+        if (next && Length(next->p - hit->p) < 0.1f * radius) ++again;
+      }
+    }
+    EXPECT_GT(hits, 19000);
+    EXPECT_EQ(again, 0);
   }
 }
 

@@ -41,6 +41,7 @@ add_library(bdlc_renderer
   scene/sun_model.cc
   scene/scene.cc
   scene/medium_transport.cc
+  scene/random_line_exits.cc
   scene/loader/file_locator.cc
   scene/loader/scene_object.cc
   scene/loader/mitsuba_xml.cc

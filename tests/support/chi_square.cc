@@ -23,6 +23,28 @@ double ChiSquarePValue(double x, int k) {
   return 0.5 * std::erfc(z / std::sqrt(2.0));
 }
 
+ChiSquareResult CountsChiSquare(const std::vector<double>& observed, const std::vector<double>& expected,
+                                double min_expected) {
+  ChiSquareResult r;
+  double pooled_obs = 0, pooled_exp = 0;
+  int bins = 0;
+  for (size_t b = 0; b < observed.size(); ++b) {
+    if (expected[b] < min_expected) {
+      pooled_obs += observed[b], pooled_exp += expected[b];
+      continue;
+    }
+    r.statistic += (observed[b] - expected[b]) * (observed[b] - expected[b]) / expected[b];
+    ++bins;
+  }
+  if (pooled_exp >= min_expected) {
+    r.statistic += (pooled_obs - pooled_exp) * (pooled_obs - pooled_exp) / pooled_exp;
+    ++bins;
+  }
+  r.dof = bins - 1;
+  r.p_value = ChiSquarePValue(r.statistic, r.dof);
+  return r;
+}
+
 ChiSquareResult ChiSquareTest(const ChiSquareConfig& c,
                               const std::function<bool(int, Vec3*)>& sample,
                               const std::function<double(const Vec3&)>& pdf) {

@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "renderer/core/vec.h"
 
@@ -39,6 +40,11 @@ struct ChiSquareConfig {
 ChiSquareResult ChiSquareTest(const ChiSquareConfig& config,
                               const std::function<bool(int, Vec3*)>& sample,
                               const std::function<double(const Vec3&)>& pdf);
+
+// Pearson's χ² of binned counts against their expected counts, bins
+// expecting fewer than `min_expected` pooled into one; dof = bins − 1.
+ChiSquareResult CountsChiSquare(const std::vector<double>& observed, const std::vector<double>& expected,
+                                double min_expected = 5);
 
 // Upper tail of the chi-square distribution (Wilson–Hilferty; accurate for
 // the dozens to thousands of degrees of freedom used here).

@@ -15,6 +15,9 @@
 
 #include "renderer/core/rng.h"
 #include "renderer/subsurface/random_line.h"
+#include "renderer/scene/random_line_exits.h"
+#include "tests/support/chi_square.h"
+#include "tests/support/test_scenes.h"
 
 namespace bdlc {
 namespace {
@@ -73,25 +76,12 @@ TEST(DiffusionProfile, RadiusDensityIsMinusPiRSquaredTimesTheSlope) {
   }
 }
 
-// Pearson's χ² of `observed` against `expected` counts, bins with fewer
-// than 5 expected pooled; the limit is the χ² quantile at p = 10⁻⁴
-// (Wilson–Hilferty).
+// The counts fit at p = 10⁻⁴, with enough bins for the test to have power.
 void ExpectChiSquareFits(const std::vector<double>& observed, const std::vector<double>& expected,
                          const std::string& what) {
-  double chi2 = 0, pooled_obs = 0, pooled_exp = 0;
-  int dof = -1;
-  for (size_t b = 0; b < observed.size(); ++b) {
-    if (expected[b] < 5) {
-      pooled_obs += observed[b], pooled_exp += expected[b];
-      continue;
-    }
-    chi2 += (observed[b] - expected[b]) * (observed[b] - expected[b]) / expected[b];
-    ++dof;
-  }
-  if (pooled_exp >= 5) chi2 += (pooled_obs - pooled_exp) * (pooled_obs - pooled_exp) / pooled_exp, ++dof;
-  ASSERT_GT(dof, 10) << what;
-  double k = dof, limit = k * std::pow(1 - 2 / (9 * k) + 3.72 * std::sqrt(2 / (9 * k)), 3);
-  EXPECT_LT(chi2, limit) << what << ": χ² " << chi2 << " with " << dof << " degrees of freedom";
+  test::ChiSquareResult r = test::CountsChiSquare(observed, expected);
+  ASSERT_GT(r.dof, 10) << what;
+  EXPECT_GT(r.p_value, 1e-4) << what << ": " << r.Describe();
 }
 
 TEST(DiffusionProfile, SampledRadiiFollowTheirDensity) {
@@ -191,6 +181,38 @@ TEST(DiffusionProfile, RandomLinesHitALargeSphereWithHalfTheProfile) {
       return n;
     };
     ExpectHitsFollowTheProfile(DiffusionProfile(c.shape, c.radius), std::string(c.name) + " on a sphere", sphere);
+  }
+}
+
+TEST(DiffusionProfile, RandomLinesFindExitsOnTheEntrysShapeThroughOthers) {
+  // Through Embree: the entry at the origin on a rectangle (a mesh) or on
+  // the top of a sphere (user geometry) of radius 0.5, under a second
+  // rectangle 5 mm above, which every chord crossing it passes (a
+  // subsurface segment has no visibility). d = 1 cm.
+  const std::string cover =
+      R"(<shape type="rectangle"><transform name="to_world"><translate z="0.005"/></transform></shape>)";
+  const std::string targets[] = {
+      R"(<shape type="rectangle"><transform name="to_world"><scale value="2"/></transform></shape>)",
+      R"(<shape type="sphere"><point name="center" x="0" y="0" z="-0.5"/><float name="radius" value="0.5"/></shape>)"};
+  for (const std::string& target : targets) {
+    auto scene = test::LoadXml(test::SceneXml(target + cover + R"(<emitter type="constant"/>)", 4, 4,
+                                              R"(<lookat origin="0, 0, 3" target="0, 0, 0" up="0, 1, 0"/>)"));
+    ASSERT_TRUE(scene);
+    // The target is what a ray up through the origin meets first.
+    std::optional<SurfaceHit> below = scene->Intersect(Ray{Vec3(0.001f, 0.002f, -0.2f), Vec3(0, 0, 1)});
+    ASSERT_TRUE(below);
+    uint32_t shape = below->shape;
+    int crossing_cover = 0;
+    std::vector<SurfaceHit> exits;
+    ExpectHitsFollowTheProfile(DiffusionProfile(ProfileShape::kBurley, Color(0.01f)), target,
+                               [&](const Chord& c, Vec3* x) {
+                                 exits.clear();
+                                 ChordExits(*scene, shape, c, &exits);
+                                 crossing_cover += (c.from.z - 0.005f) * (c.to.z - 0.005f) < 0;
+                                 for (size_t k = 0; k < exits.size() && k < 2; ++k) x[k] = exits[k].p;
+                                 return int(std::min<size_t>(exits.size(), 2));
+                               });
+    EXPECT_GT(crossing_cover, 10000) << "the cover must be in the chords' way for the test to mean anything";
   }
 }
 

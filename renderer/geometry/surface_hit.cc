@@ -29,6 +29,13 @@ Vec3 TrianglePointError(const Vec3& p0, const Vec3& p1, const Vec3& p2, float b0
   return Vec3(e);
 }
 
+Vec3 SpherePointError(const Vec3& center, const Vec3& radial) {
+  constexpr float kGamma5 = 5 * 0x1p-24f / (1 - 5 * 0x1p-24f);
+  return Vec3(std::abs(center.x) + std::abs(radial.x), std::abs(center.y) + std::abs(radial.y),
+              std::abs(center.z) + std::abs(radial.z)) *
+         kGamma5;
+}
+
 Vec3 SurfaceHit::SpawnOrigin(const Vec3& dir) const { return OffsetRayOrigin(p, p_error, ng, dir); }
 
 Ray SurfaceHit::SpawnRayTo(const Vec3& target) const {

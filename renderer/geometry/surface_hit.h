@@ -67,4 +67,10 @@ Vec3 OffsetRayOrigin(const Vec3& p, const Vec3& err, const Vec3& n, const Vec3& 
 Vec3 TrianglePointError(const Vec3& p0, const Vec3& p1, const Vec3& p2, float b0, float b1,
                         float b2);
 
+// Error bound of the point center + radial on a sphere (radial = r n),
+// per axis. pbrt's γ5·|p| holds for spheres about the origin only: p
+// rounds at the scale of |center| + |radial|, far above |p| where the two
+// cancel (the top of a sphere of centre (0, 0, −r)).
+Vec3 SpherePointError(const Vec3& center, const Vec3& radial);
+
 }  // namespace bdlc

@@ -23,10 +23,7 @@ AreaLight::AreaLight(const Shape* shape, Color radiance)
 AreaLight::SurfaceSample AreaLight::SampleSurface(Vec2 u) const {
   if (const Sphere* s = shape_->sphere()) {
     Vec3 d = SquareToUniformSphere(u);
-    Vec3 p = s->center + d * s->radius;
-    constexpr float kGamma5 = 5 * 0x1p-24f / (1 - 5 * 0x1p-24f);
-    Vec3 err = Vec3(std::abs(p.x), std::abs(p.y), std::abs(p.z)) * kGamma5;
-    return {p, s->flip_normals ? -d : d, err};
+    return {s->center + d * s->radius, s->flip_normals ? -d : d, SpherePointError(s->center, d * s->radius)};
   }
   const TriangleMesh& m = *shape_->mesh();
   float ux;

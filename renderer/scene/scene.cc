@@ -135,14 +135,8 @@ std::optional<SurfaceHit> Scene::Intersect(const Ray& ray) const {
     // Reproject onto the surface: far more accurate than o + t d.
     Vec3 p = ray.o + ray.d * raw->t;
     Vec3 n = Normalize(p - s->center);
-    Vec3 rn = n * s->radius;
-    h.p = s->center + rn;
-    // pbrt's γ5·|p| holds for a sphere about the origin; here p = c + r n
-    // rounds at the scale of |c| + |r n| per axis, which near a point where
-    // the two cancel (a sphere of centre (0, 0, −r) at its top) is far above |p|.
-    constexpr float kGamma5 = 5 * 0x1p-24f / (1 - 5 * 0x1p-24f);
-    h.p_error = Vec3(std::abs(s->center.x) + std::abs(rn.x), std::abs(s->center.y) + std::abs(rn.y),
-                     std::abs(s->center.z) + std::abs(rn.z)) * kGamma5;
+    h.p = s->center + n * s->radius;
+    h.p_error = SpherePointError(s->center, n * s->radius);
     if (s->flip_normals) n = -n;
     h.ng = n;
     h.frame = Frame::FromNormal(n);

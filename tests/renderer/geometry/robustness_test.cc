@@ -84,5 +84,30 @@ TEST(Robustness, RaysSpawnedOnASphereDoNotHitItAgainWhereItsCentreIsFar) {
   }
 }
 
+TEST(Robustness, LightPathsLeaveASphereLightWhoseCentreIsFar) {
+  // The same spheres as an area light, alone: a ray emitted from a sampled
+  // point (SampleLe) leaves the convex surface outward and meets nothing.
+  for (float radius : {0.5f, 1e3f}) {
+    SCOPED_TRACE("radius " + std::to_string(radius));
+    std::string r = std::to_string(radius);
+    auto scene = test::LoadXml(test::SceneXml(
+        R"(<shape type="sphere"><point name="center" x="0" y="0" z="-)" + r + R"("/><float name="radius" value=")" +
+            r + R"("/><emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>)",
+        4, 4, R"(<lookat origin="0, 0, 3" target="0, 0, 0" up="0, 1, 0"/>)"));
+    ASSERT_TRUE(scene);
+    ASSERT_EQ(scene->lights().size(), 1u);
+    Sampler s(5, 0, 0, 0);
+    int again = 0, emitted = 0;
+    for (int i = 0; i < 40000; ++i) {
+      EmissionSample e = scene->lights()[0]->SampleLe(s.Next2D(), s.Next2D());
+      if (e.weight.IsBlack()) continue;
+      ++emitted;
+      again += bool(scene->Intersect(Ray{OffsetRayOrigin(e.p, e.p_error, e.n, e.d), e.d}));
+    }
+    EXPECT_GT(emitted, 39000);
+    EXPECT_EQ(again, 0);
+  }
+}
+
 }  // namespace
 }  // namespace bdlc

@@ -51,6 +51,16 @@ TEST(Robustness, ImageDoesNotDependOnSceneScale) {
   }
 }
 
+// A sphere of centre (0, 0, −radius), so its top touches the origin, with
+// `inside` in its element and `beside` after it.
+std::unique_ptr<Scene> SphereUnderTheOrigin(float radius, const std::string& inside, const std::string& beside) {
+  std::string r = std::to_string(radius);
+  return test::LoadXml(test::SceneXml(R"(<shape type="sphere"><point name="center" x="0" y="0" z="-)" + r +
+                                          R"("/><float name="radius" value=")" + r + R"("/>)" + inside +
+                                          "</shape>" + beside,
+                                      4, 4, R"(<lookat origin="0, 0, 3" target="0, 0, 0" up="0, 1, 0"/>)"));
+}
+
 TEST(Robustness, RaysSpawnedOnASphereDoNotHitItAgainWhereItsCentreIsFar) {
   // Spheres of centre (0, 0, −R) seen at their top, where p = c + R n has
   // coordinates near 0 but rounding at the scale of R. A ray that goes on
@@ -58,11 +68,7 @@ TEST(Robustness, RaysSpawnedOnASphereDoNotHitItAgainWhereItsCentreIsFar) {
   // across its inside (≥ R/10 away for these directions) or not at all.
   for (float radius : {0.5f, 1e3f}) {
     SCOPED_TRACE("radius " + std::to_string(radius));
-    std::string r = std::to_string(radius);
-    auto scene = test::LoadXml(test::SceneXml(
-        R"(<shape type="sphere"><point name="center" x="0" y="0" z="-)" + r + R"("/><float name="radius" value=")" +
-            r + R"("/></shape><emitter type="constant"/>)",
-        4, 4, R"(<lookat origin="0, 0, 3" target="0, 0, 0" up="0, 1, 0"/>)"));
+    auto scene = SphereUnderTheOrigin(radius, "", R"(<emitter type="constant"/>)");
     ASSERT_TRUE(scene);
     Sampler s(4, 0, 0, 0);
     int again = 0, hits = 0;
@@ -89,11 +95,7 @@ TEST(Robustness, LightPathsLeaveASphereLightWhoseCentreIsFar) {
   // point (SampleLe) leaves the convex surface outward and meets nothing.
   for (float radius : {0.5f, 1e3f}) {
     SCOPED_TRACE("radius " + std::to_string(radius));
-    std::string r = std::to_string(radius);
-    auto scene = test::LoadXml(test::SceneXml(
-        R"(<shape type="sphere"><point name="center" x="0" y="0" z="-)" + r + R"("/><float name="radius" value=")" +
-            r + R"("/><emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>)",
-        4, 4, R"(<lookat origin="0, 0, 3" target="0, 0, 0" up="0, 1, 0"/>)"));
+    auto scene = SphereUnderTheOrigin(radius, R"(<emitter type="area"><rgb name="radiance" value="1"/></emitter>)", "");
     ASSERT_TRUE(scene);
     ASSERT_EQ(scene->lights().size(), 1u);
     Sampler s(5, 0, 0, 0);

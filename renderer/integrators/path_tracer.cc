@@ -4,6 +4,7 @@
 
 #include "renderer/core/math.h"
 #include "renderer/integrators/camera_sample.h"
+#include "renderer/scene/random_line_exits.h"
 
 namespace bdlc {
 
@@ -35,6 +36,7 @@ Color PathTracer::Li(Ray ray, Sampler& sampler, RenderCounters* counters) const 
   float bsdf_pdf = 0;     // solid-angle pdf of the previous BSDF sample
   float eta_scale = 1;    // undoes radiance scaling at refractions for roulette
   Vec3 prev_p;
+  std::vector<SurfaceHit> exits;  // a subsurface chord's hits
   for (int depth = 1;; ++depth) {
     ++counters->rays;
     std::optional<SurfaceHit> hit = scene_.Intersect(ray);
@@ -73,10 +75,31 @@ Color PathTracer::Li(Ray ray, Sampler& sampler, RenderCounters* counters) const 
     if (Dot(wo_world, hit->ng) * wo.z <= 0) break;
     BsdfContext ctx{hit->uv, Transport::kRadiance, hit->uv_width};
 
+    std::optional<BsdfSample> bs;
+    if (const SubsurfaceMaterial* ss = AsSubsurface(bsdf)) {
+      // The boundary reflects with F_r; otherwise the path enters and
+      // leaves at an exit, the next vertex, where it goes on as from a
+      // surface with the exit's BSDF.
+      float fr = ss->Reflectance(wo.z);
+      if (sampler.Next1D() < fr) {
+        bs = BsdfSample{Vec3(-wo.x, -wo.y, wo.z), Color(1.f), 1, true};
+      } else {
+        std::optional<SubsurfaceExitSample> exit =
+            SampleSubsurfaceExit(scene_, *hit, wo_world, *ss, sampler, &exits);
+        if (!exit) break;
+        beta *= ss->EntryWeight(ctx) * exit->weight;
+        *hit = exit->hit;
+        bsdf = hit->bsdf;
+        wo = Vec3(0, 0, 1);
+        ctx = BsdfContext{hit->uv, Transport::kRadiance, hit->uv_width};
+        if (++depth, s_.max_depth >= 0 && depth >= s_.max_depth) break;
+      }
+    }
+
     // Next-event estimation: one light chosen by power.
     float u_light = sampler.Next1D();
     Vec2 u_point = sampler.Next2D();
-    if (bsdf->HasNonDelta() && (s_.max_depth < 0 || depth + 1 <= s_.max_depth)) {
+    if (!bs && bsdf->HasNonDelta() && (s_.max_depth < 0 || depth + 1 <= s_.max_depth)) {
       float pmf;
       if (const Light* light = scene_.SampleLight(u_light, &pmf)) {
         LightSample ls = light->SampleLi(hit->p, u_point);
@@ -97,7 +120,7 @@ Color PathTracer::Li(Ray ray, Sampler& sampler, RenderCounters* counters) const 
     // Continue the path by sampling the BSDF.
     float u_lobe = sampler.Next1D();
     Vec2 u_dir = sampler.Next2D();
-    std::optional<BsdfSample> bs = bsdf->Sample(wo, u_lobe, u_dir, ctx);
+    if (!bs) bs = bsdf->Sample(wo, u_lobe, u_dir, ctx);
     if (!bs) break;
     Vec3 wi_world = frame.ToWorld(bs->wi);
     if (Dot(wi_world, hit->ng) * bs->wi.z <= 0) break;

@@ -36,6 +36,9 @@ enum BsdfLobe : uint32_t {
   kDeltaReflection = 1u << 2,
   kGlossyTransmission = 1u << 3,
   kDeltaTransmission = 1u << 4,
+  // A subsurface-scattering material's boundary (subsurface_material.h):
+  // besides its own lobes, a path may enter the surface and leave it elsewhere.
+  kSubsurface = 1u << 5,
   kDeltaLobes = kDeltaReflection | kDeltaTransmission,
   kNonDeltaLobes = kDiffuseReflection | kGlossyReflection | kGlossyTransmission,
 };

@@ -6,6 +6,7 @@
 
 #include "renderer/core/math.h"
 #include "renderer/lights/area_light.h"
+#include "renderer/subsurface/subsurface_material.h"
 
 namespace bdlc {
 
@@ -14,6 +15,7 @@ Scene::Scene(CameraParams camera, PixelFilter filter)
 
 uint32_t Scene::AddShape(Shape shape) {
   null_boundaries_ |= !shape.bsdf;
+  subsurface_ |= AsSubsurface(shape.bsdf.get()) != nullptr;
   shapes_.push_back(std::move(shape));
   return uint32_t(shapes_.size() - 1);
 }

@@ -73,6 +73,9 @@ class Scene {
   // medium on its way. Without, every segment stays in the medium it
   // starts in (fog filling a room).
   bool medium_boundaries() const { return medium_boundaries_; }
+  // Some shape's material scatters under its surface (SubsurfaceMaterial):
+  // only then do methods sample subsurface segments.
+  bool has_subsurface() const { return subsurface_; }
   const Medium* medium(int index) const { return index >= 0 ? media_[index].get() : nullptr; }
   int camera_medium() const { return camera_medium_; }
   int LightMedium(const Light* light) const {
@@ -103,6 +106,7 @@ class Scene {
   std::vector<std::shared_ptr<const Medium>> media_;
   int camera_medium_ = -1;
   bool null_boundaries_ = false;
+  bool subsurface_ = false;
   bool media_attenuate_weights_ = false;
   bool medium_boundaries_ = false;
   std::unordered_map<const Light*, int> light_media_;

@@ -16,9 +16,8 @@ namespace fs = std::filesystem;
 const std::map<std::string, int> kLayer = {
     {"core", 0},      {"sampling", 1},  {"image", 1},       {"textures", 2},
     {"geometry", 2},  {"materials", 3}, {"lights", 3},      {"camera", 3},     {"media", 3},
-    {"subsurface", 3},
-    {"scene", 4},     {"vpl", 5},       {"lightcuts", 6},   {"integrators", 7},
-    {"frame", 8},     {"render", 9},
+    {"subsurface", 4}, {"scene", 5},    {"vpl", 6},         {"lightcuts", 7},  {"integrators", 8},
+    {"frame", 9},     {"render", 10},
 };
 
 TEST(Layering, EveryIncludeInTheRendererPointsDown) {

@@ -16,6 +16,7 @@
 #include "renderer/materials/ward.h"
 #include "renderer/scene/loader/build_context.h"
 #include "renderer/scene/loader/ior_tables.h"
+#include "renderer/subsurface/subsurface_material.h"
 
 namespace bdlc {
 namespace fs = std::filesystem;
@@ -245,10 +246,46 @@ std::shared_ptr<const Bsdf> MakeTwoSided(const SceneObject& o, BuildContext& ctx
   if (nested.empty() || nested.size() > 2) o.Fail("needs one or two nested BSDFs");
   auto front = ctx.GetBsdf(nested[0]);
   auto back = nested.size() == 2 ? ctx.GetBsdf(nested[1]) : front;
-  for (const auto& b : {front, back})
+  for (const auto& b : {front, back}) {
     if (b->lobes() & (kGlossyTransmission | kDeltaTransmission))
       o.Fail("a two-sided BSDF cannot wrap a transmissive one");
+    if (b->lobes() & kSubsurface)
+      o.Fail("a two-sided BSDF cannot wrap a subsurface one (light enters and leaves it on the side it arrives from)");
+  }
   return std::make_shared<TwoSided>(front, back);
+}
+
+// Ours (ALGORITHM.md §6b): `profile` burley (default) or exponential,
+// `albedo` (rgb or texture, in [0, 1]), `radius` (rgb, scene units: d or
+// ℓ per channel) times `scale`, and `eta` (default 1: no boundary).
+std::shared_ptr<const Bsdf> MakeSubsurface(const SceneObject& o, BuildContext& ctx) {
+  std::string name = o.GetString("profile", "burley");
+  ProfileShape shape = ProfileShape::kBurley;
+  if (name == "exponential") shape = ProfileShape::kExponential;
+  else if (name != "burley") o.Fail(*o.Find("profile"), "unknown profile '" + name + "' (burley, exponential)");
+  if (!o.Has("radius")) o.Fail("needs a 'radius' (rgb, in scene units: how far light travels under the surface)");
+  Color radius = o.GetColor("radius", Color(1.f));
+  float scale = o.GetFloat("scale", 1.f);
+  if (const Property* p = o.Find("scale"); p && !(scale > 0 && std::isfinite(scale)))
+    o.Fail(*p, "scale must be positive and finite");
+  radius = radius * scale;
+  for (int c = 0; c < 3; ++c)
+    if (!(radius[c] > 0) || !std::isfinite(radius[c]))
+      o.Fail(*o.Find("radius"), "radius times scale must be positive and finite in every channel");
+  TextureRef albedo = ctx.GetTexture(o, "albedo", Color(0.8f));
+  float max_albedo = 1;
+  if (!Textured(o, "albedo")) {
+    Color a = albedo->Average();
+    max_albedo = a.Max();
+    if (!(a.Min() >= 0) || !(max_albedo <= 1))
+      o.Fail(*o.Find("albedo"), "albedo must lie in [0, 1] in every channel");
+  } else if (Color a = albedo->Average(); !(a.Min() >= 0) || !(a.Max() <= 1)) {
+    o.Fail(*o.Find("albedo"), "an albedo texture must lie in [0, 1] (its mean does not)");
+  }
+  float eta = o.GetFloat("eta", 1.f);
+  if (const Property* p = o.Find("eta"); p && !(eta > 0 && std::isfinite(eta)))
+    o.Fail(*p, "eta must be positive and finite");
+  return std::make_shared<SubsurfaceMaterial>(DiffusionProfile(shape, radius), albedo, eta, max_albedo);
 }
 
 const std::map<std::string, BsdfFactory>& Registry() {
@@ -264,6 +301,7 @@ const std::map<std::string, BsdfFactory>& Registry() {
       {"thindielectric", MakeThinDielectric},
       {"roughdielectric", MakeRoughDielectric},
       {"twosided", MakeTwoSided},
+      {"subsurface", MakeSubsurface},
   };
   return kRegistry;
 }

@@ -22,9 +22,9 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
   scene->Finalize();
   // Issue 22 lands method by method; until each does, it refuses rather
   // than render the boundary's reflection alone.
-  if (scene->has_subsurface() && (settings.method != "pt" || scene->has_media()))
-    ThrowInputError("scene", "subsurface scattering renders with --method pt only so far, in scenes without media "
-                    "(method '{}'{})", settings.method, scene->has_media() ? ", a scene with media" : "");
+  if (scene->has_subsurface() && (RenderSettings::UsesVpls(settings.method) || scene->has_media()))
+    ThrowInputError("scene", "subsurface scattering renders with --method pt and bdpt only so far, in scenes "
+                    "without media (method '{}'{})", settings.method, scene->has_media() ? ", a scene with media" : "");
   const SceneHints& hints = scene->hints();
   f.seed = settings.seed.value_or(hints.seed.value_or(0));
   f.max_depth = settings.max_depth.value_or(hints.max_depth);

@@ -7,7 +7,8 @@ namespace bdlc {
 double BalanceWeight(std::span<const StrategyVertex> path, int s, bool emitter_hittable) {
   int k = int(path.size());
   auto usable = [&](int sp) {
-    return sp == 0 ? emitter_hittable : path[sp - 1].connectable && path[sp].connectable;
+    return sp == 0 ? emitter_hittable
+                   : path[sp - 1].connectable && path[sp].connectable && !path[sp].subsurface_before;
   };
   double sum = 1;  // p_s / p_s
   // Moving x_{s'−1} to the light subpath: p_{s'} / p_{s'−1} = pdf_light / pdf_eye.

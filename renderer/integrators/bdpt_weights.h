@@ -23,12 +23,17 @@ struct StrategyVertex {
   // A connection may end here: not a vertex the path scatters at through a
   // delta lobe. x_0 always is: a point light can be sampled from the eye.
   bool connectable = true;
+  // x_{i−1} and x_i are joined by a subsurface segment (ALGORITHM.md §6):
+  // the subpaths are never joined across one, so the strategy that would
+  // is not among those that sample the path.
+  bool subsurface_before = false;
 };
 
 // The weight of strategy `s` of `path`, among the strategies s' ∈ [0, k−1]
 // that can sample it: s' = 0 (the eye subpath reaches the emitter) only if
 // `emitter_hittable` (not a point, spot or directional light); s' ≥ 1 if
-// x_{s'−1} and x_{s'} are connectable. s' = k, the light subpath connected
+// x_{s'−1} and x_{s'} are connectable and not joined by a subsurface
+// segment. s' = k, the light subpath connected
 // to the camera, is not among them (BidirPathTracer says why). 0 when some
 // other strategy's density is infinite against this one's.
 double BalanceWeight(std::span<const StrategyVertex> path, int s, bool emitter_hittable);

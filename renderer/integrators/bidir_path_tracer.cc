@@ -7,8 +7,10 @@
 
 #include "renderer/integrators/bdpt_weights.h"
 #include "renderer/integrators/camera_sample.h"
-#include "renderer/scene/medium_transport.h"
 #include "renderer/materials/bsdf.h"
+#include "renderer/scene/medium_transport.h"
+#include "renderer/scene/random_line_exits.h"
+#include "renderer/subsurface/subsurface_material.h"
 
 namespace bdlc {
 namespace {
@@ -33,6 +35,9 @@ struct PathVertex {
   // from the other's (rev), as StrategyVertex holds them.
   double pdf_fwd = 0, pdf_rev = 0;
   bool delta = false;  // the subpath scattered here through a delta lobe
+  // The material whose subsurface segment led here from the subpath's
+  // previous vertex (this is its exit); null for an ordinary segment.
+  const SubsurfaceMaterial* exit_of = nullptr;
 
   const Vec3& p() const { return hit.p; }
   // A vertex a connection or light sample may scatter at.
@@ -82,6 +87,17 @@ double PdfScatter(const Scene& scene, const PathVertex& v, const Vec3& toward_pr
   return ToArea(pdf, v.p(), next);
 }
 
+// Density of sampling `entry` from `exit` across their subsurface segment
+// of `m`, for a path arriving at `exit` along `toward` (world, unit): it
+// enters with F_t, and a chord of its profile finds `entry` with the
+// expected hit density — the estimator's own 'density' (every exit
+// counts), which keeps the balance weights summing to one.
+double PdfUnderSurface(const SubsurfaceMaterial& m, const PathVertex& exit, const Vec3& toward,
+                       const PathVertex& entry) {
+  float cos = exit.hit.frame.ToLocal(toward).z;
+  return (1 - m.Reflectance(cos)) * m.profile().HitDensity(Length(entry.p() - exit.p()));
+}
+
 // Density of `light` starting a path at `v` (its point, or its direction
 // for lights at infinity), light selection included.
 double LightOriginPdf(const Scene& scene, const Light* light, const PathVertex& v) {
@@ -112,8 +128,11 @@ double StrategyWeight(const Scene& scene, const std::vector<PathVertex>& eye, in
   int k = s + t - 1;
   mis->resize(size_t(k));
   std::vector<StrategyVertex>& m = *mis;
-  for (int i = 0; i < s; ++i) m[i] = {y[i].pdf_fwd, y[i].pdf_rev, i == 0 || !y[i].delta};
+  for (int i = 0; i < s; ++i)
+    m[i] = {y[i].pdf_fwd, y[i].pdf_rev, i == 0 || !y[i].delta, y[i].exit_of != nullptr};
   for (int j = 1; j < t; ++j) m[s + t - 1 - j] = {eye[j].pdf_rev, eye[j].pdf_fwd, !eye[j].delta};
+  // eye[j] an exit: the segment from eye[j − 1] (after it in light order) is subsurface.
+  for (int j = 2; j < t; ++j) m[s + t - j].subsurface_before = eye[j].exit_of != nullptr;
   const PathVertex& z = eye[t - 1];
   m[s].connectable = true;
   if (s == 0) {
@@ -125,14 +144,19 @@ double StrategyWeight(const Scene& scene, const std::vector<PathVertex>& eye, in
   m[s - 1].connectable = true;
   m[s].pdf_light = s == 1 ? PdfFromLight(q.light, q, z) : PdfScatter(scene, q, q.wo, z);
   m[s - 1].pdf_eye = PdfScatter(scene, z, z.wo, q);
-  if (t >= 3) m[s + 1].pdf_light = PdfScatter(scene, z, DirectionTo(z, q), eye[t - 2]);
-  if (s >= 2) m[s - 2].pdf_eye = PdfScatter(scene, q, DirectionTo(q, z), y[s - 2]);
+  if (t >= 3)
+    m[s + 1].pdf_light = z.exit_of ? PdfUnderSurface(*z.exit_of, z, DirectionTo(z, q), eye[t - 2])
+                                   : PdfScatter(scene, z, DirectionTo(z, q), eye[t - 2]);
+  if (s >= 2)
+    m[s - 2].pdf_eye = q.exit_of ? PdfUnderSurface(*q.exit_of, q, DirectionTo(q, z), y[s - 2])
+                                 : PdfScatter(scene, q, DirectionTo(q, z), y[s - 2]);
   return BalanceWeight(m, s, !y[0].light->IsDelta());
 }
 
 struct Subpaths {
   std::vector<PathVertex> eye, light;
   std::vector<StrategyVertex> mis;
+  std::vector<SurfaceHit> exits;  // a subsurface chord's hits
 };
 
 }  // namespace
@@ -238,6 +262,51 @@ class SampleTracer {
                      bs->delta, bs->eta};
   }
 
+  // At a subsurface material, the last vertex of `path`: the boundary's
+  // specular reflection (kReflected, its direction in *sc), or a
+  // subsurface segment to an exit, appended to `path` as its next vertex
+  // with the weight in *beta (kExited); kEnd: the subpath ends here.
+  enum class Under { kReflected, kExited, kEnd };
+  Under EnterSurface(std::vector<PathVertex>& path, const SubsurfaceMaterial& m, Color* beta,
+                     std::optional<Scattered>* sc) {
+    PathVertex& cur = path.back();
+    cur.hit.FaceFrameTo(cur.wo);
+    const Frame& frame = cur.hit.frame;
+    Vec3 wo = frame.ToLocal(cur.wo);
+    if (!SameSide(cur.hit, cur.wo, wo)) return Under::kEnd;
+    float fr = m.Reflectance(wo.z);
+    if (sampler_.Next1D() < fr) {
+      Vec3 wi(-wo.x, -wo.y, wo.z), wi_world = frame.ToWorld(wi);
+      if (!SameSide(cur.hit, wi_world, wi)) return Under::kEnd;
+      *sc = Scattered{wi_world, Color(1.f), 1, 1, true};
+      return Under::kReflected;
+    }
+    std::optional<SubsurfaceExitSample> exit = SampleSubsurfaceExit(scene_, cur.hit, cur.wo, m, sampler_, &p_.exits);
+    if (!exit) return Under::kEnd;
+    cur.delta = false;
+    // The other side reaches the previous vertex from here as from an exit.
+    PathVertex& prev = path[path.size() - 2];
+    if (prev.kind != PathVertex::Kind::kCamera) prev.pdf_rev = ToArea(std::abs(wo.z) * kInvPi, cur.p(), prev);
+    *beta *= m.EntryWeight({cur.hit.uv, Transport::kRadiance, cur.hit.uv_width}) * exit->weight;
+    PathVertex out;
+    out.kind = PathVertex::Kind::kSurface;
+    out.hit = exit->hit;
+    out.medium = cur.medium;
+    out.wo = exit->hit.frame.n;  // the exit's BSDF needs no direction of arrival
+    out.beta = *beta;
+    out.pdf_fwd = (1 - fr) * m.profile().HitDensity(Length(out.p() - cur.p()));
+    out.exit_of = &m;
+    path.push_back(out);
+    return Under::kExited;
+  }
+
+  // The density with which `cur` sampling toward its successor would, from
+  // the other side, have sampled `prev`.
+  double PdfBack(const PathVertex& cur, const PathVertex& prev, const Scattered& sc) const {
+    if (cur.exit_of) return PdfUnderSurface(*cur.exit_of, cur, sc.wi, prev);
+    return ToArea(sc.pdf_back, cur.p(), prev);
+  }
+
   // The ray leaving `cur` along `wi`, and the medium it is in.
   Ray RayFrom(const PathVertex& cur, const Vec3& wi, int* medium) const {
     if (cur.kind == PathVertex::Kind::kMedium) return Ray{cur.p(), wi};
@@ -277,13 +346,18 @@ class SampleTracer {
       v.pdf_fwd = after_delta || depth == 1 ? pdf_dir : ToArea(pdf_dir, eye.back().p(), v);
       eye.push_back(v);
       if (!MayContinue(depth)) break;
+      std::optional<Scattered> sc;
+      if (const SubsurfaceMaterial* m = AsSubsurface(eye.back().hit.bsdf)) {
+        Under under = EnterSurface(eye, *m, &beta, &sc);
+        if (under == Under::kEnd) break;
+        if (under == Under::kExited && (++depth, !MayContinue(depth))) break;
+      }
       PathVertex& cur = eye.back();
       PathVertex& prev = eye[eye.size() - 2];
-      std::optional<Scattered> sc = ScatterAt(cur, Transport::kRadiance);
+      if (!sc) sc = ScatterAt(cur, Transport::kRadiance);
       if (!sc) break;
       cur.delta = sc->delta;
-      if (prev.kind != PathVertex::Kind::kCamera)
-        prev.pdf_rev = sc->delta ? 1 : ToArea(sc->pdf_back, cur.p(), prev);
+      if (prev.kind != PathVertex::Kind::kCamera) prev.pdf_rev = sc->delta ? 1 : PdfBack(cur, prev, *sc);
       pdf_dir = sc->delta ? 1 : sc->pdf;
       after_delta = sc->delta;
       beta *= sc->weight;
@@ -336,12 +410,18 @@ class SampleTracer {
                                  : ToArea(pdf_dir_, before.p(), v);
       light.push_back(v);
       if (s_.max_depth >= 0 && depth == s_.max_depth - 2) break;
+      std::optional<Scattered> sc;
+      if (const SubsurfaceMaterial* m = AsSubsurface(light.back().hit.bsdf)) {
+        Under under = EnterSurface(light, *m, &beta, &sc);
+        if (under == Under::kEnd) break;
+        if (under == Under::kExited && (++depth, s_.max_depth >= 0 && depth == s_.max_depth - 2)) break;
+      }
       PathVertex& cur = light.back();
       PathVertex& prev = light[light.size() - 2];
-      std::optional<Scattered> sc = ScatterAt(cur, Transport::kImportance);
+      if (!sc) sc = ScatterAt(cur, Transport::kImportance);
       if (!sc) break;
       cur.delta = sc->delta;
-      prev.pdf_rev = sc->delta ? 1 : ToArea(sc->pdf_back, cur.p(), prev);
+      prev.pdf_rev = sc->delta ? 1 : PdfBack(cur, prev, *sc);
       pdf_dir_ = sc->pdf;
       beta *= sc->weight;
       if (beta.IsBlack() || !beta.IsFinite()) break;

@@ -228,4 +228,27 @@ Stats PixelStats(const Image& image, int channel) {
   return s;
 }
 
+Estimate Combine(const Image& a, const Image& b) {
+  double sum = 0, diff2 = 0;
+  size_t n = a.pixels.size();
+  for (size_t i = 0; i < n; ++i) {
+    sum += 0.5 * (a.pixels[i].g + b.pixels[i].g);
+    double d = a.pixels[i].g - b.pixels[i].g;
+    diff2 += d * d;
+  }
+  // Var of the mean of the averaged image: Σ σ_i² / (2 n²) = Σ d² / (4 n²).
+  return {sum / double(n), std::sqrt(diff2) / (2 * double(n))};
+}
+
+Estimate PtEstimate(const Scene& scene, int spp, uint64_t seed) {
+  PathTracerSettings pts{.spp = spp, .max_depth = -1, .rr_depth = 5, .seed = seed};
+  Image a = RenderPt(scene, pts);
+  pts.seed = seed + 1;
+  return Combine(a, RenderPt(scene, pts));
+}
+
+double Window(const Estimate& ref, const Estimate& got, double slack) {
+  return slack + 4 * std::hypot(ref.se, got.se) / ref.mean;
+}
+
 }  // namespace bdlc::test

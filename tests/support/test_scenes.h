@@ -86,4 +86,16 @@ struct Stats {
 // Statistics of one channel (0..2) or the luminance (-1) over all pixels.
 Stats PixelStats(const Image& image, int channel = -1);
 
+// Two independent renders: their mean image's green mean and its standard
+// error, from the pixels' differences (E (a − b)² = 2σ² per pixel), so
+// that image structure does not count as noise.
+struct Estimate {
+  double mean = 0, se = 0;
+};
+Estimate Combine(const Image& a, const Image& b);
+// The path tracer's estimate at `spp` from seeds `seed` and `seed + 1`.
+Estimate PtEstimate(const Scene& scene, int spp, uint64_t seed);
+// |got / ref − 1| allowed: `slack` plus 4 standard errors of both.
+double Window(const Estimate& ref, const Estimate& got, double slack);
+
 }  // namespace bdlc::test

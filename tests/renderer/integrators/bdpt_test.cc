@@ -25,7 +25,7 @@ Image RenderBdpt(const Scene& scene, int spp, uint64_t seed, int threads = 0) {
 
 TEST(BdptWeights, EachStrategysWeightIsItsShareOfTheUsableDensities) {
   // Random paths of 1–9 vertices, densities over 12 decades, delta
-  // vertices and delta lights: BalanceWeight equals p_s / Σ p_s' formed
+  // vertices, subsurface segments and delta lights: BalanceWeight equals p_s / Σ p_s' formed
   // directly from the products, over the strategies that can sample the
   // path, and those weights sum to 1.
   Sampler rng(1, 2, 3, 4);
@@ -37,11 +37,12 @@ TEST(BdptWeights, EachStrategysWeightIsItsShareOfTheUsableDensities) {
       v.pdf_light = std::pow(10.0, 12 * rng.Next1D() - 6);
       v.pdf_eye = std::pow(10.0, 12 * rng.Next1D() - 6);
       v.connectable = rng.Next1D() < 0.8f;
+      v.subsurface_before = rng.Next1D() < 0.15f;
     }
     path[0].connectable = true;
     bool hittable = rng.Next1D() < 0.7f;
     auto usable = [&](int s) {
-      return s == 0 ? hittable : path[s - 1].connectable && path[s].connectable;
+      return s == 0 ? hittable : path[s - 1].connectable && path[s].connectable && !path[s].subsurface_before;
     };
     auto density = [&](int s) {
       double p = 1;
@@ -74,36 +75,10 @@ TEST(BdptWeights, AZeroDensityGivesItsStrategiesNothing) {
   EXPECT_DOUBLE_EQ(BalanceWeight(path, 0, true), 2 / 3.0);
 }
 
-// Two independent renders: their mean image's green mean and its standard
-// error, from the pixels' differences (E (a − b)² = 2σ² per pixel), so
-// that image structure does not count as noise.
-struct Estimate {
-  double mean = 0, se = 0;
-};
-Estimate Combine(const Image& a, const Image& b) {
-  double sum = 0, diff2 = 0;
-  size_t n = a.pixels.size();
-  for (size_t i = 0; i < n; ++i) {
-    sum += 0.5 * (a.pixels[i].g + b.pixels[i].g);
-    double d = a.pixels[i].g - b.pixels[i].g;
-    diff2 += d * d;
-  }
-  // Var of the mean of the averaged image: Σ σ_i² / (2 n²) = Σ d² / (4 n²).
-  return {sum / double(n), std::sqrt(diff2) / (2 * double(n))};
-}
-
-// The path tracer's estimate at `spp` from seeds `seed` and `seed + 1`.
-Estimate PtEstimate(const Scene& scene, int spp, uint64_t seed) {
-  PathTracerSettings pts{.spp = spp, .max_depth = -1, .rr_depth = 5, .seed = seed};
-  Image a = test::RenderPt(scene, pts);
-  pts.seed = seed + 1;
-  return Combine(a, test::RenderPt(scene, pts));
-}
-
-// |bdpt / pt − 1| allowed: `slack` plus 4 standard errors of both.
-double Window(const Estimate& ref, const Estimate& got, double slack) {
-  return slack + 4 * std::hypot(ref.se, got.se) / ref.mean;
-}
+using test::Combine;
+using test::Estimate;
+using test::PtEstimate;
+using test::Window;
 
 TEST(Bdpt, FurnacesAndTheClosedSphereRenderOne) {
   // As bdlc_test's: a unit-albedo open box and a glass sphere under a sky

@@ -10,7 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "renderer/image/metrics.h"
+#include "renderer/integrators/bidir_path_tracer.h"
 #include "renderer/materials/fresnel.h"
+#include "renderer/render/render_image.h"
 #include "tests/support/test_scenes.h"
 
 namespace bdlc {
@@ -100,6 +102,96 @@ TEST(SubsurfacePt, ExtremeRadiiStayFinite) {
   Image far = RenderPt(*Ball(1, Material("1", "1e3")), Pt(64, 10));
   EXPECT_EQ(CountNonFinite(far), 0u);
   EXPECT_NEAR(PixelStats(far).mean, 1 - BurleyTail(2, 1e3), 2e-3);
+}
+
+Image RenderBdpt(const Scene& scene, int spp, uint64_t seed) {
+  BidirPathTracer bdpt(scene, {.spp = spp, .max_depth = -1, .rr_depth = 5, .seed = seed});
+  return RenderImage(bdpt, scene.camera().width(), scene.camera().height(), 8, 0, nullptr);
+}
+
+// bdpt samples the same paths through subsurface segments on both subpaths
+// (the light enters where it lands and leaves where an exit is found); the
+// weights sum to one, so its images match the closed forms as pt's do.
+TEST(SubsurfaceBdpt, FlatSlabReflectsItsAlbedo) {
+  ExpectChannels(RenderBdpt(*Slab(Material("1", "0.05")), 128, 11), Color(1.f), "albedo 1, burley");
+  ExpectChannels(RenderBdpt(*Slab(Material("1, 0.5, 0.25", "0.02, 0.05, 0.2",
+                                           R"(<string name="profile" value="exponential"/>)")),
+                            128, 12),
+                 Color(1.f, 0.5f, 0.25f), "rgb albedo and radii, exponential");
+  float fr = FresnelDielectric(1, 1.5f);
+  ExpectChannels(RenderBdpt(*Slab(Material("0.5", "0.05", R"(<float name="eta" value="1.5"/>)")), 128, 13),
+                 Color(fr + (1 - fr) * 0.5f), "albedo 0.5, eta 1.5");
+}
+
+TEST(SubsurfaceBdpt, ASphereReflectsTheProfilesMassWithinItsDiameter) {
+  for (float d : {0.1f, 1.f}) {
+    ExpectChannels(RenderBdpt(*Ball(1, Material("1", fmt::format("{}", d))), 1024, 14),
+                   Color(float(1 - BurleyTail(2, d))), fmt::format("burley, d = {} R", d).c_str());
+  }
+}
+
+// A floor and back wall around three subsurface spheres — milky (burley,
+// η 1.4), small against its radius (exponential, d = its size) and RGB
+// jade-like (η 1) — and a diffuse one, lit by `light`.
+std::unique_ptr<Scene> LitSubsurfaceRoom(const std::string& light, int res) {
+  return LoadXml(SceneXml(R"(
+    <shape type="rectangle"><transform name="to_world"><rotate x="1" angle="-90"/><translate y="-1"/></transform>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.6"/></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><translate z="-1"/></transform>
+      <bsdf type="diffuse"><rgb name="reflectance" value="0.6, 0.5, 0.4"/></bsdf></shape>
+    <shape type="sphere"><point name="center" x="0.45" y="-0.6" z="-0.3"/><float name="radius" value="0.4"/>)" +
+                              Material("0.9, 0.85, 0.8", "0.1, 0.06, 0.04", R"(<float name="eta" value="1.4"/>)") +
+                              R"(</shape>
+    <shape type="sphere"><point name="center" x="-0.5" y="-0.8" z="-0.2"/><float name="radius" value="0.2"/>)" +
+                              Material("0.8", "0.2", R"(<string name="profile" value="exponential"/>)") + R"(</shape>
+    <shape type="sphere"><point name="center" x="-0.1" y="-0.75" z="-0.6"/><float name="radius" value="0.25"/>)" +
+                              Material("0.3, 0.8, 0.4", "0.05, 0.2, 0.1") + R"(</shape>
+    <shape type="sphere"><point name="center" x="0.3" y="-0.85" z="0.3"/><float name="radius" value="0.15"/>
+      <bsdf type="diffuse"/></shape>)" + light,
+                          res, res, R"(<lookat origin="0.2,0.1,1.5" target="0,-0.5,-0.5" up="0,1,0"/>)", 60));
+}
+
+TEST(SubsurfaceBdpt, MatchesThePathTracerUnderASmallLight) {
+  // bdpt at 2 × 256 spp against pt at 2 × 2048: the means agree within
+  // 0.5 % plus 4 standard errors — through light subpaths that enter the
+  // spheres and eye subpaths joined to them at exits.
+  for (const char* light : {R"(<shape type="sphere"><point name="center" x="-0.3" y="0.5" z="0.2"/>
+            <float name="radius" value="0.08"/><emitter type="area"><rgb name="radiance" value="30"/></emitter></shape>)",
+                            R"(<emitter type="point"><point name="position" x="0.2" y="0.2" z="0.4"/>
+            <rgb name="intensity" value="2"/></emitter>)"}) {
+    SCOPED_TRACE(light);
+    auto scene = LitSubsurfaceRoom(light, 12);
+    Image a = RenderBdpt(*scene, 256, 15), b = RenderBdpt(*scene, 256, 16);
+    ASSERT_EQ(CountNonFinite(a) + CountNonFinite(b), 0u);
+    test::Estimate ref = test::PtEstimate(*scene, 2048, 17), got = test::Combine(a, b);
+    ASSERT_GT(ref.mean, 0);
+    RecordProperty(light[1] == 's' ? "energy_area" : "energy_point", std::to_string(got.mean / ref.mean));
+    EXPECT_NEAR(got.mean / ref.mean, 1, test::Window(ref, got, 0.005))
+        << "bdpt " << got.mean << " ± " << got.se << ", pt " << ref.mean << " ± " << ref.se;
+  }
+}
+
+TEST(SubsurfaceBdpt, MatchesThePathTracerWhereAllLightComesThroughASlab) {
+  // bdpt at 2 × 1024 spp against pt at 2 × 2048. A small light behind a translucent wall (4 × 3, 0.1 thick, d = 0.05)
+  // lights the floor in front of it only through the wall: light subpaths
+  // that cross it and are joined to the floor, and eye subpaths from the
+  // floor that cross it to the light, sample the same paths, so each
+  // needs the other's densities across the subsurface segment right.
+  auto scene = LoadXml(SceneXml(R"(
+    <shape type="rectangle"><transform name="to_world"><scale x="2" y="2"/><rotate x="1" angle="-90"/>
+      <translate y="-1"/></transform><bsdf type="diffuse"><rgb name="reflectance" value="0.7"/></bsdf></shape>
+    <shape type="cube"><transform name="to_world"><scale x="2" y="1.5" z="0.05"/><translate y="0.5"/></transform>)" +
+                                    Material("0.95, 0.9, 0.8", "0.05, 0.03, 0.02") + R"(</shape>
+    <shape type="sphere"><point name="center" x="0" y="0" z="-1"/><float name="radius" value="0.1"/>
+      <emitter type="area"><rgb name="radiance" value="50"/></emitter></shape>)",
+                                12, 12, R"(<lookat origin="0,0.3,2.5" target="0,-1,0.6" up="0,1,0"/>)", 40));
+  Image a = RenderBdpt(*scene, 1024, 18), b = RenderBdpt(*scene, 1024, 19);
+  ASSERT_EQ(CountNonFinite(a) + CountNonFinite(b), 0u);
+  test::Estimate ref = test::PtEstimate(*scene, 2048, 20), got = test::Combine(a, b);
+  ASSERT_GT(ref.mean, 0);
+  RecordProperty("energy", std::to_string(got.mean / ref.mean));
+  EXPECT_NEAR(got.mean / ref.mean, 1, test::Window(ref, got, 0.01))
+      << "bdpt " << got.mean << " ± " << got.se << ", pt " << ref.mean << " ± " << ref.se;
 }
 
 }  // namespace

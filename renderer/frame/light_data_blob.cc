@@ -83,7 +83,7 @@ void DeserializeLightData(std::string_view blob, VplSet* set, LightTree* tree) {
     v.I = r.GetColor(), v.uv = r.GetVec2(), v.uv_width = r.Get<float>();
     v.index = r.Get<uint32_t>(), v.alpha_d = r.Get<float>();
     uint8_t kind = r.Get<uint8_t>();
-    if (kind > uint8_t(VplKind::kMedium)) ThrowInputError("light data", "bad VPL kind {}", kind);
+    if (kind > uint8_t(VplKind::kSubsurfaceEntry)) ThrowInputError("light data", "bad VPL kind {}", kind);
     v.kind = VplKind(kind);
   }
   std::vector<LightNode> nodes(nn);

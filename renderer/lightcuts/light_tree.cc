@@ -326,6 +326,9 @@ void LightTree::SetLeafBounds(LightNode* node, const Vpl& v, uint8_t glossy) con
     case VplKind::kInfinite:
       node->d_omni = 1.0001f / v.alpha_d;
       break;
+    case VplKind::kSubsurfaceEntry:  // D = π g / max_c π g ≤ 1 toward its own shape only
+      node->d_omni = 1.0001f;
+      break;
   }
 }
 

@@ -18,7 +18,7 @@ SubsurfaceMaterial::SubsurfaceMaterial(DiffusionProfile profile, TextureRef albe
       mean_transmittance_(eta != 1 ? 1 - FresnelDiffuseReflectance(eta) : 1.f),
       inv_sqrt_c_(1 / std::sqrt(mean_transmittance_)),
       max_end_weight_(std::sqrt(max_albedo) * inv_sqrt_c_),
-      exit_(*this) {}
+      exit_(*this, eta == 1) {}
 
 float SubsurfaceMaterial::Reflectance(float cos) const {
   return eta_ == 1 ? 0.f : FresnelDielectric(std::min(std::abs(cos), 1.f), eta_);

@@ -28,7 +28,10 @@ class SubsurfaceMaterial;
 // path arrives from inside); +z is the side the path leaves on.
 class SubsurfaceExit final : public Bsdf {
  public:
-  explicit SubsurfaceExit(const SubsurfaceMaterial& material) : Bsdf(kDiffuseReflection), m_(material) {}
+  // Lambertian at η = 1; otherwise F_t shapes it, which no cosine lobe of
+  // 1/π bounds: glossy, as far as the bounds are concerned.
+  SubsurfaceExit(const SubsurfaceMaterial& material, bool lambertian)
+      : Bsdf(lambertian ? kDiffuseReflection : kGlossyReflection), m_(material) {}
   Color Eval(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const override;
   float Pdf(const Vec3& wo, const Vec3& wi, const BsdfContext& ctx) const override;
   std::optional<BsdfSample> Sample(const Vec3& wo, float u_lobe, Vec2 u,

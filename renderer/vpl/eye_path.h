@@ -229,6 +229,11 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
         }
         L += shade(Vps{*hit, wo, beta * alpha, alpha, state, wo_world, medium, nullptr, {}});
       }
+    } else if (const SubsurfaceMaterial* m = AsSubsurface(bsdf)) {
+      // A VPS where the path enters: its pairs are subsurface segments to
+      // the VPLs where light entered the same shape (EvaluatePair).
+      alpha = m->EndWeight(wo.z, ctx).Max();
+      if (alpha > 0) L += shade(Vps{*hit, wo, beta * alpha, alpha, state, wo_world, medium, nullptr, {}});
     }
     if (!s.bidirectional && !(bsdf->lobes() & kDeltaLobes)) break;
     float u_lobe = sampler.Next1D();

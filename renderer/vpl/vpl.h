@@ -28,10 +28,16 @@ enum class VplKind : uint8_t {
                // D = 1 / α (α: the area its paths enter through; D · I = irradiance)
   kMedium,     // scattering vertex in medium `index`: D = f_p(wi → ω), which integrates
                // to 1 (α_D = σ_s is in I, MEDIA.md §4); no normal, no texture
+  kSubsurfaceEntry,  // where light entered subsurface shape `index` (ALGORITHM.md §6):
+                     // its pairs are subsurface segments to sensor points on that
+                     // shape, T = π g(d), D = 1; I holds s(y, wi) / |cos| = √A F_t / (π √c)
+                     // times the light path's flux; n, ng: its normals; no other pairs
 };
 
 // Whether the VPL is a vertex on a light (the others scatter).
-inline bool OnLight(VplKind k) { return k != VplKind::kSurface && k != VplKind::kMedium; }
+inline bool OnLight(VplKind k) {
+  return k != VplKind::kSurface && k != VplKind::kMedium && k != VplKind::kSubsurfaceEntry;
+}
 
 struct Vpl {
   Vec3 p;          // position (unused for kInfinite)

@@ -14,6 +14,8 @@
 #include "renderer/materials/bsdf.h"
 #include "renderer/media/isotropic_phase.h"
 #include "renderer/scene/medium_transport.h"
+#include "renderer/scene/random_line_exits.h"
+#include "renderer/subsurface/subsurface_material.h"
 
 namespace bdlc {
 namespace {
@@ -28,6 +30,35 @@ VplKind KindOf(EmitterPattern p) {
     case EmitterPattern::kSpot: return VplKind::kSpot;
     default: return VplKind::kInfinite;
   }
+}
+
+// The VPL of a surface vertex lit from `wi` (world, unit), of intensity I.
+Vpl SurfaceVpl(const SurfaceHit& hit, const Vec3& wi, const Color& I, float alpha) {
+  Vpl v;
+  v.kind = VplKind::kSurface;
+  v.p = hit.p;
+  v.n = hit.frame.n;
+  v.ng = hit.ng;
+  v.s = hit.frame.s;
+  v.wi = wi;
+  v.I = I;
+  v.uv = hit.uv;
+  v.uv_width = hit.uv_width;
+  v.index = hit.shape;
+  v.alpha_d = alpha;
+  return v;
+}
+
+Vpl SubsurfaceEntryVpl(const SurfaceHit& hit, const Vec3& wi, const Color& I) {
+  Vpl v;
+  v.kind = VplKind::kSubsurfaceEntry;
+  v.p = hit.p;
+  v.n = hit.frame.n;
+  v.ng = hit.ng;
+  v.wi = wi;
+  v.I = I;
+  v.index = hit.shape;
+  return v;
 }
 
 // One light path; appends its VPLs (intensities not yet divided by the
@@ -62,6 +93,7 @@ void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
   // The throughput Russian roulette compares with: the last vertex's, so
   // that flights' albedo is rouletted too (in vacuum it is beta itself).
   Color beta_before = beta;
+  std::vector<SurfaceHit> exits;  // a subsurface chord's hits
   Vec3 origin = emitter.kind == VplKind::kCosine ? OffsetRayOrigin(e.p, e.p_error, e.n, e.d) : e.p;
   Ray ray{origin, e.d};
   for (int vertex = 1; vertex <= max_vertex; ++vertex) {
@@ -98,25 +130,40 @@ void TracePath(const Scene& scene, const VplPassSettings& s, uint64_t index,
     BsdfContext ctx{hit->uv, Transport::kImportance, hit->uv_width};
     if (bsdf->HasNonDelta()) {
       float alpha = bsdf->Albedo(wi, ctx).Max();
-      if (alpha > 0) {
-        Vpl v;
-        v.kind = VplKind::kSurface;
-        v.p = hit->p;
-        v.n = frame.n;
-        v.ng = hit->ng;
-        v.s = frame.s;
-        v.wi = wi_world;
-        v.I = beta * alpha;
-        v.uv = hit->uv;
-        v.uv_width = hit->uv_width;
-        v.index = hit->shape;
-        v.alpha_d = alpha;
-        out->push_back(v);
-      }
+      if (alpha > 0) out->push_back(SurfaceVpl(*hit, wi_world, beta * alpha, alpha));
     }
-    if (vertex == max_vertex) break;
+    std::optional<BsdfSample> bs;
+    if (const SubsurfaceMaterial* m = AsSubsurface(bsdf)) {
+      // Where light enters: a VPL for the subsurface connection, always
+      // (s(y, wi) / |cos| in its intensity: the path's flux holds the
+      // cosine); then the boundary reflects with F_r, or the light leaves at
+      // an exit, a VPL of its own that scatters by the exit's BSDF.
+      Color s = m->EndWeight(wi.z, ctx) * kInvPi;
+      if (!s.IsBlack()) out->push_back(SubsurfaceEntryVpl(*hit, wi_world, beta * s));
+      if (vertex == max_vertex) break;
+      if (sampler.Next1D() < m->Reflectance(wi.z)) {
+        bs = BsdfSample{Vec3(-wi.x, -wi.y, wi.z), Color(1.f), 1, true};
+      } else {
+        std::optional<SubsurfaceExitSample> exit =
+            SampleSubsurfaceExit(scene, *hit, wi_world, *m, sampler, &exits);
+        if (!exit) break;
+        beta = beta_before = beta * m->EntryWeight(ctx) * exit->weight;
+        if (!beta.IsFinite() || beta.IsBlack()) break;
+        *hit = exit->hit;
+        wi_world = hit->frame.n;  // the exit's BSDF needs no direction of arrival
+        wi = Vec3(0, 0, 1);
+        bsdf = hit->bsdf;
+        ctx = BsdfContext{hit->uv, Transport::kImportance, hit->uv_width};
+        float alpha = bsdf->Albedo(wi, ctx).Max();
+        if (alpha > 0) out->push_back(SurfaceVpl(*hit, wi_world, beta * alpha, alpha));
+        if (++vertex >= max_vertex) break;
+      }
+    } else if (vertex == max_vertex) {
+      break;
+    }
     float u_lobe = sampler.Next1D();
-    std::optional<BsdfSample> bs = bsdf->Sample(wi, u_lobe, sampler.Next2D(), ctx);
+    Vec2 u_dir = sampler.Next2D();
+    if (!bs) bs = bsdf->Sample(wi, u_lobe, u_dir, ctx);
     if (!bs) break;
     Vec3 wo_world = frame.ToWorld(bs->wi);
     float cos_o_g = Dot(wo_world, hit->ng);
@@ -176,7 +223,7 @@ std::vector<uint8_t> GlossyFlags(const Scene& scene, const VplSet& set) {
       continue;
     }
     if (v.kind != VplKind::kSurface) continue;
-    uint32_t lobes = scene.shapes()[v.index].bsdf->lobes();
+    uint32_t lobes = VplBsdf(scene, v).lobes();
     // Only a pure Lambertian has D ∝ cos.
     flags[i] = (lobes & kGlossyTransmission) ? 2 : lobes != kDiffuseReflection;
   }

@@ -25,11 +25,13 @@ Color VplDirectionality(const Scene& scene, const Vpl& v, const Vec3& w) {
       return Color(1 / v.alpha_d);
     case VplKind::kMedium:
       return Color(scene.medium(int(v.index))->phase().Eval(v.wi, w, StoredPhaseContext(v)));
+    case VplKind::kSubsurfaceEntry:
+      return {};  // no ordinary segment leaves it
     case VplKind::kSurface:
       break;
   }
   Vec3 n = v.n, s = v.s, ng = v.ng;
-  return SurfaceDirectionality(*scene.shapes()[v.index].bsdf, Frame(s, Cross(n, s), n), ng,
+  return SurfaceDirectionality(VplBsdf(scene, v), Frame(s, Cross(n, s), n), ng,
                                {v.uv, v.uv_width}, v.wi, w, v.alpha_d);
 }
 
@@ -78,6 +80,7 @@ Color VpsMaterial(const Scene& scene, const Vps& vps, const Vec3& psi) {
 
 Color PairTransmittance(const Scene& scene, const Vps& vps, const Vpl& vpl, const PairTerms& t,
                         RenderCounters* counters) {
+  if (t.subsurface) return Color(1.f);  // under the surface: nothing stops it
   if (!scene.has_media()) {
     ++counters->shadow_rays;
     return Color(scene.Occluded(t.shadow) ? 0.f : 1.f);
@@ -116,7 +119,7 @@ VplDirectionalityBound::VplDirectionalityBound(const Scene& scene, const Vpl& v)
     wi_ = v.wi;
     return;
   }
-  bsdf_ = scene.shapes()[v.index].bsdf.get();
+  bsdf_ = &VplBsdf(scene, v);
   tc_ = {v.uv, v.uv_width};
   Vec3 n = v.n, s = v.s, wi_world = v.wi;
   ng_ = v.ng;
@@ -141,7 +144,35 @@ float VplDirectionalityBound::MaxOverCone(const Cone& world, float c_d) const {
   return std::min(c_d, bound * 1.0001f);  // NaN (0 · ∞) gives c_d too
 }
 
+namespace {
+
+// A subsurface segment from a VPS at an entry to a VPL where light entered
+// the same shape: s(x, ωo) τ s(y, ωi) with s(y) in I, ALGORITHM.md §6.
+PairTerms SubsurfacePair(const Vps& vps, const Vpl& vpl) {
+  PairTerms t;
+  const SurfaceHit& x = vps.hit;
+  const SubsurfaceMaterial* m = vps.InMedium() ? nullptr : AsSubsurface(x.bsdf);
+  if (!m || x.shape != vpl.index) return t;
+  Vec3 d = vpl.p - x.p;
+  float r = Length(d);
+  if (!(r > 0)) return t;
+  Color tau = m->Transit(r);
+  float tau_max = tau.Max();
+  if (!(tau_max > 0) || !std::isfinite(tau_max)) return t;
+  t.psi = d / r;
+  t.T = tau_max;
+  t.D = tau / tau_max;
+  t.M = m->EndWeight(vps.wo.z, BsdfContext{x.uv, Transport::kRadiance, x.uv_width}) * (kInvPi / vps.alpha_m);
+  if (t.M.IsBlack()) return t;
+  t.subsurface = true;
+  t.valid = true;
+  return t;
+}
+
+}  // namespace
+
 PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl) {
+  if (vpl.kind == VplKind::kSubsurfaceEntry) return SubsurfacePair(vps, vpl);
   PairTerms t;
   const SurfaceHit& x = vps.hit;
   bool infinite = vpl.kind == VplKind::kInfinite;

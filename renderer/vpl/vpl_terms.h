@@ -6,6 +6,7 @@
 
 #include "renderer/core/render_counters.h"
 #include "renderer/scene/scene.h"
+#include "renderer/subsurface/subsurface_material.h"
 #include "renderer/vpl/bidir_weights.h"
 #include "renderer/vpl/vpl.h"
 
@@ -37,6 +38,14 @@ struct Vps {
   bool InMedium() const { return phase_fn != nullptr; }
 };
 
+// The BSDF a surface VPL scatters with: its shape's, or at a subsurface
+// material's exit the exit's (the boundary itself makes no surface VPL).
+inline const Bsdf& VplBsdf(const Scene& scene, const Vpl& vpl) {
+  const Bsdf* b = scene.shapes()[vpl.index].bsdf.get();
+  if (const SubsurfaceMaterial* m = AsSubsurface(b)) return m->exit();
+  return *b;
+}
+
 struct PairTerms {
   Color M;        // f_x(wo, ψ) |cos| / α_M; in a medium f_p(wo, ψ)
   float T = 0;    // 1/d² (1 for VPLs at infinity), visibility and media not included
@@ -51,6 +60,9 @@ struct PairTerms {
   int medium = -1;
   float tau_w = 1;
   bool valid = false;  // false: the pair contributes nothing (back-facing, ...)
+  // A subsurface segment (a VPS at an entry, a kSubsurfaceEntry VPL on its
+  // shape): no visibility, T = max_c π g_c(d), D = π g(d) / T.
+  bool subsurface = false;
 };
 
 // Light arriving within this cosine of a VPS's geometric horizon is left
@@ -92,7 +104,8 @@ inline double WeightScalar(const Color& c) { return c.Max(); }
 inline VplRole RoleOf(const Scene& scene, const Vpl& vpl) {
   switch (vpl.kind) {
     case VplKind::kSurface:
-    case VplKind::kMedium: return VplRole::kScattering;
+    case VplKind::kMedium:
+    case VplKind::kSubsurfaceEntry: return VplRole::kScattering;
     case VplKind::kIsotropic:
     case VplKind::kSpot: return VplRole::kDeltaEmitter;  // point and spot lights only
     case VplKind::kCosine: return VplRole::kEmitter;

@@ -11,6 +11,8 @@
 
 #include "renderer/image/metrics.h"
 #include "renderer/integrators/bidir_path_tracer.h"
+#include "renderer/integrators/vpl_exhaustive.h"
+#include "renderer/vpl/vpl_pass.h"
 #include "renderer/materials/fresnel.h"
 #include "renderer/render/render_image.h"
 #include "tests/support/test_scenes.h"
@@ -192,6 +194,63 @@ TEST(SubsurfaceBdpt, MatchesThePathTracerWhereAllLightComesThroughASlab) {
   RecordProperty("energy", std::to_string(got.mean / ref.mean));
   EXPECT_NEAR(got.mean / ref.mean, 1, test::Window(ref, got, 0.01))
       << "bdpt " << got.mean << " ± " << got.se << ", pt " << ref.mean << " ± " << ref.se;
+}
+
+// Standard VPL rendering summed over every pair, unclamped: a VPS where
+// the eye path enters joined to every VPL where light entered the same
+// shape by a subsurface segment, and ordinary pairs elsewhere (VPLs at
+// exits light the rest of the scene).
+Image RenderVplExhaustive(const Scene& scene, int vpls, int eye_paths, uint64_t seed) {
+  VplSet set = TraceVpls(scene, {.target_vpls = uint64_t(vpls), .seed = seed});
+  VplExhaustive vpl(scene, set, {.eye_paths = eye_paths, .seed = seed,
+                                 .weights = {.c_clamp = kInfinity, .c_d = kInfinity}});
+  return RenderImage(vpl, scene.camera().width(), scene.camera().height(), 8, 0, nullptr);
+}
+
+TEST(SubsurfaceVpl, ExhaustiveSumOfASlabUnderTheSkyIsItsAlbedo) {
+  // A slab 4 × 4 × 1 (the view 60 radii from its edges): light enters its
+  // top where the sky's VPLs land, 1/16 of them per unit area there.
+  auto scene = LoadXml(SceneXml(std::string(kSky) + R"(<shape type="cube"><transform name="to_world">
+      <scale x="2" y="2" z="0.5"/></transform>)" +
+                                    Material("1, 0.5, 0.25", "0.04, 0.05, 0.03",
+                                             R"(<string name="profile" value="exponential"/>)") +
+                                    "</shape>",
+                                8, 8, R"(<lookat origin="0,0,3" target="0,0,0" up="0,1,0"/>)", 50));
+  // The VPLs' positions are the noise: ±2 % for one set of 3·10⁵ over a
+  // view of 0.06 of the top (ten seeds: mean 0.996); the view here is
+  // half of it, and four sets halve the rest (measured: 1.006, 1.004, 1.010).
+  Color sum;
+  for (uint64_t seed : {31, 32, 33, 34}) {
+    Image img = RenderVplExhaustive(*scene, 300000, 1, seed);
+    ASSERT_EQ(CountNonFinite(img), 0u);
+    for (int c = 0; c < 3; ++c) sum[c] += float(PixelStats(img, c).mean / 4);
+  }
+  Color want(1.f, 0.5f, 0.25f);
+  RecordProperty("albedo_ratio", std::to_string(sum.r / want.r) + " " + std::to_string(sum.g / want.g) + " " + std::to_string(sum.b / want.b));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(sum[c], want[c], 0.025 * want[c]) << "channel " << c;
+}
+
+TEST(SubsurfaceVpl, ExhaustiveSumMatchesThePathTracerThroughALitWall) {
+  // The translucent wall of SubsurfaceBdpt: the floor in front is lit by
+  // VPLs where light leaves the wall (exits), the wall's own face by
+  // subsurface pairs; unclamped, the sum is unbiased.
+  auto scene = LoadXml(SceneXml(R"(
+    <shape type="rectangle"><transform name="to_world"><scale x="2" y="2"/><rotate x="1" angle="-90"/>
+      <translate y="-1"/></transform><bsdf type="diffuse"><rgb name="reflectance" value="0.7"/></bsdf></shape>
+    <shape type="cube"><transform name="to_world"><scale x="2" y="1.5" z="0.05"/><translate y="0.5"/></transform>)" +
+                                    Material("0.95, 0.9, 0.8", "0.05, 0.03, 0.02",
+                                             R"(<string name="profile" value="exponential"/>)") + R"(</shape>
+    <shape type="sphere"><point name="center" x="0" y="0" z="-1"/><float name="radius" value="0.1"/>
+      <emitter type="area"><rgb name="radiance" value="50"/></emitter></shape>)",
+                                12, 12, R"(<lookat origin="0,0.8,2.5" target="0,-0.4,0" up="0,1,0"/>)", 40));
+  Image a = RenderVplExhaustive(*scene, 100000, 4, 22), b = RenderVplExhaustive(*scene, 100000, 4, 23);
+  ASSERT_EQ(CountNonFinite(a) + CountNonFinite(b), 0u);
+  test::Estimate ref = test::PtEstimate(*scene, 4096, 24), got = test::Combine(a, b);
+  ASSERT_GT(ref.mean, 0);
+  RecordProperty("energy", std::to_string(got.mean / ref.mean));
+  // Measured: 0.04389 ± 0.00028 against pt's 0.04357 ± 0.00022 (2 × 8192 spp).
+  EXPECT_NEAR(got.mean / ref.mean, 1, test::Window(ref, got, 0.02))
+      << "vpl " << got.mean << " ± " << got.se << ", pt " << ref.mean << " ± " << ref.se;
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
   w.Put(set.i_avg);
   w.Put(tree.finite_root());
   w.Put(tree.infinite_root());
+  w.Put(tree.subsurface_root());
   for (const Vpl& v : set.vpls) {
     w.Put(v.p), w.Put(v.n.bits()), w.Put(v.ng.bits()), w.Put(v.s.bits()), w.Put(v.wi.bits());
     w.Put(v.I), w.Put(v.uv), w.Put(v.uv_width);
@@ -41,7 +42,7 @@ std::string SerializeLightData(const VplSet& set, const LightTree& tree) {
     w.Put(n.cone.sin_half);
     w.Put(n.d_cos), w.Put(n.d_hemi), w.Put(n.d_omni);
     w.Put(n.right), w.Put(n.rep);
-    w.Put(uint8_t(n.leaf | n.infinite << 1 | n.oriented << 2 | n.mapped << 3 | n.delta << 4));
+    w.Put(uint8_t(n.leaf | n.infinite << 1 | n.oriented << 2 | n.mapped << 3 | n.delta << 4 | n.subsurface << 5));
   }
   w.Put(uint64_t(tree.maps().size()));
   for (size_t m = 0; m < tree.maps().size(); ++m) {
@@ -75,6 +76,7 @@ void DeserializeLightData(std::string_view blob, VplSet* set, LightTree* tree) {
   set->vertices = r.Get<uint64_t>();
   set->i_avg = r.Get<double>();
   uint32_t finite_root = r.Get<uint32_t>(), infinite_root = r.Get<uint32_t>();
+  uint32_t subsurface_root = r.Get<uint32_t>();
   set->vpls.resize(nv);
   for (Vpl& v : set->vpls) {
     v.p = r.GetVec3();
@@ -94,16 +96,17 @@ void DeserializeLightData(std::string_view blob, VplSet* set, LightTree* tree) {
     n.d_cos = r.Get<float>(), n.d_hemi = r.Get<float>(), n.d_omni = r.Get<float>();
     n.right = r.Get<uint32_t>(), n.rep = r.Get<uint32_t>();
     uint8_t flags = r.Get<uint8_t>();
-    if (flags > 31) ThrowInputError("light data", "bad flags {} of node {}", flags, i);
+    if (flags > 63) ThrowInputError("light data", "bad flags {} of node {}", flags, i);
     n.leaf = flags & 1, n.infinite = (flags >> 1) & 1, n.oriented = (flags >> 2) & 1;
-    n.mapped = (flags >> 3) & 1, n.delta = (flags >> 4) & 1;
+    n.mapped = (flags >> 3) & 1, n.delta = (flags >> 4) & 1, n.subsurface = (flags >> 5) & 1;
     // Children come after their parent, the left one next (as Build lays
     // them out and descents assume): no cycles.
     bool bad = !n.leaf && (i + 1 >= nn || n.right >= nn || n.right <= i + 1);
     if (bad || n.rep >= nv) ThrowInputError("light data", "node refers outside the data");
   }
   if ((finite_root != LightTree::kNone && finite_root >= nn) ||
-      (infinite_root != LightTree::kNone && infinite_root >= nn))
+      (infinite_root != LightTree::kNone && infinite_root >= nn) ||
+      (subsurface_root != LightTree::kNone && subsurface_root >= nn))
     ThrowInputError("light data", "root index outside the tree");
   // Cube maps of the mapped nodes, in increasing node order.
   uint64_t nm = r.Get<uint64_t>();
@@ -127,8 +130,8 @@ void DeserializeLightData(std::string_view blob, VplSet* set, LightTree* tree) {
     ++m;
   }
   if (r.pos() != body) ThrowInputError("light data", "{} trailing bytes", body - r.pos());
-  *tree = LightTree::FromNodes(std::move(nodes), finite_root, infinite_root, std::move(mapped),
-                               std::move(maps));
+  *tree = LightTree::FromNodes(std::move(nodes), finite_root, infinite_root, subsurface_root,
+                               std::move(mapped), std::move(maps));
 }
 
 }  // namespace bdlc

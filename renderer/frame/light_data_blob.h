@@ -12,7 +12,7 @@
 
 namespace bdlc {
 
-constexpr uint32_t kLightDataVersion = 9;  // 9: a node's delta-emitter flag
+constexpr uint32_t kLightDataVersion = 10;  // 10: subsurface entries (VPL kind, root, node flag)
 
 std::string SerializeLightData(const VplSet& vpls, const LightTree& tree);
 // Throws InputError naming what is wrong (magic, version, size, checksum).

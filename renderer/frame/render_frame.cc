@@ -22,8 +22,9 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
   scene->Finalize();
   // Issue 22 lands method by method; until each does, it refuses rather
   // than render the boundary's reflection alone.
-  if (scene->has_subsurface() && (RenderSettings::UsesVpls(settings.method) || scene->has_media()))
-    ThrowInputError("scene", "subsurface scattering renders with --method pt and bdpt only so far, in scenes "
+  bool bidirectional = settings.method == "bdlc" || settings.method == "bdlc-kk";
+  if (scene->has_subsurface() && (bidirectional || scene->has_media()))
+    ThrowInputError("scene", "subsurface scattering renders with --method pt, bdpt and vpl only so far, in scenes "
                     "without media (method '{}'{})", settings.method, scene->has_media() ? ", a scene with media" : "");
   const SceneHints& hints = scene->hints();
   f.seed = settings.seed.value_or(hints.seed.value_or(0));

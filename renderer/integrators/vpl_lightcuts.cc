@@ -11,14 +11,20 @@ namespace bdlc {
 
 VplLightcuts::VplLightcuts(const Scene& scene, const VplSet& vpls, const LightTree& tree,
                            VplLightcutSettings settings)
-    : scene_(scene), vpls_(vpls), tree_(tree), s_(settings), point_lights_(PointLightVpls(vpls)) {}
+    : scene_(scene),
+      vpls_(vpls),
+      tree_(tree),
+      s_(settings),
+      point_lights_(PointLightVpls(vpls)),
+      subsurface_(scene) {}
 
 Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
   const Camera& cam = scene_.camera();
   const VplRenderSettings& r = s_.render;
   uint64_t pixel = uint64_t(y) * cam.width() + x;
   float inv_e = 1.f / float(r.eye_paths);
-  LightcutSettings lc{s_.error, s_.max_cut, r.weights, 0, s_.floor, s_.infinite_leaf_chord2};
+  const SubsurfaceTransitBound* subsurface = subsurface_.empty() ? nullptr : &subsurface_;
+  LightcutSettings lc{s_.error, s_.max_cut, r.weights, 0, s_.floor, s_.infinite_leaf_chord2, 0, subsurface};
   LightcutStats st;
   std::vector<Vps> vps;
   std::vector<uint32_t> eye;
@@ -54,7 +60,7 @@ Color VplLightcuts::RenderPixel(int x, int y, RenderCounters* counters) const {
   if (s_.multidimensional && !vps.empty()) {
     GatherTree gather(vps, HashCombine(r.seed, pixel));
     MultidimSettings md{s_.error, s_.max_cut, r.weights, s_.floor, s_.representatives,
-                        s_.infinite_leaf_chord2, HashCombine(r.seed, pixel)};
+                        s_.infinite_leaf_chord2, HashCombine(r.seed, pixel), subsurface};
     uint64_t before = st.cut_size;
     Color c = SolveMultidimensional(scene_, vpls_, tree_, vps, eye, gather, md, &st);
     RecordCut(st.cut_size - before, counters);

@@ -47,6 +47,7 @@ class VplLightcuts final : public Integrator {
   const LightTree& tree_;
   VplLightcutSettings s_;
   std::vector<uint32_t> point_lights_;  // VPLs of point and spot lights (PointLightVpls)
+  SubsurfaceTransitBound subsurface_;  // the subsurface materials' terms over clusters
 };
 
 }  // namespace bdlc

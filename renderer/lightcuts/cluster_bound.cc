@@ -1,6 +1,9 @@
 #include "renderer/lightcuts/cluster_bound.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "renderer/subsurface/subsurface_material.h"
 
 namespace bdlc {
 
@@ -37,6 +40,22 @@ float MaxDirectionality(const LightNode& n, const CubeMapBound* map, const Cone&
     if (cos_gap > 0) d += n.d_cos * cos_gap + n.d_hemi;
   }
   return d;
+}
+
+SubsurfaceTransitBound::SubsurfaceTransitBound(const Scene& scene) {
+  std::vector<const SubsurfaceMaterial*> seen;
+  for (const Shape& shape : scene.shapes()) {
+    const SubsurfaceMaterial* m = AsSubsurface(shape.bsdf.get());
+    if (!m || std::find(seen.begin(), seen.end(), m) != seen.end()) continue;
+    seen.push_back(m);
+    profiles_.push_back(m->profile());
+  }
+}
+
+float SubsurfaceTransitBound::Max(float d_min) const {
+  float t = 0;
+  for (const DiffusionProfile& p : profiles_) t = std::max(t, p.Eval(d_min).Max());
+  return t * kPi * 1.0001f;
 }
 
 }  // namespace bdlc

@@ -6,6 +6,9 @@
 
 #include "renderer/lightcuts/light_tree.h"
 #include "renderer/materials/cone_bound.h"
+#include "renderer/scene/scene.h"
+#include "renderer/subsurface/diffusion_profile.h"
+#include "renderer/vpl/vpl_terms.h"
 
 namespace bdlc {
 
@@ -31,5 +34,23 @@ inline float ClampedClusterBound(float s_max, float i_max, float delta_i, float 
   if (delta_i > 0 && mtd > c_clamp) b += s_max * delta_i * (mtd - c_clamp);
   return b;
 }
+
+// The subsurface segments' terms over clusters (ALGORITHM.md §6: T̂ =
+// π g(d_min)), for every subsurface material of a scene: a pair of a VPS at
+// an entry (IsSubsurfaceEntry) and a kSubsurfaceEntry VPL has T ≤
+// Max(d_min) (g decreases with r), D ≤ 1 and M ≤ 1/π (M = EndWeight /
+// (π max EndWeight)). A VPS that is no entry has no such pair, nor an
+// entry VPS any other.
+class SubsurfaceTransitBound {
+ public:
+  explicit SubsurfaceTransitBound(const Scene& scene);
+  bool empty() const { return profiles_.empty(); }
+  // max over materials and channels of π g(d).
+  float Max(float d_min) const;
+  static constexpr float kMaterial = 1.0001f * kInvPi;
+
+ private:
+  std::vector<DiffusionProfile> profiles_;
+};
 
 }  // namespace bdlc

@@ -99,6 +99,7 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
     n.first = first;
     n.count = 1;
     n.leaf = 1;
+    n.subsurface = IsSubsurfaceEntry(v);
     if (const std::optional<LobeBound>& b = lobe_[n.rep]) {
       // The cosine lobe is on wo's side of the shading normal (LobeBound).
       Vec3 normal = v.hit.frame.n * (v.wo.z >= 0 ? 1.f : -1.f);
@@ -134,6 +135,7 @@ uint32_t GatherTree::Build(const std::vector<Vps>& vps, uint32_t first, uint32_t
   n.m_cos = std::max(l.m_cos, r.m_cos);
   n.m_cap = std::max(l.m_cap, r.m_cap);
   n.lobed = l.lobed | r.lobed;
+  n.subsurface = l.subsurface | r.subsurface;
   if (l.lobed && r.lobed) n.normals = ConeUnion(l.normals, r.normals);
   else n.normals = l.lobed ? l.normals : r.normals;
   // Per shape: the widest axes, the highest peak, the slowest fall-off.

@@ -44,7 +44,12 @@ struct GatherNode {
   uint32_t first = 0, count = 0;  // the VPSs below: order[first, first + count)
   uint8_t leaf = 0;
   uint8_t lobed = 0;  // some member has a lobe bound (`normals` is set)
+  uint8_t subsurface = 0;  // some member is a subsurface entry (IsSubsurfaceEntry)
 };
+
+// Whether the VPS is where an eye path entered a subsurface material: its
+// pairs are subsurface segments to kSubsurfaceEntry VPLs.
+inline bool IsSubsurfaceEntry(const Vps& v) { return !v.InMedium() && AsSubsurface(v.hit.bsdf); }
 
 // Upper bound of a VPS's M over the directions of a world-space cone, its
 // weight folded in.

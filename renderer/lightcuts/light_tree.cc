@@ -29,11 +29,13 @@ LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<
                      const GlossyBound& glossy_bound, uint32_t map_members,
                      const std::vector<uint8_t>* delta)
     : c_d_(c_d), glossy_(glossy), delta_(delta) {
-  std::vector<uint32_t> finite, infinite;
+  std::vector<uint32_t> finite, infinite, subsurface;
   Bounds3 b;
   for (uint32_t i = 0; i < vpls.size(); ++i) {
     if (vpls[i].kind == VplKind::kInfinite) {
       infinite.push_back(i);
+    } else if (vpls[i].kind == VplKind::kSubsurfaceEntry) {
+      subsurface.push_back(i);
     } else {
       finite.push_back(i);
       b.Extend(vpls[i].p);
@@ -67,6 +69,12 @@ LightTree::LightTree(const std::vector<Vpl>& vpls, float c_d, const std::vector<
   if (!infinite.empty()) {
     std::vector<BuildItem> items = items_of(infinite, true);
     infinite_root_ = Build(vpls, items.data(), uint32_t(items.size()), true);
+  }
+  if (!subsurface.empty()) {
+    std::vector<BuildItem> items = items_of(subsurface, false);
+    subsurface_root_ = Build(vpls, items.data(), uint32_t(items.size()), false);
+    // Built last: its nodes are the array's tail.
+    for (size_t k = subsurface_root_; k < nodes_.size(); ++k) nodes_[k].subsurface = 1;
   }
   if (glossy_ && glossy_bound) BuildMaps(glossy_bound, std::max(map_members, 2u));
   glossy_ = delta_ = nullptr;  // the caller's flags are needed during the build only
@@ -162,7 +170,7 @@ void LightTree::BuildDeltaIntensities() {
     if (n.delta) delta_i_.push_back({node, sum.Max()});
     return sum;
   };
-  for (uint32_t root : {finite_root_, infinite_root_})
+  for (uint32_t root : roots())
     if (root != kNone) visit(visit, root);
   std::sort(delta_i_.begin(), delta_i_.end());
 }
@@ -203,7 +211,7 @@ void LightTree::BuildRepresentativeTable() {
   // 0.3 log2(n) levels of a small, contiguous subtree.
   while (std::pow(2.0, max_depth + 1) <= std::pow(double(leaves), 0.7)) ++max_depth;
   std::vector<std::pair<uint32_t, int>> stack;
-  for (uint32_t root : {finite_root_, infinite_root_})
+  for (uint32_t root : roots())
     if (root != kNone) stack.push_back({root, 0});
   uint32_t slots = 0;
   while (!stack.empty()) {
@@ -333,7 +341,7 @@ void LightTree::SetLeafBounds(LightNode* node, const Vpl& v, uint8_t glossy) con
 }
 
 LightTree LightTree::FromNodes(std::vector<LightNode> nodes, uint32_t finite_root,
-                               uint32_t infinite_root, std::vector<uint32_t> mapped,
+                               uint32_t infinite_root, uint32_t subsurface_root, std::vector<uint32_t> mapped,
                                std::vector<CubeMapBound> maps) {
   LightTree t;
   t.nodes_ = std::move(nodes);
@@ -341,6 +349,7 @@ LightTree LightTree::FromNodes(std::vector<LightNode> nodes, uint32_t finite_roo
   t.maps_ = std::move(maps);
   t.finite_root_ = finite_root;
   t.infinite_root_ = infinite_root;
+  t.subsurface_root_ = subsurface_root;
   t.BuildDeltaIntensities();
   t.BuildDescentSteps();
   t.BuildRepresentativeTable();

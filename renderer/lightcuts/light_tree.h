@@ -3,10 +3,12 @@
 //
 // Plain data: nodes in one array, children by index, one VPL per leaf, so
 // the tree serialises with the VPLs into the frame's shared blob. Finite
-// VPLs and VPLs at infinity live in separate subtrees (their bounds differ:
-// no distance term at infinity).
+// VPLs, VPLs at infinity and VPLs where light entered a subsurface material
+// live in separate subtrees (their bounds differ: no distance term at
+// infinity; subsurface segments only, with T = π g(d)).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -42,6 +44,9 @@ struct LightNode {
   // Holds a delta emitter's VPL, whose pairs are not clamped (VplRole): its
   // share of I is LightTree::DeltaIntensity.
   uint8_t delta : 1 = 0;
+  // In the subtree of kSubsurfaceEntry VPLs: pairs only with VPSs where eye
+  // paths enter the same shape (cluster_bound.h: SubsurfaceTransitBound).
+  uint8_t subsurface : 1 = 0;
   // Row of the node in the representative table (upper levels only), or
   // kNoSlot. Not serialised: rebuilt from the nodes.
   uint16_t slot = 0xffff;
@@ -90,10 +95,13 @@ class LightTree {
   const std::vector<LightNode>& nodes() const { return nodes_; }
   // Nodes are laid out depth first: a left child follows its parent.
   static uint32_t Left(uint32_t node) { return node + 1; }
-  // Root of the finite subtree and of the subtree at infinity; kNone if empty.
+  // Root of the finite subtree, of the subtree at infinity and of the
+  // subsurface entries'; kNone if empty.
   static constexpr uint32_t kNone = 0xffffffffu;
   uint32_t finite_root() const { return finite_root_; }
   uint32_t infinite_root() const { return infinite_root_; }
+  uint32_t subsurface_root() const { return subsurface_root_; }
+  std::array<uint32_t, 3> roots() const { return {finite_root_, infinite_root_, subsurface_root_}; }
   size_t bytes() const;
   // The cube map of a mapped node, else null.
   const CubeMapBound* MapOf(uint32_t node) const;
@@ -134,7 +142,8 @@ class LightTree {
 
   // For deserialisation: adopts nodes and roots as they were serialised.
   static LightTree FromNodes(std::vector<LightNode> nodes, uint32_t finite_root,
-                             uint32_t infinite_root, std::vector<uint32_t> mapped = {},
+                             uint32_t infinite_root, uint32_t subsurface_root = kNone,
+                             std::vector<uint32_t> mapped = {},
                              std::vector<CubeMapBound> maps = {});
 
  private:
@@ -186,7 +195,7 @@ class LightTree {
   const std::vector<uint8_t>* delta_ = nullptr;
 
   std::vector<LightNode> nodes_;
-  uint32_t finite_root_ = kNone, infinite_root_ = kNone;
+  uint32_t finite_root_ = kNone, infinite_root_ = kNone, subsurface_root_ = kNone;
 };
 
 }  // namespace bdlc

@@ -30,6 +30,7 @@ Color PairValue(const Scene& scene, const Vps& vps, const Vpl& vpl, const Weight
   Color mtd = t.M * t.D * t.T;
   float w = float(PairWeight(scene, vps, vpl, t, weights));
   if (!(w > 0)) return {};
+  if (t.subsurface) return mtd * w;  // no visibility under the surface
   if (!scene.has_media()) {
     ++stats->shadow_rays;
     if (scene.Occluded(t.shadow)) return {};
@@ -48,6 +49,11 @@ float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
   if (n.leaf || NarrowAtInfinity(n, s.infinite_leaf_chord2)) return 0;
   const SurfaceHit& x = vps.hit;
   float c_clamp = float(s.weights.c_clamp);
+  if (n.subsurface) {
+    if (!s.subsurface || !IsSubsurfaceEntry(vps)) return 0;
+    float mtd = SubsurfaceTransitBound::kMaterial * s.subsurface->Max(std::sqrt(MinDistance2(x.p, n))) * n.d_omni;
+    return ClampedClusterBound(vps.S.Max(), n.I.Max(), 0, mtd, c_clamp);
+  }
   Cone c = DirectionConeToCluster(x.p, n);
   // τ̂ = 1 through media (MEDIA.md §4).
   float t_hat = n.infinite ? 1.f : 1.f / MinDistance2(x.p, n);
@@ -85,7 +91,7 @@ Color SolveLightcut(const Scene& scene, const VplSet& vpls, const LightTree& tre
 
   CutHeap<Entry> queue;
   Color total;
-  for (uint32_t root : {tree.finite_root(), tree.infinite_root()}) {
+  for (uint32_t root : tree.roots()) {
     if (root == LightTree::kNone) continue;
     Entry e = make(root, tree.Representative(root, s.representative_set), nullptr);
     total += e.estimate;

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 
+#include "renderer/lightcuts/cluster_bound.h"
 #include "renderer/lightcuts/light_tree.h"
 #include "renderer/scene/scene.h"
 #include "renderer/vpl/vpl_terms.h"
@@ -29,6 +30,8 @@ struct LightcutSettings {
   // Our extension (render_settings.h: infinite_leaf); 0: off, as the paper.
   float infinite_leaf_chord2 = 0;
   uint32_t narrow_set = 0;  // NarrowSet of this VPS's pixel and eye path
+  // The scene's subsurface terms (null: it has no subsurface material).
+  const SubsurfaceTransitBound* subsurface = nullptr;
 };
 
 struct LightcutStats {

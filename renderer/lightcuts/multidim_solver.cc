@@ -58,6 +58,12 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   const GatherNode& G = gather.nodes()[g];
   if (G.leaf && (L.leaf || NarrowAtInfinity(L, s.infinite_leaf_chord2))) return 0;
   float c_clamp = float(s.weights.c_clamp);
+  if (L.subsurface) {
+    if (!s.subsurface || !G.subsurface) return 0;
+    float d_min = std::sqrt(BoxBoxDistance2(G.lo, G.hi, L.lo, L.hi));
+    float mtd = SubsurfaceTransitBound::kMaterial * s.subsurface->Max(d_min) * L.d_omni;
+    return ClampedClusterBound(G.S.Max(), L.I.Max(), 0, mtd, c_clamp);
+  }
   // Members that only reflect see nothing of lights behind them.
   if (G.lobed && G.lobeless_count == 0 && !L.infinite &&
       BehindTangentPlanes(G.lo, G.hi, G.normals, L.lo, L.hi))
@@ -130,7 +136,7 @@ Color SolveMultidimensional(const Scene& scene, const VplSet& vpls, const LightT
   CutHeap<Entry> queue;
   Color total;
   uint32_t g0 = gather.root();
-  for (uint32_t root : {lights.finite_root(), lights.infinite_root()}) {
+  for (uint32_t root : lights.roots()) {
     if (root == LightTree::kNone) continue;
     uint32_t gv0 = gather.Representative(g0, root);
     Entry e = make(g0, root, gv0, lights.Representative(root, set_of(gv0)), root, nullptr);

@@ -25,6 +25,8 @@ struct MultidimSettings {
   // cluster is not refined (the gather side still is, down to each VPS).
   float infinite_leaf_chord2 = 0;
   uint64_t pixel_salt = 0;  // NarrowSet's: the pixel's
+  // The scene's subsurface terms (null: it has no subsurface material).
+  const SubsurfaceTransitBound* subsurface = nullptr;
 };
 
 // `eye` holds each VPS's eye path index (it picks the light representative set).

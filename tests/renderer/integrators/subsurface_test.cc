@@ -12,6 +12,8 @@
 #include "renderer/image/metrics.h"
 #include "renderer/integrators/bidir_path_tracer.h"
 #include "renderer/integrators/vpl_exhaustive.h"
+#include "renderer/integrators/vpl_lightcuts.h"
+#include "renderer/frame/vpl_frame.h"
 #include "renderer/vpl/vpl_pass.h"
 #include "renderer/materials/fresnel.h"
 #include "renderer/render/render_image.h"
@@ -251,6 +253,81 @@ TEST(SubsurfaceVpl, ExhaustiveSumMatchesThePathTracerThroughALitWall) {
   // Measured: 0.04389 ± 0.00028 against pt's 0.04357 ± 0.00022 (2 × 8192 spp).
   EXPECT_NEAR(got.mean / ref.mean, 1, test::Window(ref, got, 0.02))
       << "vpl " << got.mean << " ± " << got.se << ", pt " << ref.mean << " ± " << ref.se;
+}
+
+// The translucent wall's scene (the camera sees the floor and the wall).
+std::unique_ptr<Scene> LitWall(int res) {
+  return LoadXml(SceneXml(R"(
+    <shape type="rectangle"><transform name="to_world"><scale x="2" y="2"/><rotate x="1" angle="-90"/>
+      <translate y="-1"/></transform><bsdf type="diffuse"><rgb name="reflectance" value="0.7"/></bsdf></shape>
+    <shape type="cube"><transform name="to_world"><scale x="2" y="1.5" z="0.05"/><translate y="0.5"/></transform>)" +
+                              Material("0.95, 0.9, 0.8", "0.05, 0.03, 0.02", R"(<float name="eta" value="1.3"/>)") +
+                              R"(</shape>
+    <shape type="sphere"><point name="center" x="0" y="0" z="-1"/><float name="radius" value="0.1"/>
+      <emitter type="area"><rgb name="radiance" value="50"/></emitter></shape>)",
+                          res, res, R"(<lookat origin="0,0.8,2.5" target="0,-0.4,0" up="0,1,0"/>)", 40));
+}
+
+TEST(SubsurfaceVpl, LightcutsStayWithinTheirErrorOfTheExhaustiveSum) {
+  // The same VPLs (their subsurface entries in a subtree of their own,
+  // bounded by T̂ = π g(d_min)), unclamped: per-pixel and per-VPS cuts at
+  // 2 % against every pair summed; the image's mean within 1 %.
+  auto scene = LitWall(12);
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 50000, .seed = 27, .c_d = kInfinity, .clamp = kInfinity});
+  ASSERT_NE(f.tree.subsurface_root(), LightTree::kNone);
+  WeightSettings unclamped{.c_clamp = kInfinity, .c_d = kInfinity};
+  VplExhaustive exact(*scene, f.vpls, {.eye_paths = 4, .seed = 3, .weights = unclamped});
+  Image ref = RenderImage(exact, 12, 12, 4, 0, nullptr);
+  for (bool multidimensional : {true, false}) {
+    VplLightcutSettings ls;
+    ls.render = {.eye_paths = 4, .seed = 3, .weights = unclamped};
+    ls.multidimensional = multidimensional;
+    VplLightcuts cuts(*scene, f.vpls, f.tree, ls);
+    Image img = RenderImage(cuts, 12, 12, 4, 0, nullptr);
+    ASSERT_EQ(CountNonFinite(img), 0u);
+    ImageMetrics m = CompareImages(img, ref);
+    RecordProperty(multidimensional ? "energy_pixel_cut" : "energy_vps_cut", std::to_string(m.energy_ratio));
+    EXPECT_NEAR(m.energy_ratio, 1, 0.01) << (multidimensional ? "per pixel" : "per VPS");
+  }
+}
+
+TEST(SubsurfaceVpl, NearlyCoincidentEntriesGiveFiniteClampedPairs) {
+  // A VPS and an entry VPL 10⁻⁶ apart (and at the same point) on one
+  // sphere, for radii 10⁻⁶ to 10³ of it: Burley's g ~ 1/r is held at
+  // 10⁻⁶ d, so T stays finite; the clamp caps the pair; a coincident pair
+  // carries nothing rather than NaN.
+  for (const char* radius : {"1e-6", "0.01", "1e3"}) {
+    SCOPED_TRACE(radius);
+    auto scene = Ball(1, Material("0.8", radius, R"(<float name="eta" value="2.5"/>)"));
+    Ray r = scene->camera().GenerateRay(Vec2(8, 8), {});
+    std::optional<SurfaceHit> hit = scene->Intersect(r);
+    ASSERT_TRUE(hit);
+    const SubsurfaceMaterial* m = AsSubsurface(hit->bsdf);
+    ASSERT_NE(m, nullptr);
+    Vec3 wo = hit->frame.ToLocal(-r.d);
+    float alpha = m->EndWeight(wo.z, {}).Max();
+    Vps vps{*hit, wo, Color(alpha), alpha};
+    for (float gap : {1e-6f, 0.f}) {
+      Vpl v;
+      v.kind = VplKind::kSubsurfaceEntry;
+      v.p = hit->p + hit->frame.s * gap;
+      v.n = hit->frame.n;
+      v.ng = hit->ng;
+      v.I = Color(1.f);
+      v.index = hit->shape;
+      PairTerms t = EvaluatePair(*scene, vps, v);
+      if (gap == 0) {
+        EXPECT_FALSE(t.valid);
+        continue;
+      }
+      ASSERT_TRUE(t.valid);
+      EXPECT_TRUE(std::isfinite(t.T) && t.T > 0) << t.T;
+      EXPECT_TRUE((t.M * t.D * t.T).IsFinite());
+      double w = PairWeight(*scene, vps, v, t, {.c_clamp = 10, .c_d = 1});
+      EXPECT_TRUE(std::isfinite(w));
+      EXPECT_LE(w * WeightScalar(t.M * t.D) * t.T, 10 * 1.0001);
+    }
+  }
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "renderer/lightcuts/multidim_solver.h"
 #include "renderer/materials/conductor.h"
 #include "renderer/materials/dielectric.h"
+#include "renderer/subsurface/subsurface_material.h"
 #include "renderer/textures/texture.h"
 #include "renderer/render/render_image.h"
 #include "renderer/frame/vpl_frame.h"
@@ -240,6 +241,76 @@ TEST(ClusterBounds, BoundsHoldOnATexturedGlossyFloor) {
   EXPECT_GT(pairs, 500);
   EXPECT_EQ(violations, 0);
   std::filesystem::remove_all(dir);
+}
+
+TEST(ClusterBounds, SubsurfaceBoundsCoverEveryPair) {
+  // Two subsurface objects (a Burley sphere with a boundary, an exponential
+  // box) on a diffuse floor under an area light: their entry VPLs form a
+  // subtree of their own, bounded by T̂ = π g(d_min) with M ≤ 1/π. For VPSs
+  // where camera rays enter either object and VPSs on the floor, every
+  // node's and every (gather, light) pair's bound is at least the weighted
+  // sum over its members, clamped or not.
+  auto scene = test::LoadXml(test::SceneXml(R"(
+    <shape type="rectangle"><transform name="to_world"><rotate x="1" angle="-90"/><scale value="3"/>
+      <translate y="-0.5"/></transform><bsdf type="diffuse"/></shape>
+    <shape type="sphere"><point name="center" x="-0.3" y="0" z="0"/><float name="radius" value="0.5"/>
+      <bsdf type="subsurface"><rgb name="radius" value="0.1, 0.05, 0.02"/><float name="eta" value="1.4"/></bsdf></shape>
+    <shape type="cube"><transform name="to_world"><scale value="0.3"/><translate x="0.6" y="-0.2"/></transform>
+      <bsdf type="subsurface"><string name="profile" value="exponential"/><rgb name="radius" value="0.02"/>
+        <rgb name="albedo" value="0.9, 0.5, 0.3"/></bsdf></shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="0.3"/><rotate x="1" angle="90"/>
+      <translate y="1.5"/></transform><emitter type="area"><rgb name="radiance" value="20"/></emitter></shape>)",
+                                            32, 32, R"(<lookat origin="0,1,3" target="0,-0.2,0" up="0,1,0"/>)", 50));
+  VplSet vpls = TraceVpls(*scene, {.target_vpls = 3000, .seed = 9});
+  LightTree tree = BuildLightTree(*scene, vpls, kInfinity, 4);
+  ASSERT_NE(tree.subsurface_root(), LightTree::kNone);
+  std::vector<std::vector<uint32_t>> members = Members(tree);
+  // Camera rays' first hits: entries (their M normalised by max EndWeight) and floor points.
+  std::vector<Vps> vpss;
+  Sampler rng(5, 6, 7, 8);
+  int entries = 0;
+  while (vpss.size() < 60) {
+    Vec2 u = rng.Next2D();
+    Ray r = scene->camera().GenerateRay(Vec2(u.x * 32, u.y * 32), {});
+    auto hit = scene->Intersect(r);
+    if (!hit) continue;
+    Vec3 wo = hit->frame.ToLocal(-r.d);
+    if (wo.z <= 0) continue;
+    BsdfContext ctx{hit->uv, Transport::kRadiance, hit->uv_width};
+    float alpha = 0;
+    if (const SubsurfaceMaterial* m = AsSubsurface(hit->bsdf)) alpha = m->EndWeight(wo.z, ctx).Max(), ++entries;
+    else if (hit->bsdf->HasNonDelta()) alpha = hit->bsdf->Albedo(wo, ctx).Max();
+    if (alpha > 0) vpss.push_back(Vps{*hit, wo, Color(1.f / 16) * alpha, alpha});
+  }
+  EXPECT_GT(entries, 8);
+  SubsurfaceTransitBound transit(*scene);
+  int violations = 0, lit = 0;
+  for (double c_clamp : {50.0, double(kInfinity)}) {
+    LightcutSettings ls{.weights = {.c_clamp = c_clamp, .c_d = kInfinity}, .subsurface = &transit};
+    for (const Vps& v : vpss)
+      for (size_t i = 0; i < tree.nodes().size(); ++i) {
+        if (tree.nodes()[i].leaf) continue;
+        double sum = WeightedSum(*scene, vpls, v, members[i], ls.weights).Max();
+        lit += sum > 0 && tree.nodes()[i].subsurface;
+        if (sum > NodeErrorBound(v, tree, uint32_t(i), ls) * 1.001 + 1e-9 && ++violations < 5)
+          ADD_FAILURE() << "node " << i << (tree.nodes()[i].subsurface ? " (subsurface)" : "") << ": sum " << sum;
+      }
+    MultidimSettings ms{.weights = ls.weights, .subsurface = &transit};
+    GatherTree gather(vpss, 1);
+    for (uint32_t g = 0; g < gather.nodes().size(); ++g) {
+      const GatherNode& G = gather.nodes()[g];
+      for (size_t l = 0; l < tree.nodes().size(); l += 3) {
+        if (G.leaf && tree.nodes()[l].leaf) continue;
+        Color total;
+        for (uint32_t k = G.first; k < G.first + G.count; ++k)
+          total += WeightedSum(*scene, vpls, vpss[gather.order()[k]], members[l], ms.weights);
+        if (total.Max() > PairErrorBound(vpss, gather, g, tree, uint32_t(l), ms) * 1.001 + 1e-9 && ++violations < 5)
+          ADD_FAILURE() << "gather " << g << ", light " << l << ": sum " << total.Max();
+      }
+    }
+  }
+  EXPECT_GT(lit, 500) << "subsurface pairs carry light";
+  EXPECT_EQ(violations, 0);
 }
 
 TEST(ClusterBounds, GatherLightPairBoundCoversEveryPair) {

@@ -20,12 +20,10 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
     scene->SetCamera(cp);
   }
   scene->Finalize();
-  // Issue 22 lands method by method; until each does, it refuses rather
-  // than render the boundary's reflection alone.
-  bool bidirectional = settings.method == "bdlc" || settings.method == "bdlc-kk";
-  if (scene->has_subsurface() && (bidirectional || scene->has_media()))
-    ThrowInputError("scene", "subsurface scattering renders with --method pt, bdpt and vpl only so far, in scenes "
-                    "without media (method '{}'{})", settings.method, scene->has_media() ? ", a scene with media" : "");
+  // Subsurface segments through media are not modelled (the chord and
+  // the segment ignore them): refused rather than rendered wrong.
+  if (scene->has_subsurface() && scene->has_media())
+    ThrowInputError("scene", "subsurface materials in a scene with media are not supported yet");
   const SceneHints& hints = scene->hints();
   f.seed = settings.seed.value_or(hints.seed.value_or(0));
   f.max_depth = settings.max_depth.value_or(hints.max_depth);

@@ -26,7 +26,9 @@
 #include "renderer/core/render_counters.h"
 #include "renderer/materials/bsdf.h"
 #include "renderer/scene/medium_transport.h"
+#include "renderer/scene/random_line_exits.h"
 #include "renderer/scene/scene.h"
+#include "renderer/subsurface/subsurface_material.h"
 #include "renderer/vpl/bidir_weights.h"
 #include "renderer/vpl/equiangular_technique.h"
 #include "renderer/vpl/vpl_terms.h"
@@ -111,12 +113,20 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
     Vec3 d = to_infinity ? to : to - from->hit.p;
     return WeightTransmittanceBetween(scene, from->hit.p, to, MediumToward(scene, *from, d), to_infinity);
   };
+  // Bidirectional: the exit of a subsurface segment, the next vertex, which
+  // no ray reaches; and a chord's hits.
+  std::optional<SurfaceHit> exit;
+  std::vector<SurfaceHit> chord_hits;
   for (int depth = 1;; ++depth) {
     std::optional<SurfaceHit> hit;
     // A medium vertex (kMedia only): where, and its phase parameters.
     std::optional<MediumStep> in_medium;
     Vec3 arrived = ray.d;  // unit
-    if constexpr (kMedia) {
+    const bool at_exit = exit.has_value();
+    if (at_exit) {
+      hit = exit;
+      exit.reset();
+    } else if constexpr (kMedia) {
       MediumStep step = AdvanceThroughMedia(scene, &ray, &medium, &beta, sampler, counters);
       arrived = step.d;
       if (step.kind == MediumStep::Kind::kEnd) break;
@@ -144,8 +154,9 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
     }
     const Vec3 p = in_medium ? in_medium->hit.p : hit->p;
     if (from) {
-      // T_{j,j+1} of the weights: τ_w/d², visibility 1 (the ray got here).
-      state = StateAfterBounce(state, scene, *from, from_delta, p, tau_w(p, false), s.weights);
+      // T_{j,j+1} of the weights: τ_w/d², visibility 1 (the ray got here);
+      // after a subsurface segment its own, taken where it was sampled.
+      if (!at_exit) state = StateAfterBounce(state, scene, *from, from_delta, p, tau_w(p, false), s.weights);
       if (!(state.Budget() > 0) && s.prune) {
         ++counters->pruned_subpaths;  // the μ budget is spent (pruning case 1)
         break;
@@ -197,7 +208,7 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
         continue;
       }
     }
-    if (hit->light) {
+    if (hit->light && !at_exit) {
       if (all_delta) {
         L += beta * hit->light->Emitted(*hit, wo_world);
       } else if (s.bidirectional) {
@@ -213,21 +224,28 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
       }
     }
     if (s.max_depth >= 0 && depth >= s.max_depth) break;
-    hit->FaceFrameTo(wo_world);
-    Vec3 wo = hit->frame.ToLocal(wo_world);
-    if (Dot(wo_world, hit->ng) * wo.z <= 0) break;
+    // An exit's path arrives from inside; its BSDF needs no direction.
+    Vec3 wo(0, 0, 1);
+    if (!at_exit) {
+      hit->FaceFrameTo(wo_world);
+      wo = hit->frame.ToLocal(wo_world);
+      if (Dot(wo_world, hit->ng) * wo.z <= 0) break;
+    }
     const Bsdf* bsdf = hit->bsdf;
     BsdfContext ctx{hit->uv, Transport::kRadiance, hit->uv_width};
     float alpha = 0;
     if (bsdf->HasNonDelta()) {
       alpha = bsdf->Albedo(wo, ctx).Max();
       if (alpha > 0) {
-        if (s.bidirectional && s.prune &&
-            state.Prunable(MaxDirectionalityOverLight(*hit, wo_world), s.weights)) {
+        // An exit's D is 1 whatever the light (VpsDirectionality).
+        double d_max = at_exit ? 1.0001 : MaxDirectionalityOverLight(*hit, wo_world);
+        if (s.bidirectional && s.prune && state.Prunable(d_max, s.weights)) {
           ++counters->pruned_subpaths;
           break;
         }
-        L += shade(Vps{*hit, wo, beta * alpha, alpha, state, wo_world, medium, nullptr, {}});
+        Vps v{*hit, wo, beta * alpha, alpha, state, wo_world, medium, nullptr, {}};
+        v.subsurface_exit = at_exit;
+        L += shade(v);
       }
     } else if (const SubsurfaceMaterial* m = AsSubsurface(bsdf)) {
       // A VPS where the path enters: its pairs are subsurface segments to
@@ -236,8 +254,37 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
       if (alpha > 0) L += shade(Vps{*hit, wo, beta * alpha, alpha, state, wo_world, medium, nullptr, {}});
     }
     if (!s.bidirectional && !(bsdf->lobes() & kDeltaLobes)) break;
+    std::optional<BsdfSample> bs;
+    if (const SubsurfaceMaterial* m = s.bidirectional ? AsSubsurface(bsdf) : nullptr) {
+      // The boundary reflects with F_r; otherwise the path goes under the
+      // surface to an exit, the next vertex (technique j's pair with a VPL
+      // there is a subsurface pair: its M, D_j and T = max π g).
+      if (sampler.Next1D() < m->Reflectance(wo.z)) {
+        bs = BsdfSample{Vec3(-wo.x, -wo.y, wo.z), Color(1.f), 1, true};
+      } else {
+        if (!(alpha > 0)) break;
+        std::optional<SubsurfaceExitSample> out =
+            SampleSubsurfaceExit(scene, *hit, wo_world, *m, sampler, &chord_hits);
+        if (!out) break;
+        float r = Length(out->hit.p - hit->p);
+        double t = double(m->Transit(r).Max());
+        if (!(r > 0) || !(t > 0) || !std::isfinite(t)) break;
+        Vps here{*hit, wo, Color(), alpha, state, wo_world, medium, nullptr, {}};
+        double mj = WeightScalar(m->EndWeight(wo.z, ctx) * (kInvPi / alpha));
+        double dj = WeightScalar(VpsDirectionality(scene, here, Vec3(), wo_world));
+        state = state.Next(mj, dj, t, false, state.PrevWeight(dj, s.weights), s.weights);
+        beta *= m->EntryWeight(ctx) * out->weight;
+        if (beta.IsBlack() || !beta.IsFinite()) break;
+        all_delta = false;
+        from = here;
+        from_delta = false;
+        exit = out->hit;
+        continue;
+      }
+    }
     float u_lobe = sampler.Next1D();
-    std::optional<BsdfSample> bs = bsdf->Sample(wo, u_lobe, sampler.Next2D(), ctx);
+    Vec2 u_dir = sampler.Next2D();
+    if (!bs) bs = bsdf->Sample(wo, u_lobe, u_dir, ctx);
     if (!bs || (!s.bidirectional && !bs->delta)) break;
     Vec3 wi_world = hit->frame.ToWorld(bs->wi);
     if (Dot(wi_world, hit->ng) * bs->wi.z <= 0) break;
@@ -248,6 +295,7 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
       // does the eye path, whose later weights pruning bounded without it.
       if (!bs->delta && (!(alpha > 0) || std::abs(Dot(wi_world, hit->ng)) < kMinLightCosine)) break;
       Vps here{*hit, wo, Color(), alpha, state, wo_world, medium, nullptr, {}};
+      here.subsurface_exit = at_exit;
       // Russian roulette with the budget along the sampled direction (the
       // state itself waits for the next vertex: StateAfterBounce).
       double ratio = 1;

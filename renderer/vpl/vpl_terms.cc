@@ -67,7 +67,17 @@ Vpl MediumVpl(const Vec3& p, const Vec3& wi, int medium, const PhaseContext& ctx
 }
 
 Color VpsDirectionality(const Scene& scene, const Vps& x, const Vec3& wi, const Vec3& w) {
-  if (!x.InMedium()) return EyeVertexDirectionality(x.hit, wi, w);
+  if (!x.InMedium()) {
+    if (x.subsurface_exit) return Color(1.f);
+    // Where the eye path enters, light leaves (it entered elsewhere): D by
+    // the exit's BSDF, as the VPL pass stores an exit (its wi the normal).
+    if (const SubsurfaceMaterial* m = AsSubsurface(x.hit.bsdf)) {
+      SurfaceHit exit = x.hit;
+      exit.bsdf = &m->exit();
+      return EyeVertexDirectionality(exit, exit.frame.n, w);
+    }
+    return EyeVertexDirectionality(x.hit, wi, w);
+  }
   return VplDirectionality(scene, MediumVpl(x.hit.p, wi, x.medium, x.phase, Color()), w);
 }
 

@@ -34,6 +34,10 @@ struct Vps {
   // not such a vertex). The ray's direction is −wo_world.
   Vec3 segment_origin{};
   float segment_length = 0, segment_t = -1;
+  // Where an eye path left a subsurface material (its BSDF the exit's): as
+  // a light vertex, light enters here, so its D toward the entry is the
+  // entry VPL's, whose largest channel is 1.
+  bool subsurface_exit = false;
 
   bool InMedium() const { return phase_fn != nullptr; }
 };

@@ -47,13 +47,28 @@ inline Image RenderCuts(const Scene& scene, const VplFrame& f, const VplRenderSe
 
 // The VPL at eye vertex `x` lit from `toward` (the next vertex of the path,
 // nearer the light): what the VPL pass would store there, on a surface or
-// in a medium.
+// in a medium; where the eye path left a subsurface material, light enters
+// (an entry VPL), and where it entered one, light leaves by the exit's BSDF.
 inline Vpl VplAtEyeVertex(const Vps& x, const Vec3& toward) {
   // As EvaluatePair's ψ: the VPS there rounds the same vector to PackedUnit.
   Vec3 d = toward - x.hit.p, wi = d / std::sqrt(LengthSquared(d));
   if (x.InMedium()) return MediumVpl(x.hit.p, wi, x.medium, x.phase, Color(1.f));
   const SurfaceHit& h = x.hit;
   Vpl v;
+  if (x.subsurface_exit) {
+    v.kind = VplKind::kSubsurfaceEntry;
+    v.p = h.p;
+    v.n = h.frame.n;
+    v.ng = h.ng;
+    v.index = h.shape;
+    v.I = Color(1.f);
+    return v;
+  }
+  const Bsdf* bsdf = h.bsdf;
+  if (const SubsurfaceMaterial* m = AsSubsurface(bsdf)) {
+    bsdf = &m->exit();
+    wi = h.frame.n;
+  }
   v.kind = VplKind::kSurface;
   v.p = h.p;
   v.n = h.frame.n;
@@ -63,7 +78,7 @@ inline Vpl VplAtEyeVertex(const Vps& x, const Vec3& toward) {
   v.uv = h.uv;
   v.uv_width = h.uv_width;
   v.index = h.shape;
-  v.alpha_d = DirectionalityNorm(*h.bsdf, h.frame.ToLocal(wi), {h.uv, h.uv_width});  // unrounded, as the pass
+  v.alpha_d = DirectionalityNorm(*bsdf, h.frame.ToLocal(wi), {h.uv, h.uv_width});  // unrounded, as the pass
   v.I = Color(1.f);
   return v;
 }

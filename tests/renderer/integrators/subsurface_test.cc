@@ -14,6 +14,7 @@
 #include "renderer/integrators/vpl_exhaustive.h"
 #include "renderer/integrators/vpl_lightcuts.h"
 #include "renderer/frame/vpl_frame.h"
+#include "tests/support/cut_methods.h"
 #include "renderer/vpl/vpl_pass.h"
 #include "renderer/materials/fresnel.h"
 #include "renderer/render/render_image.h"
@@ -328,6 +329,70 @@ TEST(SubsurfaceVpl, NearlyCoincidentEntriesGiveFiniteClampedPairs) {
       EXPECT_LE(w * WeightScalar(t.M * t.D) * t.T, 10 * 1.0001);
     }
   }
+}
+
+TEST(SubsurfaceBdlc, RealPathsThroughSubsurfaceSegmentsWeighAtMostOneAndTechniquesAgree) {
+  // Eye paths of the subsurface room, each closed by an emitter VPL:
+  // technique j is the real VPS at x_j with the VPL the light pass would
+  // store at x_{j+1} — an entry VPL where the eye path left a material (the
+  // pair a subsurface segment), an exit VPL where it entered one. Every
+  // technique's w_j is what technique j + 1 recomputes and what the
+  // one-loop reference gives, with T = max π g on subsurface segments; Σ w ≤ 1.
+  auto scene = LitSubsurfaceRoom(R"(<shape type="rectangle"><transform name="to_world"><scale value="0.3"/>
+      <rotate x="1" angle="90"/><translate y="0.9"/></transform>
+      <emitter type="area"><rgb name="radiance" value="8"/></emitter></shape>)", 32);
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 4000, .seed = 7});
+  std::vector<const Vpl*> emitters = test::EmitterVpls(f);
+  ASSERT_GT(emitters.size(), 100u);
+  WeightSettings ws{.c_clamp = 0.05, .c_d = 1};
+  EyePathSettings eye{.max_depth = -1, .bidirectional = true, .weights = ws, .prune = false};
+  int paths = 0, through = 0, later_weight = 0;
+  double worst_sum = 0, worst_mismatch = 0;
+  for (uint64_t e = 0; e < 20000; ++e) {
+    std::vector<Vps> chain = test::EyeChain(*scene, e, 32, eye);
+    if (chain.empty()) continue;
+    test::ClosedPath closed = test::WeighClosedPath(*scene, chain, *emitters[Mix64(e) % emitters.size()], ws);
+    if (!closed.valid) continue;
+    ++paths;
+    for (const PairTerms& t : closed.terms) through += t.subsurface;
+    worst_sum = std::max(worst_sum, test::ExpectTechniquesAgree(closed, e, &later_weight, &worst_mismatch));
+  }
+  RecordProperty("paths", paths);
+  RecordProperty("subsurface_pairs", through);
+  RecordProperty("worst_sum", fmt::format("{:.17g}", worst_sum));
+  RecordProperty("worst_relative_mismatch", fmt::format("{:.3g}", worst_mismatch));
+  EXPECT_GT(paths, 3000);
+  EXPECT_GT(through, 300) << "paths must cross subsurface segments";
+  EXPECT_GT(later_weight, 300);
+}
+
+TEST(SubsurfaceBdlc, RecoversTheEnergyVplClampsAway) {
+  // A milky sphere (Burley, η 1.4) on a diffuse floor under the sky: at the
+  // default clamp vpl keeps about a third of the sphere's light (the
+  // profile's peak is clamped, as the paper says); bdlc gives the clamped
+  // remainder to eye paths that go under the surface and meet VPLs at
+  // their exits, bdlc-kk too. Measured (24², 4·10⁴ VPLs, 8 eye paths):
+  // vpl 0.31, bdlc 1.01, bdlc-kk 1.01 of pt.
+  auto scene = LoadXml(SceneXml(std::string(kSky) + R"(
+    <shape type="sphere"><float name="radius" value="1"/>)" +
+                                    Material("0.9, 0.6, 0.3", "0.3, 0.1, 0.05", R"(<float name="eta" value="1.4"/>)") +
+                                    R"(</shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="5"/><translate z="-1"/></transform>
+      <bsdf type="diffuse"/></shape>)",
+                                24, 24, R"(<lookat origin="0,0,4" target="0,0,0" up="0,1,0"/>)", 30));
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 40000, .seed = 2});
+  Image pt = test::RenderPt(*scene, {.spp = 512, .max_depth = -1, .rr_depth = 5, .seed = 2});
+  double energy[3];
+  for (int k = 0; k < 3; ++k) {
+    const test::CutMethod& m = test::kCutMethods[k];
+    Image img = test::RenderCuts(*scene, f, test::CutSettings(f, 8, m.bidirectional, m.kk));
+    ASSERT_EQ(CountNonFinite(img), 0u) << m.name;
+    energy[k] = CompareImages(img, pt).energy_ratio;
+    RecordProperty(std::string(m.name) + "_energy", std::to_string(energy[k]));
+  }
+  EXPECT_LT(energy[0], 0.6) << "vpl clamps the subsurface pairs";
+  EXPECT_NEAR(energy[1], 1, 0.03) << "bdlc";
+  EXPECT_NEAR(energy[2], 1, 0.03) << "bdlc-kk";
 }
 
 }  // namespace

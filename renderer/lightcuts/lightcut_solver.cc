@@ -30,7 +30,7 @@ Color PairValue(const Scene& scene, const Vps& vps, const Vpl& vpl, const Weight
   Color mtd = t.M * t.D * t.T;
   float w = float(PairWeight(scene, vps, vpl, t, weights));
   if (!(w > 0)) return {};
-  if (t.subsurface) return mtd * w;  // no visibility under the surface
+  if (t.subsurface) [[unlikely]] return mtd * w;  // no visibility under the surface
   if (!scene.has_media()) {
     ++stats->shadow_rays;
     if (scene.Occluded(t.shadow)) return {};
@@ -49,7 +49,7 @@ float NodeErrorBound(const Vps& vps, const LightTree& tree, uint32_t node,
   if (n.leaf || NarrowAtInfinity(n, s.infinite_leaf_chord2)) return 0;
   const SurfaceHit& x = vps.hit;
   float c_clamp = float(s.weights.c_clamp);
-  if (n.subsurface) {
+  if (n.subsurface) [[unlikely]] {
     if (!s.subsurface || !IsSubsurfaceEntry(vps)) return 0;
     float mtd = SubsurfaceTransitBound::kMaterial * s.subsurface->Max(std::sqrt(MinDistance2(x.p, n))) * n.d_omni;
     return ClampedClusterBound(vps.S.Max(), n.I.Max(), 0, mtd, c_clamp);

@@ -11,7 +11,9 @@
 namespace bdlc {
 namespace {
 
-float BoxBoxDistance2(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi) {
+// Inlined into every bound (GCC outlines it once it has two callers).
+[[gnu::always_inline]] inline float BoxBoxDistance2(const Vec3& alo, const Vec3& ahi, const Vec3& blo,
+                                                    const Vec3& bhi) {
   float d2 = 0;
   for (int i = 0; i < 3; ++i) {
     float v = std::max(std::max(blo[i] - ahi[i], alo[i] - bhi[i]), 0.f);
@@ -58,7 +60,7 @@ float PairErrorBound(const std::vector<Vps>& vps, const GatherTree& gather, uint
   const GatherNode& G = gather.nodes()[g];
   if (G.leaf && (L.leaf || NarrowAtInfinity(L, s.infinite_leaf_chord2))) return 0;
   float c_clamp = float(s.weights.c_clamp);
-  if (L.subsurface) {
+  if (L.subsurface) [[unlikely]] {
     if (!s.subsurface || !G.subsurface) return 0;
     float d_min = std::sqrt(BoxBoxDistance2(G.lo, G.hi, L.lo, L.hi));
     float mtd = SubsurfaceTransitBound::kMaterial * s.subsurface->Max(d_min) * L.d_omni;

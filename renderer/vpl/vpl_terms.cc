@@ -68,10 +68,10 @@ Vpl MediumVpl(const Vec3& p, const Vec3& wi, int medium, const PhaseContext& ctx
 
 Color VpsDirectionality(const Scene& scene, const Vps& x, const Vec3& wi, const Vec3& w) {
   if (!x.InMedium()) {
-    if (x.subsurface_exit) return Color(1.f);
+    if (x.subsurface_exit) [[unlikely]] return Color(1.f);
     // Where the eye path enters, light leaves (it entered elsewhere): D by
     // the exit's BSDF, as the VPL pass stores an exit (its wi the normal).
-    if (const SubsurfaceMaterial* m = AsSubsurface(x.hit.bsdf)) {
+    if (const SubsurfaceMaterial* m = AsSubsurface(x.hit.bsdf)) [[unlikely]] {
       SurfaceHit exit = x.hit;
       exit.bsdf = &m->exit();
       return EyeVertexDirectionality(exit, exit.frame.n, w);
@@ -158,32 +158,36 @@ namespace {
 
 // A subsurface segment from a VPS at an entry to a VPL where light entered
 // the same shape: s(x, ωo) τ s(y, ωi) with s(y) in I, ALGORITHM.md §6.
-PairTerms SubsurfacePair(const Vps& vps, const Vpl& vpl) {
-  PairTerms t;
+// Out of line and apart from the hot code (cold), filling the caller's
+// terms: the ordinary pairs' path keeps its one return object, and a scene
+// without subsurface materials its instruction-cache layout.
+[[gnu::cold]] [[gnu::noinline]] void SubsurfacePair(const Vps& vps, const Vpl& vpl, PairTerms* t) {
   const SurfaceHit& x = vps.hit;
   const SubsurfaceMaterial* m = vps.InMedium() ? nullptr : AsSubsurface(x.bsdf);
-  if (!m || x.shape != vpl.index) return t;
+  if (!m || x.shape != vpl.index) return;
   Vec3 d = vpl.p - x.p;
   float r = Length(d);
-  if (!(r > 0)) return t;
+  if (!(r > 0)) return;
   Color tau = m->Transit(r);
   float tau_max = tau.Max();
-  if (!(tau_max > 0) || !std::isfinite(tau_max)) return t;
-  t.psi = d / r;
-  t.T = tau_max;
-  t.D = tau / tau_max;
-  t.M = m->EndWeight(vps.wo.z, BsdfContext{x.uv, Transport::kRadiance, x.uv_width}) * (kInvPi / vps.alpha_m);
-  if (t.M.IsBlack()) return t;
-  t.subsurface = true;
-  t.valid = true;
-  return t;
+  if (!(tau_max > 0) || !std::isfinite(tau_max)) return;
+  t->psi = d / r;
+  t->T = tau_max;
+  t->D = tau / tau_max;
+  t->M = m->EndWeight(vps.wo.z, BsdfContext{x.uv, Transport::kRadiance, x.uv_width}) * (kInvPi / vps.alpha_m);
+  if (t->M.IsBlack()) return;
+  t->subsurface = true;
+  t->valid = true;
 }
 
 }  // namespace
 
 PairTerms EvaluatePair(const Scene& scene, const Vps& vps, const Vpl& vpl) {
-  if (vpl.kind == VplKind::kSubsurfaceEntry) return SubsurfacePair(vps, vpl);
   PairTerms t;
+  if (vpl.kind == VplKind::kSubsurfaceEntry) [[unlikely]] {
+    SubsurfacePair(vps, vpl, &t);
+    return t;
+  }
   const SurfaceHit& x = vps.hit;
   bool infinite = vpl.kind == VplKind::kInfinite;
   Vec3 psi;

@@ -46,7 +46,7 @@ struct Vps {
 // material's exit the exit's (the boundary itself makes no surface VPL).
 inline const Bsdf& VplBsdf(const Scene& scene, const Vpl& vpl) {
   const Bsdf* b = scene.shapes()[vpl.index].bsdf.get();
-  if (const SubsurfaceMaterial* m = AsSubsurface(b)) return m->exit();
+  if (const SubsurfaceMaterial* m = AsSubsurface(b)) [[unlikely]] return m->exit();
   return *b;
 }
 

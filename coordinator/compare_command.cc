@@ -13,8 +13,22 @@
 
 namespace bdlc {
 
+namespace {
+
+// The pixels `keep` of an image, as one row.
+Image Select(const Image& image, const std::vector<size_t>& keep) {
+  Image out;
+  out.width = int(keep.size());
+  out.height = 1;
+  out.pixels.reserve(keep.size());
+  for (size_t i : keep) out.pixels.push_back(image.pixels[i]);
+  return out;
+}
+
+}  // namespace
+
 int RunCompare(const std::vector<std::string>& image_paths, const std::string& reference_path,
-               bool json, const std::string& mean_out) {
+               bool json, const std::string& mean_out, const std::string& mask_path) {
   Image reference = ReadImage(reference_path);
   std::vector<Image> runs;
   for (const std::string& path : image_paths) {
@@ -38,6 +52,22 @@ int RunCompare(const std::vector<std::string>& image_paths, const std::string& r
   }
   if (!mean_out.empty()) WriteExr(mean_out, image);
   std::string image_path = runs.size() > 1 ? fmt::format("mean of {} images", runs.size()) : image_paths[0];
+  size_t region = image.pixels.size();
+  if (!mask_path.empty()) {
+    Image mask = ReadImage(mask_path);
+    if (mask.width != reference.width || mask.height != reference.height)
+      ThrowInputError(mask_path, "is {}x{} but the reference {} is {}x{}; cannot mask it", mask.width, mask.height,
+                      reference_path, reference.width, reference.height);
+    std::vector<size_t> keep;
+    for (size_t i = 0; i < mask.pixels.size(); ++i)
+      if (mask.pixels[i].Luminance() >= 0.5f) keep.push_back(i);
+    if (keep.empty()) ThrowInputError(mask_path, "has no pixel of luminance 0.5 or more: an empty region");
+    region = keep.size();
+    image = Select(image, keep);
+    reference = Select(reference, keep);
+    for (Image& run : runs) run = Select(run, keep);
+    if (split) split = SplitBiasNoise(runs, reference);
+  }
   ImageMetrics m = CompareImages(image, reference);
   if (json) {
     nlohmann::json j = {{"image", image_path},
@@ -54,6 +84,7 @@ int RunCompare(const std::vector<std::string>& image_paths, const std::string& r
                         {"max_abs_error", m.max_abs_error},
                         {"nonfinite_pixels", m.nonfinite_pixels},
                         {"reference_nonfinite_pixels", m.reference_nonfinite_pixels}};
+    if (!mask_path.empty()) j["mask"] = {{"path", mask_path}, {"pixels", region}};
     if (split)
       j["bias_noise"] = {{"runs", split->runs},
                          {"mean_relmse", split->mean_rel_mse},
@@ -62,6 +93,7 @@ int RunCompare(const std::vector<std::string>& image_paths, const std::string& r
                          {"noise", split->noise}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {
+    if (!mask_path.empty()) fmt::print("region               {} pixels of {}\n", region, mask_path);
     fmt::print("relMSE (eps 0.01)    {:.6g}\n", m.rel_mse);
     fmt::print("relMSE, 0.1 % trimmed {:.6g} (without the {} pixels of largest error)\n", m.rel_mse_trimmed,
                (image.pixels.size() - m.nonfinite_pixels) / 1000);

@@ -91,6 +91,8 @@ int main(int argc, char** argv) {
   compare->add_flag("--json", json, "print machine-readable JSON");
   std::string mean_out;
   compare->add_option("--mean", mean_out, "write the images' mean to this EXR (e.g. a reference from halves)");
+  std::string mask;
+  compare->add_option("--mask", mask, "compare only the pixels where this image's luminance is 0.5 or more");
 
   bdlc::BenchOptions bench_options;
   CLI::App* bench = app.add_subcommand(
@@ -139,7 +141,7 @@ int main(int argc, char** argv) {
     if (*compare) {
       std::string reference = compared.back();
       compared.pop_back();
-      return bdlc::RunCompare(compared, reference, json, mean_out);
+      return bdlc::RunCompare(compared, reference, json, mean_out, mask);
     }
   } catch (const bdlc::UsageError& e) {
     std::fprintf(stderr, "bdlc: usage error: %s\n", e.what());

@@ -278,5 +278,35 @@ TEST(Cli, CompareOfTwoDifferentImagesPrintsTheirKnownMetrics) {
   fs::remove_all(d);
 }
 
+TEST(Cli, CompareWithAMaskCoversOnlyItsBrightPixels) {
+  // Two regions: the image is 0.5 of the reference where the mask is
+  // bright (one pixel at 1, one at 0.6), exact elsewhere (0.4 and 0: out).
+  fs::path d = TempDir();
+  Image img(4, 1), ref(4, 1), mask(4, 1);
+  for (int x = 0; x < 4; ++x) ref.at(x, 0) = Color(2.f);
+  img.at(0, 0) = Color(1.f), img.at(1, 0) = Color(1.f), img.at(2, 0) = Color(2.f), img.at(3, 0) = Color(2.f);
+  mask.at(0, 0) = Color(1.f), mask.at(1, 0) = Color(0.6f), mask.at(2, 0) = Color(0.4f);
+  for (const char* name : {"img", "ref", "mask"})
+    WriteExr((d / (std::string(name) + ".exr")).string(), name[0] == 'i' ? img : name[0] == 'r' ? ref : mask);
+  CommandResult r = Bdlc("compare --json " + (d / "img.exr").string() + " " + (d / "ref.exr").string() + " --mask " +
+                         (d / "mask.exr").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  nlohmann::json j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["mask"]["pixels"].get<int>(), 2);
+  EXPECT_NEAR(j["energy_ratio"].get<double>(), 0.5, 1e-6);
+  EXPECT_NEAR(j["rmse"].get<double>(), 1.0, 1e-6);
+  // An empty region, or a mask of another size, is bad input.
+  Image dark(4, 1), small(2, 1);
+  WriteExr((d / "dark.exr").string(), dark);
+  WriteExr((d / "small.exr").string(), small);
+  for (const char* bad : {"dark.exr", "small.exr"}) {
+    CommandResult e = Bdlc("compare " + (d / "img.exr").string() + " " + (d / "ref.exr").string() + " --mask " +
+                           (d / bad).string());
+    EXPECT_EQ(e.exit_code, 1) << bad << ": " << e.output;
+    EXPECT_NE(e.output.find(bad), std::string::npos) << e.output;
+  }
+  fs::remove_all(d);
+}
+
 }  // namespace
 }  // namespace bdlc

@@ -99,6 +99,48 @@ TEST(SubsurfacePt, ASphereReflectsTheProfilesMassWithinItsDiameter) {
                  Color(float(1 - ExponentialTail(2, 0.5))), "exponential, ℓ = R / 2");
 }
 
+TEST(SubsurfacePt, AnOpenMeshLosesTheProfileMassThatFallsOffIt) {
+  // An open mesh is allowed: light enters and leaves on the side it
+  // arrives from, and what the profile would carry beyond the mesh's edge
+  // is lost. A single-sided 2 × 2 rectangle (Burley, d = 0.1) under the
+  // sky, seen straight on with every pixel on it, reflects the mean over
+  // the square of the profile mass that lands on the square: 0.854 by
+  // quadrature at the pixel centres (0.8516 by Monte Carlo over the
+  // square; measured 0.8523; a closed slab reflects 1).
+  auto scene = LoadXml(SceneXml(std::string(kSky) + "<shape type=\"rectangle\">" + Material("1", "0.1") + "</shape>",
+                                32, 32, R"(<lookat origin="0,0,5" target="0,0,0" up="0,1,0"/>)",
+                                float(2 * std::atan(0.2) * 180 / kPi)));
+  // The radii at 256 quantiles of Burley's radial distribution, 64 angles,
+  // from each pixel's point on the square.
+  constexpr double d = 0.1;
+  std::vector<double> radii;
+  for (int i = 0; i < 256; ++i) {
+    double u = (i + 0.5) / 256, lo = 0, hi = 200 * d;
+    for (int k = 0; k < 60; ++k) {
+      double m = 0.5 * (lo + hi);
+      (1 - BurleyTail(m, d) < u ? lo : hi) = m;
+    }
+    radii.push_back(lo);
+  }
+  double expected = 0;
+  for (int py = 0; py < 32; ++py)
+    for (int px = 0; px < 32; ++px) {
+      double x = -1 + (px + 0.5) / 16, y = -1 + (py + 0.5) / 16;
+      int in = 0;
+      for (double r : radii)
+        for (int a = 0; a < 64; ++a) {
+          double phi = 2 * kPi * (a + 0.5) / 64;
+          in += std::abs(x + r * std::cos(phi)) <= 1 && std::abs(y + r * std::sin(phi)) <= 1;
+        }
+      expected += in / (256.0 * 64 * 32 * 32);
+    }
+  Image img = RenderPt(*scene, Pt(256, 12));
+  ASSERT_EQ(CountNonFinite(img), 0u);
+  test::Stats st = PixelStats(img, 1);
+  RecordProperty("energy", std::to_string(st.mean));
+  EXPECT_NEAR(st.mean, expected, 4 * st.stderr_mean + 0.005);
+}
+
 TEST(SubsurfacePt, ExtremeRadiiStayFinite) {
   // 10⁻⁶ and 10³ of the object: nearly all light leaves where it entered,
   // or nearly none is found again (the sphere holds 1 − ¾e^{−2/3000} ≈ 0.0002 of Burley's mass).

@@ -26,6 +26,7 @@ add_library(bdlc_renderer
   media/majorant_grid.cc
   media/heterogeneous_medium.cc
   subsurface/diffusion_profile.cc
+  subsurface/dipole_fit.cc
   subsurface/subsurface_material.cc
   lights/area_light.cc
   lights/delta_lights.cc

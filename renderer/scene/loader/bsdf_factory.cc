@@ -16,6 +16,8 @@
 #include "renderer/materials/ward.h"
 #include "renderer/scene/loader/build_context.h"
 #include "renderer/scene/loader/ior_tables.h"
+#include "renderer/scene/loader/medium_factory.h"
+#include "renderer/subsurface/dipole_fit.h"
 #include "renderer/subsurface/subsurface_material.h"
 
 namespace bdlc {
@@ -384,6 +386,27 @@ BuildContext::Surface BuildContext::GetSurface(const std::shared_ptr<SceneObject
   }
   s.bsdf = GetBsdf(o);
   return s;
+}
+
+std::shared_ptr<const Bsdf> BuildContext::GetDipole(const SceneObject& o, const SceneObject* boundary) {
+  if (o.type != "dipole") o.Fail("unsupported subsurface model '" + o.type + "' (dipole)");
+  float scale = o.GetFloat("scale", 1.f);
+  if (const Property* p = o.Find("scale"); p && !(scale > 0 && std::isfinite(scale)))
+    o.Fail(*p, "scale must be positive and finite");
+  Mitsuba06Coefficients c = ReadMitsuba06Coefficients(o, scale);
+  float eta = GetIor(o, "int_ior", c.preset_eta) / GetIor(o, "ext_ior", 1.f);
+  std::string why;
+  std::optional<DipoleFit> fit = FitBurleyToDipole(c.sigma_s_reduced, c.sigma_a, eta, &why);
+  if (!fit) o.Fail("the dipole gives no valid profile: " + why);
+  // Mitsuba's irradiance-cache knobs: its integration, not the material.
+  for (const char* knob : {"irr_samples", "irr_trees", "quality", "sample_multiplier", "max_depth"})
+    if (const Property* p = o.Find(knob)) p->used = true;
+  CheckUnused(o);
+  if (boundary && boundary->type != "dielectric" && boundary->type != "null")
+    spdlog::warn("{}: the shape's <bsdf type='{}'> is replaced by the dipole's smooth boundary (eta {:.4g})",
+                 boundary->loc.str(), boundary->type, eta);
+  return std::make_shared<SubsurfaceMaterial>(DiffusionProfile(ProfileShape::kBurley, fit->radius),
+                                              MakeConstant(fit->albedo), eta, fit->albedo.Max());
 }
 
 std::shared_ptr<const Bsdf> BuildContext::BuildBsdf(const SceneObject& o) {

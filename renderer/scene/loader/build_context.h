@@ -62,6 +62,10 @@ class BuildContext {
     std::function<Vec3(const ShadingPoint&)> shading_normal;
   };
   Surface GetSurface(const std::shared_ptr<SceneObject>& obj);
+  // Mitsuba 0.6's <subsurface type="dipole"> on a shape, as a subsurface
+  // material (dipole_fit.h); `boundary`: the shape's own <bsdf>, if any,
+  // which the material's smooth boundary replaces.
+  std::shared_ptr<const Bsdf> GetDipole(const SceneObject& obj, const SceneObject* boundary);
 
  private:
   TextureRef GetTextureObject(const std::shared_ptr<SceneObject>& obj);

@@ -114,6 +114,40 @@ std::unique_ptr<PhaseFunction> MediumFactory::BuildPhase(const SceneObject& medi
   return out;
 }
 
+Mitsuba06Coefficients ReadMitsuba06Coefficients(const SceneObject& o, float scale) {
+  // Mitsuba 0.6 (src/medium/materials.h, src/librender/medium.cpp): a
+  // preset (Skin1 unless sigmas are given), overridden by σ_s and σ_a or
+  // by σ_t and albedo; the preset's g, or `g`, reduces σ_s by (1 − g).
+  bool as = o.Has("sigma_s") || o.Has("sigma_a"), ta = o.Has("sigma_t") || o.Has("albedo");
+  if (as && ta) o.Fail("give sigmaS and sigmaA, or sigmaT and albedo, not a mix of both");
+  if ((as || ta) && o.Has("material"))
+    o.Fail(*o.Find("material"), "give a preset material or scattering coefficients, not both");
+  std::string name = o.GetString("material", "Skin1");
+  std::optional<MediumPreset> preset = FindMediumPreset(name);
+  if (!preset)
+    o.Fail(*o.Find("material"), "unknown material preset '" + name + "' (" + MediumPresetNames() + ")");
+  Color sigma_s = preset->sigma_s * 100;
+  Color sigma_a = preset->sigma_a * 100;
+  Color g = preset->g;
+  if (as) {
+    sigma_s = o.GetColor("sigma_s", sigma_s);
+    sigma_a = o.GetColor("sigma_a", sigma_a);
+  } else if (ta) {
+    Color t = o.GetColor("sigma_t", sigma_s + sigma_a);
+    Color a = o.GetColor("albedo", sigma_s / (sigma_s + sigma_a));
+    sigma_s = a * t;
+    sigma_a = t - sigma_s;
+  }
+  if (const Property* gp = o.Find("g")) {
+    g = o.GetColor("g", Color(0));
+    if (!(g.Max() < 1 && g.Min() > -1)) o.Fail(*gp, "g must lie in (-1, 1)");
+  }
+  if (!NonNegativeFinite(sigma_s) || !NonNegativeFinite(sigma_a))
+    o.Fail("sigmaS and sigmaA must be finite and >= 0 (albedo in [0, 1])");
+  sigma_s *= Color(1) - g;
+  return {sigma_s * scale, sigma_a * scale, preset->eta};
+}
+
 std::unique_ptr<Medium> MediumFactory::BuildHomogeneous(const SceneObject& o) {
   Color sigma_s, sigma_a, sigma_t, albedo;
   float scale = o.GetFloat("scale", 1.f);
@@ -124,38 +158,9 @@ std::unique_ptr<Medium> MediumFactory::BuildHomogeneous(const SceneObject& o) {
     sigma_t = o.GetColor("sigma_t", Color(1.f)) * scale;
     IgnoreSamplingKnobs(o, {"sample_emitters", "has_spectral_extinction"});
   } else {
-    // Mitsuba 0.6 (src/medium/materials.h, src/librender/medium.cpp): a
-    // preset (Skin1 unless sigmas are given), overridden by σ_s and σ_a or
-    // by σ_t and albedo; the preset's g, or `g`, reduces σ_s by (1 − g).
-    bool as = o.Has("sigma_s") || o.Has("sigma_a"), ta = o.Has("sigma_t") || o.Has("albedo");
-    if (as && ta) o.Fail("give sigmaS and sigmaA, or sigmaT and albedo, not a mix of both");
-    if ((as || ta) && o.Has("material"))
-      o.Fail(*o.Find("material"), "give a preset material or scattering coefficients, not both");
-    std::string name = o.GetString("material", "Skin1");
-    std::optional<MediumPreset> preset = FindMediumPreset(name);
-    if (!preset)
-      o.Fail(*o.Find("material"), "unknown material preset '" + name + "' (" + MediumPresetNames() + ")");
-    sigma_s = preset->sigma_s * 100;
-    sigma_a = preset->sigma_a * 100;
-    Color g = preset->g;
-    if (as) {
-      sigma_s = o.GetColor("sigma_s", sigma_s);
-      sigma_a = o.GetColor("sigma_a", sigma_a);
-    } else if (ta) {
-      Color t = o.GetColor("sigma_t", sigma_s + sigma_a);
-      Color a = o.GetColor("albedo", sigma_s / (sigma_s + sigma_a));
-      sigma_s = a * t;
-      sigma_a = t - sigma_s;
-    }
-    if (const Property* gp = o.Find("g")) {
-      g = o.GetColor("g", Color(0));
-      if (!(g.Max() < 1 && g.Min() > -1)) o.Fail(*gp, "g must lie in (-1, 1)");
-    }
-    if (!NonNegativeFinite(sigma_s) || !NonNegativeFinite(sigma_a))
-      o.Fail("sigmaS and sigmaA must be finite and >= 0 (albedo in [0, 1])");
-    sigma_s *= Color(1) - g;
-    sigma_s *= scale;
-    sigma_a *= scale;
+    Mitsuba06Coefficients c = ReadMitsuba06Coefficients(o, scale);
+    sigma_s = c.sigma_s_reduced;
+    sigma_a = c.sigma_a;
     sigma_t = sigma_s + sigma_a;
     albedo = Color(sigma_t.r > 0 ? sigma_s.r / sigma_t.r : 0, sigma_t.g > 0 ? sigma_s.g / sigma_t.g : 0,
                    sigma_t.b > 0 ? sigma_s.b / sigma_t.b : 0);

@@ -17,6 +17,17 @@
 
 namespace bdlc {
 
+// Mitsuba 0.6's scattering coefficients of a medium or a `dipole`: a
+// `material` preset (Skin1 unless coefficients are given; ×100, as its
+// code has it), or sigmaS/sigmaA, or sigmaT/albedo; σ_s reduced by (1 − g)
+// (the preset's g, or `g`); both times `scale`. `preset_eta`: the preset's
+// index of refraction (the default material's when coefficients are given).
+struct Mitsuba06Coefficients {
+  Color sigma_s_reduced, sigma_a;
+  float preset_eta = 1;
+};
+Mitsuba06Coefficients ReadMitsuba06Coefficients(const SceneObject& o, float scale);
+
 class MediumFactory {
  public:
   MediumFactory(BuildContext& ctx, Scene& scene) : ctx_(ctx), scene_(scene) {}

@@ -40,8 +40,8 @@ constexpr const char* kRefTag = "<ref>";
 
 const std::set<std::string> kObjectTags = {"integrator", "sensor",  "film",    "sampler",
                                            "rfilter",    "shape",   "bsdf",    "emitter",
-                                           "texture",    "medium",  "phase",   "volume"};
-const std::set<std::string> kUnsupportedObjectTags = {"subsurface"};
+                                           "texture",    "medium",  "phase",   "volume",
+                                           "subsurface"};
 
 // One XML document being read: its text (for line numbers) and name.
 struct Document {
@@ -251,7 +251,7 @@ class Parser {
 
   void ParseProperty(Document& d, const pugi::xml_node& n, SceneObject* obj) {
     std::string tag = n.name();
-    if (kUnsupportedObjectTags.count(tag) || tag == "blackbody" || tag == "alias") {
+    if (tag == "blackbody" || tag == "alias") {
       std::string msg = "not supported by bdlc yet";
       if (!opts_.lenient) Fail(d, n, msg);
       Warn(d, n, msg);

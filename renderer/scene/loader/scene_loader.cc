@@ -273,6 +273,11 @@ std::optional<Shape> BuildShape(const SceneObject& o, BuildContext& ctx, MediumF
       o.Fail("a mask on a sphere is not supported (use a mesh: obj, ply or serialized)");
     shape.shading_normal = std::move(surface.shading_normal);
   }
+  // Mitsuba 0.6's subsurface scattering on the shape: our subsurface
+  // material in place of its BSDF (dipole_fit.h).
+  std::vector<std::shared_ptr<SceneObject>> subsurface = o.TakeChildren("subsurface");
+  if (subsurface.size() > 1) o.Fail("has more than one <subsurface>");
+  if (!subsurface.empty()) shape.bsdf = ctx.GetDipole(*subsurface[0], bsdfs.empty() ? nullptr : bsdfs[0].get());
   return shape;
 }
 

@@ -15,13 +15,13 @@ namespace {
 
 using test::LoadXml;
 
-std::string Doc(const std::string& body) {
-  return fmt::format(R"(<scene version="3.0.0">
+std::string Doc(const std::string& body, const char* version = "3.0.0") {
+  return fmt::format(R"(<scene version="{}">
 <emitter type="constant"/>
 <sensor type="perspective"><film type="hdrfilm"><integer name="width" value="4"/><integer name="height" value="4"/></film></sensor>
 {}
 </scene>)",
-                     body);
+                     version, body);
 }
 
 std::string Sphere(const std::string& bsdf) { return "<shape type=\"sphere\">" + bsdf + "</shape>"; }
@@ -82,6 +82,76 @@ TEST(SubsurfaceLoading, RefusesValuesThatGiveNoProfileNamingTheLine) {
     try {
       LoadXml(Doc(Sphere(b.bsdf)));
       ADD_FAILURE() << "accepted: " << b.bsdf;
+    } catch (const InputError& e) {
+      std::string m = e.what();
+      EXPECT_NE(m.find("test.xml:"), std::string::npos) << m;
+      EXPECT_NE(m.find(b.says), std::string::npos) << "'" << m << "' should say " << b.says;
+    }
+  }
+}
+
+TEST(SubsurfaceLoading, MitsubaDipolePresetsBecomeTheProfilesTheyState) {
+  // Mitsuba 0.6's dipole on presets (Jensen et al. 2001, ×100 as Mitsuba's
+  // code), η the preset's: albedo R_d and Burley's d = ℓ_d / (3.5 + 100
+  // (R_d − 0.33)⁴) per channel (dipole_fit.h), values computed apart from
+  // the renderer (the Fresnel integral by 2·10⁵ midpoints).
+  struct Case {
+    const char* material;
+    float eta;
+    Color albedo, radius;
+  };
+  const Case cases[] = {
+      {"Skimmilk", 1.3f, {0.81502f, 0.81306f, 0.6824f}, {0.020395f, 0.011675f, 0.0069452f}},
+      {"Ketchup", 1.3f, {0.16385f, 0.00634f, 0.00183f}, {0.013315f, 0.0012503f, 0.00084577f}},
+      {"Marble", 1.5f, {0.83031f, 0.7911f, 0.75277f}, {0.0087136f, 0.0069399f, 0.0059022f}},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.material);
+    auto scene = LoadXml(Doc(Sphere(fmt::format(R"(<bsdf type="dielectric"/>
+        <subsurface type="dipole"><string name="material" value="{}"/><integer name="irrSamples" value="32"/></subsurface>)",
+                                                 c.material)),
+                             "0.6.0"));
+    const SubsurfaceMaterial& m = MaterialOf(*scene);
+    EXPECT_EQ(m.profile().shape(), ProfileShape::kBurley);
+    EXPECT_NEAR(m.eta(), c.eta, 1e-6f);
+    Color w = m.EntryWeight({});
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(m.profile().radius()[k], c.radius[k], 2e-3f * c.radius[k]) << k;
+      // √A / √c squared, times c.
+      EXPECT_NEAR(w[k] * w[k] * m.mean_transmittance(), c.albedo[k], 2e-3f * c.albedo[k] + 1e-5f) << k;
+    }
+  }
+  // scale multiplies the coefficients: the same albedo, half the radius.
+  auto scaled = LoadXml(Doc(Sphere(R"(<subsurface type="dipole"><string name="material" value="Skimmilk"/>
+      <float name="scale" value="2"/><float name="intIOR" value="1.3"/></subsurface>)"), "0.6.0"));
+  EXPECT_NEAR(MaterialOf(*scaled).profile().radius().r, 0.020395f / 2, 2e-3f * 0.01f);
+  // Explicit coefficients (σ_s reduced by 1 − g) and η = intIOR / extIOR.
+  auto given = LoadXml(Doc(Sphere(R"(<subsurface type="dipole"><rgb name="sigmaS" value="200"/>
+      <rgb name="sigmaA" value="1"/><float name="g" value="0.5"/><float name="intIOR" value="1.5"/>
+      <float name="extIOR" value="1.25"/></subsurface>)"), "0.6.0"));
+  EXPECT_NEAR(MaterialOf(*given).eta(), 1.2f, 1e-6f);
+  EXPECT_TRUE(given->has_subsurface());
+}
+
+TEST(SubsurfaceLoading, DipolesThatGiveNoProfileAreRefusedNamingTheLine) {
+  struct Bad {
+    std::string body, says;
+  };
+  const Bad bad[] = {
+      {R"(<subsurface type="dipole"><rgb name="sigmaS" value="1"/><rgb name="sigmaA" value="0, 1, 1"/></subsurface>)",
+       "no absorption"},
+      {R"(<subsurface type="dipole"><rgb name="sigmaS" value="0"/><rgb name="sigmaA" value="0"/></subsurface>)",
+       "no extinction"},
+      {R"(<subsurface type="dipole"><string name="material" value="Mud"/></subsurface>)", "unknown material preset 'Mud'"},
+      {R"(<subsurface type="multipole"/>)", "unsupported subsurface model 'multipole'"},
+      {R"(<subsurface type="dipole"/><subsurface type="dipole"/>)", "more than one <subsurface>"},
+      {R"(<subsurface type="dipole"><float name="scale" value="-1"/></subsurface>)", "scale must be positive"},
+      {R"(<subsurface type="dipole"><float name="fancy" value="1"/></subsurface>)", "fancy"},
+  };
+  for (const Bad& b : bad) {
+    try {
+      LoadXml(Doc(Sphere(b.body), "0.6.0"));
+      ADD_FAILURE() << "accepted: " << b.body;
     } catch (const InputError& e) {
       std::string m = e.what();
       EXPECT_NE(m.find("test.xml:"), std::string::npos) << m;

@@ -9,7 +9,9 @@
 #include <mutex>
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
+#include "renderer/core/error.h"
 #include "renderer/image/image_io.h"
 #include "renderer/lights/hosek_wilkie_sky.h"
 #include "renderer/render/render_image.h"
@@ -151,6 +153,17 @@ std::unique_ptr<Scene> LoadXml(const std::string& xml, const SceneLoadOptions& o
   auto scene = LoadSceneFromString(xml, "test.xml", ".", options);
   scene->Finalize();
   return scene;
+}
+
+void ExpectRefused(const std::string& xml, const std::string& says) {
+  try {
+    LoadXml(xml);
+    ADD_FAILURE() << "accepted: " << xml;
+  } catch (const InputError& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("test.xml:"), std::string::npos) << m;
+    EXPECT_NE(m.find(says), std::string::npos) << "'" << m << "' should say " << says;
+  }
 }
 
 Image RenderPt(const Scene& scene, const PathTracerSettings& settings, int threads, int tile_size) {

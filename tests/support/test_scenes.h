@@ -29,6 +29,9 @@ std::string MediumFurnace(const std::string& medium, int res = 12);
 
 // Loads and finalises an inline scene.
 std::unique_ptr<Scene> LoadXml(const std::string& xml, const SceneLoadOptions& options = {});
+// Loading `xml` fails with an InputError that names test.xml's line and
+// says `says` (a test failure otherwise).
+void ExpectRefused(const std::string& xml, const std::string& says);
 
 // Renders with the path tracer (the volumetric one for a scene with
 // media, as --method pt does); `threads` 0 = all.

@@ -218,20 +218,27 @@ TEST(SubsurfaceBdpt, MatchesThePathTracerUnderASmallLight) {
   }
 }
 
+// A small light behind a translucent wall (4 × 3, 0.1 thick, d = 0.05 at
+// most, `extra` material parameters) over a diffuse floor, seen from `eye`
+// toward `target` at res².
+std::unique_ptr<Scene> LitWall(const std::string& extra, const char* eye, const char* target, int res = 12) {
+  return LoadXml(SceneXml(R"(
+    <shape type="rectangle"><transform name="to_world"><scale x="2" y="2"/><rotate x="1" angle="-90"/>
+      <translate y="-1"/></transform><bsdf type="diffuse"><rgb name="reflectance" value="0.7"/></bsdf></shape>
+    <shape type="cube"><transform name="to_world"><scale x="2" y="1.5" z="0.05"/><translate y="0.5"/></transform>)" +
+                              Material("0.95, 0.9, 0.8", "0.05, 0.03, 0.02", extra) + R"(</shape>
+    <shape type="sphere"><point name="center" x="0" y="0" z="-1"/><float name="radius" value="0.1"/>
+      <emitter type="area"><rgb name="radiance" value="50"/></emitter></shape>)",
+                          res, res, fmt::format(R"(<lookat origin="{}" target="{}" up="0,1,0"/>)", eye, target), 40));
+}
+
 TEST(SubsurfaceBdpt, MatchesThePathTracerWhereAllLightComesThroughASlab) {
   // bdpt at 2 × 1024 spp against pt at 2 × 2048. A small light behind a translucent wall (4 × 3, 0.1 thick, d = 0.05)
   // lights the floor in front of it only through the wall: light subpaths
   // that cross it and are joined to the floor, and eye subpaths from the
   // floor that cross it to the light, sample the same paths, so each
   // needs the other's densities across the subsurface segment right.
-  auto scene = LoadXml(SceneXml(R"(
-    <shape type="rectangle"><transform name="to_world"><scale x="2" y="2"/><rotate x="1" angle="-90"/>
-      <translate y="-1"/></transform><bsdf type="diffuse"><rgb name="reflectance" value="0.7"/></bsdf></shape>
-    <shape type="cube"><transform name="to_world"><scale x="2" y="1.5" z="0.05"/><translate y="0.5"/></transform>)" +
-                                    Material("0.95, 0.9, 0.8", "0.05, 0.03, 0.02") + R"(</shape>
-    <shape type="sphere"><point name="center" x="0" y="0" z="-1"/><float name="radius" value="0.1"/>
-      <emitter type="area"><rgb name="radiance" value="50"/></emitter></shape>)",
-                                12, 12, R"(<lookat origin="0,0.3,2.5" target="0,-1,0.6" up="0,1,0"/>)", 40));
+  auto scene = LitWall("", "0,0.3,2.5", "0,-1,0.6");
   Image a = RenderBdpt(*scene, 1024, 18), b = RenderBdpt(*scene, 1024, 19);
   ASSERT_EQ(CountNonFinite(a) + CountNonFinite(b), 0u);
   test::Estimate ref = test::PtEstimate(*scene, 2048, 20), got = test::Combine(a, b);
@@ -279,15 +286,7 @@ TEST(SubsurfaceVpl, ExhaustiveSumMatchesThePathTracerThroughALitWall) {
   // The translucent wall of SubsurfaceBdpt: the floor in front is lit by
   // VPLs where light leaves the wall (exits), the wall's own face by
   // subsurface pairs; unclamped, the sum is unbiased.
-  auto scene = LoadXml(SceneXml(R"(
-    <shape type="rectangle"><transform name="to_world"><scale x="2" y="2"/><rotate x="1" angle="-90"/>
-      <translate y="-1"/></transform><bsdf type="diffuse"><rgb name="reflectance" value="0.7"/></bsdf></shape>
-    <shape type="cube"><transform name="to_world"><scale x="2" y="1.5" z="0.05"/><translate y="0.5"/></transform>)" +
-                                    Material("0.95, 0.9, 0.8", "0.05, 0.03, 0.02",
-                                             R"(<string name="profile" value="exponential"/>)") + R"(</shape>
-    <shape type="sphere"><point name="center" x="0" y="0" z="-1"/><float name="radius" value="0.1"/>
-      <emitter type="area"><rgb name="radiance" value="50"/></emitter></shape>)",
-                                12, 12, R"(<lookat origin="0,0.8,2.5" target="0,-0.4,0" up="0,1,0"/>)", 40));
+  auto scene = LitWall(R"(<string name="profile" value="exponential"/>)", "0,0.8,2.5", "0,-0.4,0");
   Image a = RenderVplExhaustive(*scene, 100000, 4, 22), b = RenderVplExhaustive(*scene, 100000, 4, 23);
   ASSERT_EQ(CountNonFinite(a) + CountNonFinite(b), 0u);
   test::Estimate ref = test::PtEstimate(*scene, 4096, 24), got = test::Combine(a, b);
@@ -298,24 +297,11 @@ TEST(SubsurfaceVpl, ExhaustiveSumMatchesThePathTracerThroughALitWall) {
       << "vpl " << got.mean << " ± " << got.se << ", pt " << ref.mean << " ± " << ref.se;
 }
 
-// The translucent wall's scene (the camera sees the floor and the wall).
-std::unique_ptr<Scene> LitWall(int res) {
-  return LoadXml(SceneXml(R"(
-    <shape type="rectangle"><transform name="to_world"><scale x="2" y="2"/><rotate x="1" angle="-90"/>
-      <translate y="-1"/></transform><bsdf type="diffuse"><rgb name="reflectance" value="0.7"/></bsdf></shape>
-    <shape type="cube"><transform name="to_world"><scale x="2" y="1.5" z="0.05"/><translate y="0.5"/></transform>)" +
-                              Material("0.95, 0.9, 0.8", "0.05, 0.03, 0.02", R"(<float name="eta" value="1.3"/>)") +
-                              R"(</shape>
-    <shape type="sphere"><point name="center" x="0" y="0" z="-1"/><float name="radius" value="0.1"/>
-      <emitter type="area"><rgb name="radiance" value="50"/></emitter></shape>)",
-                          res, res, R"(<lookat origin="0,0.8,2.5" target="0,-0.4,0" up="0,1,0"/>)", 40));
-}
-
 TEST(SubsurfaceVpl, LightcutsStayWithinTheirErrorOfTheExhaustiveSum) {
   // The same VPLs (their subsurface entries in a subtree of their own,
   // bounded by T̂ = π g(d_min)), unclamped: per-pixel and per-VPS cuts at
   // 2 % against every pair summed; the image's mean within 1 %.
-  auto scene = LitWall(12);
+  auto scene = LitWall(R"(<float name="eta" value="1.3"/>)", "0,0.8,2.5", "0,-0.4,0");
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 50000, .seed = 27, .c_d = kInfinity, .clamp = kInfinity});
   ASSERT_NE(f.tree.subsurface_root(), LightTree::kNone);
   WeightSettings unclamped{.c_clamp = kInfinity, .c_d = kInfinity};

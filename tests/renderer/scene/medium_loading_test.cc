@@ -180,16 +180,7 @@ TEST(MediumLoading, WhatIsRefusedIsNamedWithItsLine) {
       {grid(truncated), "truncated.vol"},
       {grid(rgb_path), "spectral tracking"},
   };
-  for (const Bad& b : bad) {
-    try {
-      LoadXml(Doc("0.6.0", Inside(b.medium)));
-      ADD_FAILURE() << "accepted: " << b.medium;
-    } catch (const InputError& e) {
-      std::string m = e.what();
-      EXPECT_NE(m.find("test.xml:"), std::string::npos) << m;
-      EXPECT_NE(m.find(b.says), std::string::npos) << "'" << m << "' should say " << b.says;
-    }
-  }
+  for (const Bad& b : bad) test::ExpectRefused(Doc("0.6.0", Inside(b.medium)), b.says);
   // Where media attach.
   const Bad misplaced[] = {
       {R"(<medium type="homogeneous" id="m"/><shape type="sphere"><bsdf type="null"/>
@@ -197,16 +188,7 @@ TEST(MediumLoading, WhatIsRefusedIsNamedWithItsLine) {
       {R"(<medium type="homogeneous" id="m"/><emitter type="constant"><ref id="m"/></emitter>)", "at infinity"},
       {R"(<bsdf type="diffuse" id="m"/><shape type="sphere"><ref name="interior" id="m"/></shape>)", "must be a <medium>"},
   };
-  for (const Bad& b : misplaced) {
-    try {
-      LoadXml(Doc("3.0.0", b.medium));
-      ADD_FAILURE() << "accepted: " << b.medium;
-    } catch (const InputError& e) {
-      std::string m = e.what();
-      EXPECT_NE(m.find("test.xml:"), std::string::npos) << m;
-      EXPECT_NE(m.find(b.says), std::string::npos) << "'" << m << "' should say " << b.says;
-    }
-  }
+  for (const Bad& b : misplaced) test::ExpectRefused(Doc("3.0.0", b.medium), b.says);
 }
 
 }  // namespace

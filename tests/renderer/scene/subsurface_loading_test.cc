@@ -78,16 +78,7 @@ TEST(SubsurfaceLoading, RefusesValuesThatGiveNoProfileNamingTheLine) {
       {R"(<bsdf type="subsurface"><rgb name="radius" value="1"/><float name="sigma" value="1"/></bsdf>)", "sigma"},
       {R"(<bsdf type="twosided"><bsdf type="subsurface"><rgb name="radius" value="1"/></bsdf></bsdf>)", "cannot wrap a subsurface"},
   };
-  for (const Bad& b : bad) {
-    try {
-      LoadXml(Doc(Sphere(b.bsdf)));
-      ADD_FAILURE() << "accepted: " << b.bsdf;
-    } catch (const InputError& e) {
-      std::string m = e.what();
-      EXPECT_NE(m.find("test.xml:"), std::string::npos) << m;
-      EXPECT_NE(m.find(b.says), std::string::npos) << "'" << m << "' should say " << b.says;
-    }
-  }
+  for (const Bad& b : bad) test::ExpectRefused(Doc(Sphere(b.bsdf)), b.says);
 }
 
 TEST(SubsurfaceLoading, MitsubaDipolePresetsBecomeTheProfilesTheyState) {
@@ -148,16 +139,7 @@ TEST(SubsurfaceLoading, DipolesThatGiveNoProfileAreRefusedNamingTheLine) {
       {R"(<subsurface type="dipole"><float name="scale" value="-1"/></subsurface>)", "scale must be positive"},
       {R"(<subsurface type="dipole"><float name="fancy" value="1"/></subsurface>)", "fancy"},
   };
-  for (const Bad& b : bad) {
-    try {
-      LoadXml(Doc(Sphere(b.body), "0.6.0"));
-      ADD_FAILURE() << "accepted: " << b.body;
-    } catch (const InputError& e) {
-      std::string m = e.what();
-      EXPECT_NE(m.find("test.xml:"), std::string::npos) << m;
-      EXPECT_NE(m.find(b.says), std::string::npos) << "'" << m << "' should say " << b.says;
-    }
-  }
+  for (const Bad& b : bad) test::ExpectRefused(Doc(Sphere(b.body), "0.6.0"), b.says);
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 # The subsurface scenes (scenes/subsurface, issue 22) at 128², every method:
 # the Cornell box with the Stanford bunny (from ../shared/scenes/models) in
-# a milky and in a jade-like material, a translucent panel lit from behind,
+# a milky and in a jade-like material, the milky one lit only indirectly,
+# a translucent panel lit from behind,
 # and two spheres about the size of their profiles' radius. References:
-# two halves (pt for the boxes, bdpt for the backlit panel), their noise
+# two halves (pt for the directly lit boxes, bdpt for the indirectly lit
+# one and the backlit panel), their noise
 # from each other. The lightcut methods at 10^5 VPLs, 2 % error, max cut
 # 20000; pt and bdpt over samples; two seeds. Region errors over the
 # bunny: `bdlc compare --mask` with scenes/subsurface/bunny-mask.xml.
@@ -15,6 +17,10 @@ scenes:
     scene: ../../scenes/subsurface/bunny-jade.xml
     res: 128x128
     reference: {method: pt, spp: 8192}
+  - name: bunny-indirect
+    scene: ../../scenes/subsurface/bunny-indirect.xml
+    res: 128x128
+    reference: {method: bdpt, spp: 4096}
   - name: backlit-slab
     scene: ../../scenes/subsurface/backlit-slab.xml
     res: 128x128

@@ -64,7 +64,8 @@ std::unique_ptr<RenderFrame> Build(std::unique_ptr<Scene> scene, const RenderSet
                              .c_mu = settings.c_mu,
                              .c_m = settings.c_m,
                              .kollig_keller = kk},
-                 .bidirectional = settings.method == "bdlc" || kk};
+                 .bidirectional = settings.method == "bdlc" || kk,
+                 .subsurface_exits = settings.subsurface_exits};
     ls.error = settings.error;
     ls.max_cut = settings.max_cut;
     // The per-pixel cut's absolute floor (LightcutSettings::floor): a

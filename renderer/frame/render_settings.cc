@@ -104,6 +104,9 @@ const std::map<std::string, Setter>& Setters() {
       {"infinite_leaf", [](RenderSettings& s, const std::string& v, const std::string& w) {
          s.infinite_leaf = v == "off" ? 0.f : ParseFloat("infinite_leaf", v, w, 0.f, 180.f);
        }},
+      {"subsurface_exits", [](RenderSettings& s, const std::string& v, const std::string& w) {
+         s.subsurface_exits = ParseInt<int>("subsurface_exits", v, w, 1, 1024);
+       }},
       {"c_d", [](RenderSettings& s, const std::string& v, const std::string& w) {
          s.c_d = v == "off" ? INFINITY : ParseFloat("c_d", v, w, 1e-6f, 1e30f);
        }},
@@ -129,6 +132,7 @@ std::vector<std::pair<std::string, std::string>> RenderSettings::Pairs() const {
       {"c_mu", f(c_mu)},                        {"c_m", f(c_m)},
       {"cut", cut},                             {"vpl_importance", vpl_importance}};
   if (infinite_leaf > 0) p.emplace_back("infinite_leaf", f(infinite_leaf));
+  if (subsurface_exits != 4) p.emplace_back("subsurface_exits", std::to_string(subsurface_exits));
   if (spp) p.emplace_back("spp", std::to_string(*spp));
   if (max_depth) p.emplace_back("max_depth", std::to_string(*max_depth));
   if (rr_depth) p.emplace_back("rr_depth", std::to_string(*rr_depth));

@@ -52,6 +52,9 @@
 //                                           walls hide most of the sky its bounds cannot shrink,
 //                                           and cuts refine to single sky VPLs (the kitchen:
 //                                           configs/kitchen.yaml, docs/kitchen)
+//   subsurface_exits int 4                bdlc: exits an eye path samples where it goes under a
+//                                           subsurface surface, each a VPS with its share of the
+//                                           segment's weight; the path goes on from one
 //   cut         string   pixel              vpl: pixel = one multidimensional cut per pixel
 //                                           over (gather tree × light tree); vps = one
 //                                           lightcut per VPS (more accurate, ~10× the pairs)
@@ -89,6 +92,7 @@ struct RenderSettings {
   std::string cut = "pixel";
   std::string vpl_importance = "auto";
   float infinite_leaf = 0;  // degrees; 0: off
+  int subsurface_exits = 4;
 
   // Every method, and whether one renders from VPLs (needs the VPL pass).
   static const std::vector<std::string>& Methods();

@@ -31,10 +31,12 @@ struct VplRenderSettings {
   // equiangular sampling (equiangular_technique.h), where the camera is in
   // a homogeneous medium; off only in tests that compare with it.
   bool equiangular = true;
+  int subsurface_exits = 1;  // EyePathSettings::subsurface_exits
 
   EyePathSettings eye() const {
     // Only where the eye path makes a VPS at its first vertex.
-    return {max_depth, bidirectional, weights, prune, equiangular && (max_depth < 0 || max_depth > 1)};
+    return {max_depth, bidirectional, weights, prune, equiangular && (max_depth < 0 || max_depth > 1),
+            subsurface_exits};
   }
 };
 

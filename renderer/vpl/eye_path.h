@@ -44,6 +44,10 @@ struct EyePathSettings {
   // The caller adds the equiangular technique (equiangular_technique.h):
   // the first VPS on the camera ray's first medium piece is tagged for it.
   bool equiangular = false;
+  // Bidirectional: exits sampled where a path goes under a subsurface
+  // surface, each a VPS with 1/k of the segment's weight; the path goes on
+  // from the first (the others end there).
+  int subsurface_exits = 1;
 };
 
 // The largest D_j of a vertex seen from `wo_world` over every direction light
@@ -116,6 +120,7 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
   // Bidirectional: the exit of a subsurface segment, the next vertex, which
   // no ray reaches; and a chord's hits.
   std::optional<SurfaceHit> exit;
+  float exit_share = 1;  // of the exit's VPS: 1 / subsurface_exits
   std::vector<SurfaceHit> chord_hits;
   for (int depth = 1;; ++depth) {
     std::optional<SurfaceHit> hit;
@@ -243,7 +248,7 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
           ++counters->pruned_subpaths;
           break;
         }
-        Vps v{*hit, wo, beta * alpha, alpha, state, wo_world, medium, nullptr, {}};
+        Vps v{*hit, wo, beta * (alpha * (at_exit ? exit_share : 1.f)), alpha, state, wo_world, medium, nullptr, {}};
         v.subsurface_exit = at_exit;
         L += shade(v);
       }
@@ -265,16 +270,42 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
         if (!(alpha > 0)) break;
         std::optional<SubsurfaceExitSample> out =
             SampleSubsurfaceExit(scene, *hit, wo_world, *m, sampler, &chord_hits);
-        if (!out) break;
-        float r = Length(out->hit.p - hit->p);
-        double t = double(m->Transit(r).Max());
-        if (!(r > 0) || !(t > 0) || !std::isfinite(t)) break;
         Vps here{*hit, wo, Color(), alpha, state, wo_world, medium, nullptr, {}};
         double mj = WeightScalar(m->EndWeight(wo.z, ctx) * (kInvPi / alpha));
         double dj = WeightScalar(VpsDirectionality(scene, here, Vec3(), wo_world));
-        state = state.Next(mj, dj, t, false, state.PrevWeight(dj, s.weights), s.weights);
-        beta *= m->EntryWeight(ctx) * out->weight;
+        // The state at an exit `r` from here: its T is the segment's.
+        auto state_at = [&](float r) -> std::optional<VpsWeightState> {
+          double t = double(m->Transit(r).Max());
+          if (!(r > 0) || !(t > 0) || !std::isfinite(t)) return std::nullopt;
+          return state.Next(mj, dj, t, false, state.PrevWeight(dj, s.weights), s.weights);
+        };
+        const Color entry_beta = beta * m->EntryWeight(ctx);
+        const int k = std::max(1, s.subsurface_exits);
+        // The other exits end at their VPS, as the path would shade one
+        // (the max-depth test of the vertex after this one, pruning).
+        for (int i = 1; i < k && !(s.max_depth >= 0 && depth + 1 >= s.max_depth); ++i) {
+          std::optional<SubsurfaceExitSample> more =
+              SampleSubsurfaceExit(scene, *hit, wo_world, *m, sampler, &chord_hits);
+          if (!more) continue;
+          Vec3 back = hit->p - more->hit.p;
+          float r = Length(back);
+          std::optional<VpsWeightState> at = state_at(r);
+          if (!at || (s.prune && at->Prunable(1.0001, s.weights))) continue;
+          Color b = entry_beta * more->weight * (1.f / float(k));
+          BsdfContext exit_ctx{more->hit.uv, Transport::kRadiance, more->hit.uv_width};
+          float a = more->hit.bsdf->Albedo(Vec3(0, 0, 1), exit_ctx).Max();
+          if (!(a > 0) || b.IsBlack() || !b.IsFinite()) continue;
+          Vps v{more->hit, Vec3(0, 0, 1), b * a, a, *at, back / r, medium, nullptr, {}};
+          v.subsurface_exit = true;
+          L += shade(v);
+        }
+        if (!out) break;
+        std::optional<VpsWeightState> at = state_at(Length(out->hit.p - hit->p));
+        if (!at) break;
+        state = *at;
+        beta = entry_beta * out->weight;
         if (beta.IsBlack() || !beta.IsFinite()) break;
+        exit_share = 1.f / float(k);
         all_delta = false;
         from = here;
         from_delta = false;

@@ -108,5 +108,23 @@ TEST(FrameData, TheBuiltinSceneNeedsNoBundleAndCorruptionIsRefused) {
   fs::remove_all(cache);
 }
 
+TEST(FrameData, EverySettingReachesTheWorker) {
+  // Each key away from its default (subsurface_exits, infinite_leaf, the
+  // weights' constants...) travels in the frame data: the worker's frame
+  // resolves to the coordinator's settings, key for key.
+  fs::path cache = test::TempDir("frame_cache_settings");
+  RenderSettings s = Settings("bdlc");
+  for (auto [key, value] : {std::pair<const char*, const char*>{"subsurface_exits", "7"},
+                            {"infinite_leaf", "20"}, {"c_mu", "0.5"}, {"c_m", "50"}, {"cut", "vps"},
+                            {"error", "0.05"}, {"max_cut", "900"}, {"vpl_importance", "off"}})
+    s.Set(key, value, "test");
+  std::unique_ptr<RenderFrame> coordinator = PrepareFrame(MakeBuiltinScene(), s);
+  std::unique_ptr<RenderFrame> worker = LoadFrame(
+      DeserializeFrameData(SerializeFrameData(MakeFrameData(SceneBundle{}, *coordinator))), cache.string());
+  EXPECT_EQ(worker->settings.Pairs(), coordinator->settings.Pairs());
+  EXPECT_EQ(worker->settings.subsurface_exits, 7);
+  fs::remove_all(cache);
+}
+
 }  // namespace
 }  // namespace bdlc

@@ -394,6 +394,18 @@ TEST(SubsurfaceBdlc, RealPathsThroughSubsurfaceSegmentsWeighAtMostOneAndTechniqu
   EXPECT_GT(later_weight, 300);
 }
 
+// A milky sphere (Burley, η 1.4) of radius 1 on a diffuse floor under the
+// sky, filling most of a 24² image.
+std::unique_ptr<Scene> MilkySphereOnAFloor() {
+  return LoadXml(SceneXml(std::string(kSky) + R"(
+    <shape type="sphere"><float name="radius" value="1"/>)" +
+                          Material("0.9, 0.6, 0.3", "0.3, 0.1, 0.05", R"(<float name="eta" value="1.4"/>)") +
+                          R"(</shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="5"/><translate z="-1"/></transform>
+      <bsdf type="diffuse"/></shape>)",
+                          24, 24, R"(<lookat origin="0,0,4" target="0,0,0" up="0,1,0"/>)", 30));
+}
+
 TEST(SubsurfaceBdlc, RecoversTheEnergyVplClampsAway) {
   // A milky sphere (Burley, η 1.4) on a diffuse floor under the sky: at the
   // default clamp vpl keeps about a third of the sphere's light (the
@@ -401,13 +413,7 @@ TEST(SubsurfaceBdlc, RecoversTheEnergyVplClampsAway) {
   // remainder to eye paths that go under the surface and meet VPLs at
   // their exits, bdlc-kk too. Measured (24², 4·10⁴ VPLs, 8 eye paths):
   // vpl 0.31, bdlc 1.01, bdlc-kk 1.01 of pt.
-  auto scene = LoadXml(SceneXml(std::string(kSky) + R"(
-    <shape type="sphere"><float name="radius" value="1"/>)" +
-                                    Material("0.9, 0.6, 0.3", "0.3, 0.1, 0.05", R"(<float name="eta" value="1.4"/>)") +
-                                    R"(</shape>
-    <shape type="rectangle"><transform name="to_world"><scale value="5"/><translate z="-1"/></transform>
-      <bsdf type="diffuse"/></shape>)",
-                                24, 24, R"(<lookat origin="0,0,4" target="0,0,0" up="0,1,0"/>)", 30));
+  auto scene = MilkySphereOnAFloor();
   VplFrame f = PrepareVplFrame(*scene, {.vpls = 40000, .seed = 2});
   Image pt = test::RenderPt(*scene, {.spp = 512, .max_depth = -1, .rr_depth = 5, .seed = 2});
   double energy[3];
@@ -421,6 +427,37 @@ TEST(SubsurfaceBdlc, RecoversTheEnergyVplClampsAway) {
   EXPECT_LT(energy[0], 0.6) << "vpl clamps the subsurface pairs";
   EXPECT_NEAR(energy[1], 1, 0.03) << "bdlc";
   EXPECT_NEAR(energy[2], 1, 0.03) << "bdlc-kk";
+}
+
+TEST(SubsurfaceBdlc, MoreExitsPerEntryKeepTheEnergyAndLowerTheNoise) {
+  // subsurface_exits = k: k exits where an eye path goes under the
+  // surface, each a VPS with 1/k of the segment's weight, the path going
+  // on from one. Unbiased: the milky sphere's energy stays pt's; the exit's
+  // variance is the sphere's largest, so the noise (two seeds' squared
+  // difference) falls. Measured (24², 4·10⁴ VPLs, 8 eye paths): energy
+  // 1.01 at k = 1 and 4, noise 0.18 of k = 1's at k = 4.
+  auto scene = MilkySphereOnAFloor();
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 40000, .seed = 2});
+  Image pt = test::RenderPt(*scene, {.spp = 512, .max_depth = -1, .rr_depth = 5, .seed = 2});
+  double energy[2], noise[2];
+  const int exits[2] = {1, 4};
+  for (int i = 0; i < 2; ++i) {
+    Image img[2];
+    for (int seed = 0; seed < 2; ++seed) {
+      VplRenderSettings r = test::CutSettings(f, 8, true);
+      r.seed = uint64_t(seed + 1);
+      r.subsurface_exits = exits[i];
+      img[seed] = test::RenderCuts(*scene, f, r);
+      ASSERT_EQ(CountNonFinite(img[seed]), 0u);
+    }
+    energy[i] = 0.5 * (CompareImages(img[0], pt).energy_ratio + CompareImages(img[1], pt).energy_ratio);
+    noise[i] = CompareImages(img[0], img[1]).rel_mse;
+    RecordProperty(fmt::format("energy_k{}", exits[i]), std::to_string(energy[i]));
+    RecordProperty(fmt::format("noise_k{}", exits[i]), std::to_string(noise[i]));
+  }
+  EXPECT_NEAR(energy[0], 1, 0.03);
+  EXPECT_NEAR(energy[1], 1, 0.03);
+  EXPECT_LT(noise[1], 0.5 * noise[0]) << "four exits per entry must cut the exit's variance";
 }
 
 }  // namespace

@@ -6,7 +6,8 @@
 # two halves (pt for the directly lit boxes, bdpt for the indirectly lit
 # one and the backlit panel), their noise
 # from each other. The lightcut methods at 10^5 VPLs, 2 % error, max cut
-# 20000; pt and bdpt over samples; two seeds. Region errors over the
+# 20000 (bdlc also with one exit per subsurface entry instead of the
+# default 4); pt and bdpt over samples; two seeds. Region errors over the
 # bunny: `bdlc compare --mask` with scenes/subsurface/bunny-mask.xml.
 scenes:
   - name: bunny-milk
@@ -32,6 +33,7 @@ scenes:
 runs:
   - {method: vpl, vpls: 100000, eye_paths: [4, 16]}
   - {method: bdlc, vpls: 100000, eye_paths: [4, 16]}
+  - {method: bdlc, vpls: 100000, subsurface_exits: 1, eye_paths: [4, 16]}
   - {method: bdlc-kk, vpls: 100000, eye_paths: [4, 16]}
   - {method: pt, spp: [64, 256, 1024]}
   - {method: bdpt, spp: [16, 64, 256]}

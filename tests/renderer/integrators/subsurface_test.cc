@@ -4,6 +4,7 @@
 // F_t · A; a sphere of radius R reflects the profile's mass within 2R (the
 // area of a sphere within chord distance r of a point is π r², as on the
 // plane: Archimedes), whatever its size against the radius.
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -74,6 +75,51 @@ TEST(SubsurfacePt, FlatSlabReflectsItsAlbedo) {
                                          R"(<string name="profile" value="exponential"/>)")),
                           Pt(256, 3)),
                  Color(1.f, 0.5f, 0.25f), "rgb albedo and radii, exponential");
+}
+
+// Each quadrant's mean over its 5 × 5 pixels farthest from the centre
+// lines of a 16² image, sorted.
+std::vector<double> QuadrantMeans(const Image& img) {
+  std::vector<double> means;
+  for (int qy = 0; qy < 2; ++qy)
+    for (int qx = 0; qx < 2; ++qx) {
+      double sum = 0;
+      for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 5; ++x) sum += img.at(qx ? 11 + x : x, qy ? 11 + y : y).Average();
+      means.push_back(sum / 25);
+    }
+  std::sort(means.begin(), means.end());
+  return means;
+}
+
+TEST(SubsurfaceTextures, ATexturedAlbedoIsReadWhereLightEntersAndLeaves) {
+  // A checkerboard albedo (1 and 0.25; the view's centre is a corner of
+  // four squares, each ~0.6 wide in view) with d = 0.004: away from the
+  // squares' edges both ends read one texel, and each square reflects its
+  // own albedo, in pt and in bdlc (VPLs at entries and exits, VPSs at
+  // exits; 64 eye paths of 4 exits, since the exit's miss chance of ½ is
+  // the estimate's main noise). Measured: pt 0.245, 0.254, 1.007, 1.012;
+  // bdlc 0.245, 0.255, 1.014, 1.016 (eye seeds 2, 3: within 0.02); reading
+  // A where √A belongs at each end gives 0.06 on the dark squares.
+  auto scene = Slab(R"(<bsdf type="subsurface"><texture type="checkerboard" name="albedo">
+      <rgb name="color0" value="1"/><rgb name="color1" value="0.25"/></texture>
+      <rgb name="radius" value="0.004"/></bsdf>)");
+  Image pt = RenderPt(*scene, Pt(256, 4));
+  VplFrame f = PrepareVplFrame(*scene, {.vpls = 40000, .seed = 4});
+  VplRenderSettings r = test::CutSettings(f, 64, true);
+  r.subsurface_exits = 4;
+  Image bdlc = test::RenderCuts(*scene, f, r);
+  for (const auto& [name, img] : {std::pair<const char*, const Image*>{"pt", &pt}, {"bdlc", &bdlc}}) {
+    SCOPED_TRACE(name);
+    ASSERT_EQ(CountNonFinite(*img), 0u);
+    std::vector<double> m = QuadrantMeans(*img);
+    RecordProperty(std::string(name) + "_quadrants",
+                   fmt::format("{:.4f} {:.4f} {:.4f} {:.4f}", m[0], m[1], m[2], m[3]));
+    EXPECT_NEAR(m[0], 0.25, 0.01);
+    EXPECT_NEAR(m[1], 0.25, 0.01);
+    EXPECT_NEAR(m[2], 1.0, 0.02);
+    EXPECT_NEAR(m[3], 1.0, 0.02);
+  }
 }
 
 TEST(SubsurfacePt, ADielectricBoundaryReflectsFresnelAndTransmitsTheRest) {

@@ -4,8 +4,8 @@
 # a translucent panel lit from behind,
 # and two spheres about the size of their profiles' radius. References:
 # two halves (pt for the directly lit boxes, bdpt for the indirectly lit
-# one and the backlit panel), their noise
-# from each other. The lightcut methods at 10^5 VPLs, 2 % error, max cut
+# one — 16384 spp, so that bdlc's 8e-4 is measured — and the backlit
+# panel), their noise from each other. The lightcut methods at 10^5 VPLs, 2 % error, max cut
 # 20000 (bdlc also with one exit per subsurface entry instead of the
 # default 4); pt and bdpt over samples; two seeds. Region errors over the
 # bunny: `bdlc compare --mask` with scenes/subsurface/bunny-mask.xml.
@@ -21,7 +21,7 @@ scenes:
   - name: bunny-indirect
     scene: ../../scenes/subsurface/bunny-indirect.xml
     res: 128x128
-    reference: {method: bdpt, spp: 4096}
+    reference: {method: bdpt, spp: 16384}
   - name: backlit-slab
     scene: ../../scenes/subsurface/backlit-slab.xml
     res: 128x128

@@ -174,6 +174,21 @@ double ShadowRaysPerSecondToVpls(const Scene& scene, const VplSet& set) {
   return 4.0 * double(rays.size()) / seconds;
 }
 
+// The shadow-ray limit of a render (issue 23): random VPS→VPL shadow rays
+// per second in the built-in Cornell box at 512², on all threads, to the
+// VPLs of the paper's pass (10^6). A render's `shadow_rays` divided by this
+// rate is the time its rays alone would take; its pixel pass over that is
+// how far the solve is from the ray limit.
+void BM_ShadowRaysToVplsAllThreads(benchmark::State& state) {
+  const Scene& scene = Builtin();
+  static const VplSet set = TraceVpls(scene, {.target_vpls = 1000000, .seed = 1});
+  double rate = 0;
+  for (auto _ : state) rate = ShadowRaysPerSecondToVpls(scene, set);
+  state.counters["shadow_rays_per_second"] = rate;
+  state.SetLabel("rays/s (counter)");
+}
+BENCHMARK(BM_ShadowRaysToVplsAllThreads)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
 // The vpl method's pixel pass over the whole 64×64 view of the built-in
 // scene, all threads: pixels/s, pairs/s, mean cut, and the pass against the
 // shadow-ray limit (random VPS→VPL shadow rays per second ÷ pairs per

@@ -148,7 +148,8 @@ int RunRender(const RenderCommandOptions& o) {
                           {"c_d", settings.c_d},       {"cut", settings.cut}});
     if (settings.method != "vpl") settings_json.update({{"c_mu", settings.c_mu}, {"c_m", settings.c_m}});
     if (settings.infinite_leaf > 0) settings_json["infinite_leaf"] = settings.infinite_leaf;
-    if (settings.method != "vpl" && scene->has_subsurface()) settings_json["subsurface_exits"] = settings.subsurface_exits;
+    if (settings.method != "vpl" && scene->has_subsurface())
+      settings_json["subsurface_exits"] = settings.subsurface_exits;
   }
 
   int w = scene->camera().width(), h = scene->camera().height();

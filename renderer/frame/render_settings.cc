@@ -132,7 +132,8 @@ std::vector<std::pair<std::string, std::string>> RenderSettings::Pairs() const {
       {"c_mu", f(c_mu)},                        {"c_m", f(c_m)},
       {"cut", cut},                             {"vpl_importance", vpl_importance}};
   if (infinite_leaf > 0) p.emplace_back("infinite_leaf", f(infinite_leaf));
-  if (subsurface_exits != 4) p.emplace_back("subsurface_exits", std::to_string(subsurface_exits));
+  if (subsurface_exits != kDefaultSubsurfaceExits)
+    p.emplace_back("subsurface_exits", std::to_string(subsurface_exits));
   if (spp) p.emplace_back("spp", std::to_string(*spp));
   if (max_depth) p.emplace_back("max_depth", std::to_string(*max_depth));
   if (rr_depth) p.emplace_back("rr_depth", std::to_string(*rr_depth));

@@ -92,7 +92,8 @@ struct RenderSettings {
   std::string cut = "pixel";
   std::string vpl_importance = "auto";
   float infinite_leaf = 0;  // degrees; 0: off
-  int subsurface_exits = 4;
+  static constexpr int kDefaultSubsurfaceExits = 4;
+  int subsurface_exits = kDefaultSubsurfaceExits;
 
   // Every method, and whether one renders from VPLs (needs the VPL pass).
   static const std::vector<std::string>& Methods();

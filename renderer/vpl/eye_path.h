@@ -95,6 +95,10 @@ inline VpsWeightState StateAfterBounce(const VpsWeightState& state, const Scene&
   return StateAlong(state, scene, x, delta, dir / std::sqrt(d2), t, s);
 }
 
+// The D_j bound of a subsurface exit's VPS: its D is 1 whatever the light
+// (VpsDirectionality).
+inline constexpr double kExitDirectionalityBound = 1.0001;
+
 // Eye vertices before which delta bounces are not rouletted.
 inline constexpr int kDeltaRouletteDepth = 8;
 
@@ -242,8 +246,7 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
     if (bsdf->HasNonDelta()) {
       alpha = bsdf->Albedo(wo, ctx).Max();
       if (alpha > 0) {
-        // An exit's D is 1 whatever the light (VpsDirectionality).
-        double d_max = at_exit ? 1.0001 : MaxDirectionalityOverLight(*hit, wo_world);
+        double d_max = at_exit ? kExitDirectionalityBound : MaxDirectionalityOverLight(*hit, wo_world);
         if (s.bidirectional && s.prune && state.Prunable(d_max, s.weights)) {
           ++counters->pruned_subpaths;
           break;
@@ -290,7 +293,7 @@ Color TraceEyePathIn(const Scene& scene, Ray ray, Color beta, const EyePathSetti
           Vec3 back = hit->p - more->hit.p;
           float r = Length(back);
           std::optional<VpsWeightState> at = state_at(r);
-          if (!at || (s.prune && at->Prunable(1.0001, s.weights))) continue;
+          if (!at || (s.prune && at->Prunable(kExitDirectionalityBound, s.weights))) continue;
           Color b = entry_beta * more->weight * (1.f / float(k));
           BsdfContext exit_ctx{more->hit.uv, Transport::kRadiance, more->hit.uv_width};
           float a = more->hit.bsdf->Albedo(Vec3(0, 0, 1), exit_ctx).Max();
